@@ -17,7 +17,7 @@ use crate::{deg_to_rad, rad_to_deg, Quat, Real, Vec3};
 /// assert!((out[1] - 1.0).abs() < 1e-15 && (out[3] - 90.0).abs() < 1e-12);
 /// ```
 pub fn quat_to_axis_angle<T: Real>(q: &[T], degrees: bool, out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| {
+    map1(q, "q", out, move |a: [T; 4]| {
         let (axis, angle) = axis_angle::quat_to_axis_angle(Quat::from_array(a))?;
         let angle = if degrees { rad_to_deg(angle) } else { angle };
         Ok([axis.x, axis.y, axis.z, angle])
@@ -35,7 +35,7 @@ pub fn quat_to_axis_angle<T: Real>(q: &[T], degrees: bool, out: &mut [T]) -> Bat
 /// assert!((out[1] - 0.5_f64.sqrt()).abs() < 1e-15);
 /// ```
 pub fn axis_angle_to_quat<T: Real>(aa: &[T], degrees: bool, out: &mut [T]) -> BatchResult {
-    map1(aa, "axis_angle", out, |a: [T; 4]| {
+    map1(aa, "axis_angle", out, move |a: [T; 4]| {
         let angle = if degrees { deg_to_rad(a[3]) } else { a[3] };
         Ok(axis_angle::axis_angle_to_quat(Vec3::new(a[0], a[1], a[2]), angle)?.to_array())
     })

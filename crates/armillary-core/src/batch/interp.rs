@@ -5,7 +5,7 @@
 //! scalar API does. See [`crate::batch`] for the broadcasting and error rules.
 
 use super::rotation::{check_all, quat_rows};
-use super::{row, BatchResult};
+use super::{map3, row, BatchResult};
 use crate::interp::quaternion as iq;
 use crate::{Error, Quat, Real};
 
@@ -27,22 +27,16 @@ fn q4<T: Real>(a: [T; 4]) -> Quat<T> {
 /// assert!((out[2] - h).abs() < 1e-15 && (out[3] - h).abs() < 1e-15 && out[6] == 1.0);
 /// ```
 pub fn quat_slerp<T: Real>(p: &[T], q: &[T], t: &[T], out: &mut [T]) -> BatchResult {
-    let n = out.len() / 4;
-    check_all(&[(p, 4, "p"), (q, 4, "q"), (t, 1, "t")], n)?;
-    quat_rows(out, |i| {
-        let [tt] = row::<T, 1>(t, i);
-        Ok(iq::slerp(q4(row(p, i)), q4(row(q, i)), tt, true).to_array())
+    map3((p, "p"), (q, "q"), (t, "t"), out, |p, q, [t]| {
+        Ok(iq::slerp(q4(p), q4(q), t, true).to_array())
     })
 }
 
 /// Normalised linear interpolation from `p` to `q` at `t` (unclamped), the short way, by
 /// [`iq::nlerp`]; a zero blend (zero inputs) is an error.
 pub fn quat_nlerp<T: Real>(p: &[T], q: &[T], t: &[T], out: &mut [T]) -> BatchResult {
-    let n = out.len() / 4;
-    check_all(&[(p, 4, "p"), (q, 4, "q"), (t, 1, "t")], n)?;
-    quat_rows(out, |i| {
-        let [tt] = row::<T, 1>(t, i);
-        let (a, b) = (q4(row(p, i)), q4(row(q, i)));
+    map3((p, "p"), (q, "q"), (t, "t"), out, |p, q, [tt]| {
+        let (a, b) = (q4(p), q4(q));
         match iq::nlerp(a, b, tt, true) {
             Some(r) => Ok(r.to_array()),
             None if !(a.is_finite() && b.is_finite() && tt.is_finite()) => {

@@ -27,6 +27,7 @@ pub mod axis_angle;
 pub mod interp;
 pub mod mean;
 pub mod rotation;
+pub mod simd;
 pub mod transform;
 
 use crate::{Error, Real};
@@ -132,17 +133,7 @@ where
     F: Fn(usize) -> crate::Result<[T; O]> + Sync,
 {
     let n = out_rows::<T, O>(out)?;
-    let run = |start: usize, chunk: &mut [T]| -> Option<(usize, Error)> {
-        for (k, r) in chunk.chunks_exact_mut(O).enumerate() {
-            let i = start + k;
-            match f(i) {
-                Ok(v) => r.copy_from_slice(&v),
-                Err(Error::NonFinite { .. }) => r.fill(T::nan()),
-                Err(e) => return Some((i, e)),
-            }
-        }
-        None
-    };
+    let run = |start: usize, out: &mut [T]| simd::with_simd(IndexRows { out, start, f: &f });
     let first = if n < PARALLEL_THRESHOLD {
         run(0, out)
     } else {
@@ -247,15 +238,14 @@ where
     let ptr = OutPtr(out.as_mut_ptr());
     run_chunks(n, |start, rows| {
         // SAFETY: `run_chunks` hands out disjoint in-range row ranges.
-        let o = unsafe { ptr.rows(start, rows, O) };
-        let x = &a[start * A..(start + rows) * A];
-        for (k, (r, xa)) in o.chunks_exact_mut(O).zip(x.chunks_exact(A)).enumerate() {
-            let xa: [T; A] = xa.try_into().expect("chunk of A");
-            if let Some(e) = put(r, start + k, f(xa)) {
-                return Some(e);
-            }
-        }
-        None
+        let out = unsafe { ptr.rows(start, rows, O) };
+        let a = &a[start * A..(start + rows) * A];
+        simd::with_simd(Map1Rows {
+            a,
+            out,
+            start,
+            f: &f,
+        })
     })
 }
 
@@ -279,21 +269,265 @@ where
     let ptr = OutPtr(out.as_mut_ptr());
     run_chunks(n, |start, rows| {
         // SAFETY: `run_chunks` hands out disjoint in-range row ranges.
-        let o = unsafe { ptr.rows(start, rows, O) };
-        let x = &a[start * A..(start + rows) * A];
-        let y = &b[start * B..(start + rows) * B];
-        let it = o
-            .chunks_exact_mut(O)
-            .zip(x.chunks_exact(A).zip(y.chunks_exact(B)));
-        for (k, (r, (xa, yb))) in it.enumerate() {
+        let out = unsafe { ptr.rows(start, rows, O) };
+        let a = &a[start * A..(start + rows) * A];
+        let b = &b[start * B..(start + rows) * B];
+        simd::with_simd(Map2Rows {
+            a,
+            b,
+            out,
+            start,
+            f: &f,
+        })
+    })
+}
+
+/// As [`map1`] for a kernel whose rows rarely fail: `fast(x)` returns the row and whether
+/// it is valid, without branching, so that the loop vectorises; each block of rows with an
+/// invalid one is computed again by `slow` (the checked function, which gives the NaN row
+/// or the error). `fast` must equal `slow` on valid rows.
+pub(crate) fn map1_checked<T, const A: usize, const O: usize, F, S>(
+    a: &[T],
+    arg: &'static str,
+    out: &mut [T],
+    fast: F,
+    slow: S,
+) -> BatchResult
+where
+    T: Real,
+    F: Fn([T; A]) -> ([T; O], bool) + Sync,
+    S: Fn([T; A]) -> crate::Result<[T; O]> + Sync,
+{
+    let n = out_rows::<T, O>(out)?;
+    check_rows(a, A, n, arg)?;
+    if a.len() != n * A || n == 1 {
+        return for_each_row::<T, O, _>(out, |i| slow(row::<T, A>(a, i)));
+    }
+    let ptr = OutPtr(out.as_mut_ptr());
+    run_chunks(n, |start, rows| {
+        // SAFETY: `run_chunks` hands out disjoint in-range row ranges.
+        let out = unsafe { ptr.rows(start, rows, O) };
+        let a = &a[start * A..(start + rows) * A];
+        simd::with_simd(Map1Checked {
+            a,
+            out,
+            start,
+            fast: &fast,
+            slow: &slow,
+        })
+    })
+}
+
+/// Rows per block of [`map1_checked`] (a block with an invalid row is recomputed).
+const CHECK_BLOCK: usize = 64;
+
+/// The loop of [`map1_checked`] over one chunk.
+struct Map1Checked<'a, T, const A: usize, const O: usize, F, S> {
+    a: &'a [T],
+    out: &'a mut [T],
+    start: usize,
+    fast: &'a F,
+    slow: &'a S,
+}
+
+impl<T: Real, const A: usize, const O: usize, F, S> simd::Kernel for Map1Checked<'_, T, A, O, F, S>
+where
+    F: Fn([T; A]) -> ([T; O], bool),
+    S: Fn([T; A]) -> crate::Result<[T; O]>,
+{
+    type Output = Option<(usize, Error)>;
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        let blocks = self
+            .out
+            .chunks_mut(CHECK_BLOCK * O)
+            .zip(self.a.chunks(CHECK_BLOCK * A));
+        for (b, (ob, ab)) in blocks.enumerate() {
+            let mut valid = true;
+            for (r, xa) in ob.chunks_exact_mut(O).zip(ab.chunks_exact(A)) {
+                let xa: [T; A] = xa.try_into().expect("chunk of A");
+                let (v, ok) = (self.fast)(xa);
+                r.copy_from_slice(&v);
+                valid &= ok;
+            }
+            if !valid {
+                let first = self.start + b * CHECK_BLOCK;
+                for (k, (r, xa)) in ob.chunks_exact_mut(O).zip(ab.chunks_exact(A)).enumerate() {
+                    let xa: [T; A] = xa.try_into().expect("chunk of A");
+                    if let Some(e) = put(r, first + k, (self.slow)(xa)) {
+                        return Some(e);
+                    }
+                }
+            }
+        }
+        None
+    }
+}
+
+/// As [`map2`] with three inputs.
+pub(crate) fn map3<T, const A: usize, const B: usize, const C: usize, const O: usize, F>(
+    (a, an): (&[T], &'static str),
+    (b, bn): (&[T], &'static str),
+    (c, cn): (&[T], &'static str),
+    out: &mut [T],
+    f: F,
+) -> BatchResult
+where
+    T: Real,
+    F: Fn([T; A], [T; B], [T; C]) -> crate::Result<[T; O]> + Sync,
+{
+    let n = out_rows::<T, O>(out)?;
+    check_rows(a, A, n, an)?;
+    check_rows(b, B, n, bn)?;
+    check_rows(c, C, n, cn)?;
+    if a.len() != n * A || b.len() != n * B || c.len() != n * C || n == 1 {
+        return for_each_row::<T, O, _>(out, |i| {
+            f(row::<T, A>(a, i), row::<T, B>(b, i), row::<T, C>(c, i))
+        });
+    }
+    let ptr = OutPtr(out.as_mut_ptr());
+    run_chunks(n, |start, rows| {
+        // SAFETY: `run_chunks` hands out disjoint in-range row ranges.
+        let out = unsafe { ptr.rows(start, rows, O) };
+        simd::with_simd(Map3Rows {
+            a: &a[start * A..(start + rows) * A],
+            b: &b[start * B..(start + rows) * B],
+            c: &c[start * C..(start + rows) * C],
+            out,
+            start,
+            f: &f,
+        })
+    })
+}
+
+/// The loop of [`map3`] over one chunk (no input broadcast).
+struct Map3Rows<'a, T, const A: usize, const B: usize, const C: usize, const O: usize, F> {
+    a: &'a [T],
+    b: &'a [T],
+    c: &'a [T],
+    out: &'a mut [T],
+    start: usize,
+    f: &'a F,
+}
+
+impl<T: Real, const A: usize, const B: usize, const C: usize, const O: usize, F> simd::Kernel
+    for Map3Rows<'_, T, A, B, C, O, F>
+where
+    F: Fn([T; A], [T; B], [T; C]) -> crate::Result<[T; O]>,
+{
+    type Output = Option<(usize, Error)>;
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        let inputs = self
+            .a
+            .chunks_exact(A)
+            .zip(self.b.chunks_exact(B).zip(self.c.chunks_exact(C)));
+        for (k, (r, (xa, (yb, zc)))) in self.out.chunks_exact_mut(O).zip(inputs).enumerate() {
             let xa: [T; A] = xa.try_into().expect("chunk of A");
             let yb: [T; B] = yb.try_into().expect("chunk of B");
-            if let Some(e) = put(r, start + k, f(xa, yb)) {
+            let zc: [T; C] = zc.try_into().expect("chunk of C");
+            if let Some(e) = put(r, self.start + k, (self.f)(xa, yb, zc)) {
                 return Some(e);
             }
         }
         None
-    })
+    }
+}
+
+/// The loop of [`for_each_row`] over one chunk: row `start + k` of the output is `f(start + k)`.
+struct IndexRows<'a, T, const O: usize, F> {
+    out: &'a mut [T],
+    start: usize,
+    f: &'a F,
+}
+
+impl<T: Real, const O: usize, F> simd::Kernel for IndexRows<'_, T, O, F>
+where
+    F: Fn(usize) -> crate::Result<[T; O]>,
+{
+    type Output = Option<(usize, Error)>;
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        for (k, r) in self.out.chunks_exact_mut(O).enumerate() {
+            let i = self.start + k;
+            if let Some(e) = put(r, i, (self.f)(i)) {
+                return Some(e);
+            }
+        }
+        None
+    }
+}
+
+/// The loop of [`map1`] over one chunk of `a` (rows of `A`, none broadcast), walked by
+/// exact-size chunks (no per-row bounds or broadcast checks: the loop can be vectorised).
+struct Map1Rows<'a, T, const A: usize, const O: usize, F> {
+    a: &'a [T],
+    out: &'a mut [T],
+    start: usize,
+    f: &'a F,
+}
+
+impl<T: Real, const A: usize, const O: usize, F> simd::Kernel for Map1Rows<'_, T, A, O, F>
+where
+    F: Fn([T; A]) -> crate::Result<[T; O]>,
+{
+    type Output = Option<(usize, Error)>;
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        map1_loop(self.a, self.out, self.start, self.f)
+    }
+}
+
+#[inline(always)]
+fn map1_loop<T: Real, const A: usize, const O: usize, F>(
+    a: &[T],
+    out: &mut [T],
+    start: usize,
+    f: &F,
+) -> Option<(usize, Error)>
+where
+    F: Fn([T; A]) -> crate::Result<[T; O]>,
+{
+    let rows = out.chunks_exact_mut(O).zip(a.chunks_exact(A));
+    for (k, (r, xa)) in rows.enumerate() {
+        let xa: [T; A] = xa.try_into().expect("chunk of A");
+        if let Some(e) = put(r, start + k, f(xa)) {
+            return Some(e);
+        }
+    }
+    None
+}
+
+/// The loop of [`map2`] over one chunk of `a` and `b` (neither broadcast).
+struct Map2Rows<'a, T, const A: usize, const B: usize, const O: usize, F> {
+    a: &'a [T],
+    b: &'a [T],
+    out: &'a mut [T],
+    start: usize,
+    f: &'a F,
+}
+
+impl<T: Real, const A: usize, const B: usize, const O: usize, F> simd::Kernel
+    for Map2Rows<'_, T, A, B, O, F>
+where
+    F: Fn([T; A], [T; B]) -> crate::Result<[T; O]>,
+{
+    type Output = Option<(usize, Error)>;
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        let rows = self
+            .out
+            .chunks_exact_mut(O)
+            .zip(self.a.chunks_exact(A).zip(self.b.chunks_exact(B)));
+        for (k, (r, (xa, yb))) in rows.enumerate() {
+            let xa: [T; A] = xa.try_into().expect("chunk of A");
+            let yb: [T; B] = yb.try_into().expect("chunk of B");
+            if let Some(e) = put(r, self.start + k, (self.f)(xa, yb)) {
+                return Some(e);
+            }
+        }
+        None
+    }
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@
 //! computed by the core function named in the doc comment. See [`crate::batch`] for the
 //! broadcasting and error rules.
 
-use super::{check_rows, for_each_row, map1, map2, BatchResult};
+use super::{check_rows, for_each_row, map1, map1_checked, map2, BatchResult};
 use crate::rotation::euler::EulerSequence;
 use crate::rotation::{axis_angle, euler};
 use crate::{deg_to_rad, rad_to_deg, unity, Error, Mat3, Quat, Real, Vec3};
@@ -51,7 +51,7 @@ pub fn quat_from_euler<T: Real>(
     degrees: bool,
     out: &mut [T],
 ) -> BatchResult {
-    map1(angles, "angles", out, |a: [T; 3]| {
+    map1(angles, "angles", out, move |a: [T; 3]| {
         let a = if degrees { a.map(deg_to_rad) } else { a };
         euler::euler_to_quat(a, seq).map(Quat::to_array)
     })
@@ -65,7 +65,7 @@ pub fn quat_to_euler<T: Real>(
     degrees: bool,
     out: &mut [T],
 ) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| {
+    map1(q, "q", out, move |a: [T; 4]| {
         let e = euler::quat_to_euler(q4(a), seq)?;
         Ok(if degrees { e.map(rad_to_deg) } else { e })
     })
@@ -74,7 +74,7 @@ pub fn quat_to_euler<T: Real>(
 /// Unity's `Quaternion.Euler(x, y, z)` (degrees, rows of 3), by
 /// [`unity::quaternion::euler`].
 pub fn unity_euler_to_quat<T: Real>(deg: &[T], out: &mut [T]) -> BatchResult {
-    map1(deg, "angles", out, |a: [T; 3]| {
+    map1(deg, "angles", out, move |a: [T; 3]| {
         Ok(unity::quaternion::euler(v3(a)).to_array())
     })
 }
@@ -82,7 +82,7 @@ pub fn unity_euler_to_quat<T: Real>(deg: &[T], out: &mut [T]) -> BatchResult {
 /// Unity's `q.eulerAngles` (degrees in `[−0.0057°, 359.9943°]`), by
 /// [`unity::quaternion::euler_angles`].
 pub fn quat_to_unity_euler<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| {
+    map1(q, "q", out, move |a: [T; 4]| {
         Ok(unity::quaternion::euler_angles(q4(a)).to_array())
     })
 }
@@ -90,14 +90,21 @@ pub fn quat_to_unity_euler<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 /// Quaternions to rotation matrices of the normalised quaternion, by
 /// [`Quat::to_rotation_mat3`]; a zero quaternion is an error.
 pub fn quat_to_matrix<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| {
+    let fast = |a: [T; 4]| {
+        let q = q4(a);
+        let n2 = q.norm_squared();
+        let valid = n2 > T::zero() && n2.is_finite();
+        (mat3_to_row(&q.homogeneous_mat3_over(n2)), valid)
+    };
+    let slow = |a: [T; 4]| {
         let q = q4(a);
         match q.to_rotation_mat3() {
             Some(m) => Ok(mat3_to_row(&m)),
             None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
             None => Err(Error::ZeroLength { arg: "q" }),
         }
-    })
+    };
+    map1_checked(q, "q", out, fast, slow)
 }
 
 /// Rotation matrices to unit quaternions, by [`Quat::from_mat3`] (Shoemake). With
@@ -105,7 +112,7 @@ pub fn quat_to_matrix<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 /// [`axis_angle::mat3_to_quat`]); with `None` it is not (as scipy's `from_matrix`, a
 /// non-orthogonal input then gives the quaternion of Shoemake's formula, normalised).
 pub fn matrix_to_quat<T: Real>(m: &[T], tol: Option<T>, out: &mut [T]) -> BatchResult {
-    map1(m, "m", out, |a: [T; 9]| {
+    map1(m, "m", out, move |a: [T; 9]| {
         let m = mat3_from_row(a);
         Ok(match tol {
             Some(t) => axis_angle::mat3_to_quat(&m, "m", t)?,
@@ -117,14 +124,14 @@ pub fn matrix_to_quat<T: Real>(m: &[T], tol: Option<T>, out: &mut [T]) -> BatchR
 
 /// Hamilton products `a ⊗ b` (`b` applies first).
 pub fn quat_multiply<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> BatchResult {
-    map2((a, "a"), (b, "b"), out, |x: [T; 4], y: [T; 4]| {
+    map2((a, "a"), (b, "b"), out, move |x: [T; 4], y: [T; 4]| {
         Ok((q4(x) * q4(y)).to_array())
     })
 }
 
 /// Multiplicative inverses `q* / |q|²`, by [`Quat::try_inverse`]; zero is an error.
 pub fn quat_inverse<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| {
+    map1(q, "q", out, move |a: [T; 4]| {
         let q = q4(a);
         match q.try_inverse() {
             Some(r) => Ok(r.to_array()),
@@ -136,12 +143,14 @@ pub fn quat_inverse<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 
 /// Conjugates `(−x, −y, −z, w)`, by [`Quat::conjugate`].
 pub fn quat_conjugate<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| Ok(q4(a).conjugate().to_array()))
+    map1(q, "q", out, move |a: [T; 4]| {
+        Ok(q4(a).conjugate().to_array())
+    })
 }
 
 /// `q / |q|`, by [`Quat::try_normalize`]; zero is an error.
 pub fn quat_normalize<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| {
+    map1(q, "q", out, move |a: [T; 4]| {
         let q = q4(a);
         match q.try_normalize() {
             Some(r) => Ok(r.to_array()),
@@ -153,25 +162,25 @@ pub fn quat_normalize<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 
 /// Vectors `v` rotated by (unit) quaternions `q`, by [`Quat::rotate`].
 pub fn quat_rotate<T: Real>(q: &[T], v: &[T], out: &mut [T]) -> BatchResult {
-    map2((q, "q"), (v, "v"), out, |a: [T; 4], b: [T; 3]| {
+    map2((q, "q"), (v, "v"), out, move |a: [T; 4], b: [T; 3]| {
         Ok(q4(a).rotate(v3(b)).to_array())
     })
 }
 
 /// Quaternion exponentials, by [`Quat::exp`].
 pub fn quat_exp<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| Ok(q4(a).exp().to_array()))
+    map1(q, "q", out, move |a: [T; 4]| Ok(q4(a).exp().to_array()))
 }
 
 /// Quaternion logarithms (principal branch), by [`Quat::log`].
 pub fn quat_log<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| Ok(q4(a).log().to_array()))
+    map1(q, "q", out, move |a: [T; 4]| Ok(q4(a).log().to_array()))
 }
 
 /// Rotation vectors (angle ≤ π; degrees when `degrees`) of non-zero quaternions, by
 /// [`axis_angle::quat_to_rotvec`].
 pub fn quat_to_rotvec<T: Real>(q: &[T], degrees: bool, out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| {
+    map1(q, "q", out, move |a: [T; 4]| {
         let v = axis_angle::quat_to_rotvec(q4(a))?.to_array();
         Ok(if degrees { v.map(rad_to_deg) } else { v })
     })
@@ -180,7 +189,7 @@ pub fn quat_to_rotvec<T: Real>(q: &[T], degrees: bool, out: &mut [T]) -> BatchRe
 /// Unit quaternions of rotation vectors (radians, or degrees when `degrees`), by
 /// [`axis_angle::rotvec_to_quat`].
 pub fn rotvec_to_quat<T: Real>(v: &[T], degrees: bool, out: &mut [T]) -> BatchResult {
-    map1(v, "rotvec", out, |a: [T; 3]| {
+    map1(v, "rotvec", out, move |a: [T; 3]| {
         let a = if degrees { a.map(deg_to_rad) } else { a };
         Ok(axis_angle::rotvec_to_quat(v3(a))?.to_array())
     })
@@ -189,7 +198,7 @@ pub fn rotvec_to_quat<T: Real>(v: &[T], degrees: bool, out: &mut [T]) -> BatchRe
 /// Shortest-arc rotations taking the directions `a` onto `b` (Unity's
 /// `Quaternion.FromToRotation`), by [`unity::quaternion::from_to_rotation`].
 pub fn from_to_rotation<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> BatchResult {
-    map2((a, "a"), (b, "b"), out, |x: [T; 3], y: [T; 3]| {
+    map2((a, "a"), (b, "b"), out, move |x: [T; 3], y: [T; 3]| {
         Ok(unity::quaternion::from_to_rotation(v3(x), v3(y)).to_array())
     })
 }
@@ -251,22 +260,24 @@ pub fn quat_angle<T: Real>(q: [T; 4]) -> T {
 
 /// Batch [`mrp_to_quat`].
 pub fn quat_from_mrp<T: Real>(p: &[T], out: &mut [T]) -> BatchResult {
-    map1(p, "mrp", out, |a: [T; 3]| Ok(mrp_to_quat(a)))
+    map1(p, "mrp", out, move |a: [T; 3]| Ok(mrp_to_quat(a)))
 }
 
 /// Batch [`quat_to_mrp`].
 pub fn quat_as_mrp<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| Ok(quat_to_mrp(a)))
+    map1(q, "q", out, move |a: [T; 4]| Ok(quat_to_mrp(a)))
 }
 
 /// Batch [`quat_angle`] (one number per row).
 pub fn quat_magnitude<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| Ok([quat_angle(a)]))
+    map1(q, "q", out, move |a: [T; 4]| Ok([quat_angle(a)]))
 }
 
 /// Canonical representatives (`w ≥ 0`, ties by x, y, z), by [`Quat::canonical`].
 pub fn quat_canonical<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, |a: [T; 4]| Ok(q4(a).canonical().to_array()))
+    map1(q, "q", out, move |a: [T; 4]| {
+        Ok(q4(a).canonical().to_array())
+    })
 }
 
 /// Checks the input lengths of a kernel with inputs of the given row widths.

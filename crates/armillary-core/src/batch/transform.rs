@@ -5,8 +5,7 @@
 //! Each row is computed by the core function named in the doc comment. See [`crate::batch`]
 //! for the broadcasting and error rules.
 
-use super::rotation::check_all;
-use super::{for_each_row, map1, row, BatchResult};
+use super::{map1, map2, map3, row, BatchResult};
 use crate::{unity, Error, Mat4, Quat, Real, Vec3};
 
 /// A row-major 4x4 row as a `Mat4`.
@@ -37,16 +36,20 @@ fn mat4_to_row<T: Real>(m: &Mat4<T>) -> [T; 16] {
 /// assert_eq!((m[0], m[3], m[7], m[11], m[15]), (2.0, 1.0, 2.0, 3.0, 1.0));
 /// ```
 pub fn trs_matrix<T: Real>(t: &[T], q: &[T], s: &[T], out: &mut [T]) -> BatchResult {
-    let n = out.len() / 16;
-    check_all(&[(t, 3, "t"), (q, 4, "q"), (s, 3, "s")], n)?;
-    for_each_row::<T, 16, _>(out, |i| {
-        let m = unity::matrix4x4::trs(
-            Vec3::from_array(row(t, i)),
-            Quat::from_array(row(q, i)),
-            Vec3::from_array(row(s, i)),
-        );
-        Ok(mat4_to_row(&m))
-    })
+    map3(
+        (t, "t"),
+        (q, "q"),
+        (s, "s"),
+        out,
+        move |t: [T; 3], q: [T; 4], s: [T; 3]| {
+            let m = unity::matrix4x4::trs(
+                Vec3::from_array(t),
+                Quat::from_array(q),
+                Vec3::from_array(s),
+            );
+            Ok(mat4_to_row(&m))
+        },
+    )
 }
 
 /// Shared loop of the point and vector transforms: one matrix (parsed once) or one per row.
@@ -54,15 +57,14 @@ fn transform3<T: Real, F>(m: &[T], p: &[T], arg: &'static str, out: &mut [T], f:
 where
     F: Fn(&Mat4<T>, Vec3<T>) -> Vec3<T> + Sync,
 {
-    let n = out.len() / 3;
-    check_all(&[(m, 16, "m"), (p, 3, arg)], n)?;
     if m.len() == 16 {
         let one = mat4_from_row(row(m, 0));
-        for_each_row::<T, 3, _>(out, |i| Ok(f(&one, Vec3::from_array(row(p, i))).to_array()))
+        map1(p, arg, out, move |p: [T; 3]| {
+            Ok(f(&one, Vec3::from_array(p)).to_array())
+        })
     } else {
-        for_each_row::<T, 3, _>(out, |i| {
-            let mi = mat4_from_row(row(m, i));
-            Ok(f(&mi, Vec3::from_array(row(p, i))).to_array())
+        map2((m, "m"), (p, arg), out, move |m: [T; 16], p: [T; 3]| {
+            Ok(f(&mat4_from_row(m), Vec3::from_array(p)).to_array())
         })
     }
 }
@@ -93,7 +95,7 @@ pub fn transform_vectors<T: Real>(m: &[T], v: &[T], out: &mut [T]) -> BatchResul
 /// Inverses of affine 4x4 matrices (`[A⁻¹, −A⁻¹ t; 0, 1]`, the last row taken as
 /// (0, 0, 0, 1)), by [`unity::matrix4x4::inverse3d_affine`]; a singular `A` is an error.
 pub fn affine_inverse<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
-    map1(m, "m", out, |a: [T; 16]| {
+    map1(m, "m", out, move |a: [T; 16]| {
         let m = mat4_from_row(a);
         match unity::matrix4x4::inverse3d_affine(&m) {
             (true, r) => Ok(mat4_to_row(&r)),

@@ -153,7 +153,7 @@ impl<T: Real> Quat<T> {
     /// The rotation matrix of the *normalised* quaternion `q / |q|`, without forming
     /// `q / |q|`: the lecture's full ("homogeneous") form
     /// `[[w²+x²−y²−z², 2(xy−wz), 2(xz+wy)], …]` divided by `|q|²`. This is more accurate
-    /// than [`Quat::to_mat3`] when `|q|` is 1 only to rounding (about 1.4 ε instead of 3.7 ε,
+    /// than [`Quat::to_mat3`] when `|q|` is 1 only to rounding (about 1.6 ε instead of 3.7 ε,
     /// see `docs/accuracy.md`). `None` for the zero or a non-finite quaternion.
     ///
     /// # Examples
@@ -163,21 +163,40 @@ impl<T: Real> Quat<T> {
     /// assert!((m.get(0, 1) + 1.0).abs() < 1e-15 && m.get(0, 0).abs() < 1e-15);
     /// ```
     pub fn to_rotation_mat3(self) -> Option<Mat3<T>> {
-        let (x, y, z, w) = (self.x, self.y, self.z, self.w);
         let n2 = self.norm_squared();
         if !(n2 > T::zero() && n2.is_finite()) {
             return None;
         }
+        Some(self.homogeneous_mat3_over(n2))
+    }
+    /// The lecture's full ("homogeneous") rotation matrix of `q` divided by `n2`, unchecked:
+    /// with `n2 = |q|²` (finite, non-zero) this is [`Quat::to_rotation_mat3`], which the batch
+    /// kernel calls without the check (it checks the rows afterwards, so that the loop has no
+    /// branch and vectorises). The division is one reciprocal and nine products (one rounding
+    /// more than nine divisions; see `docs/accuracy.md`).
+    #[inline(always)]
+    pub fn homogeneous_mat3_over(self, n2: T) -> Mat3<T> {
+        let (x, y, z, w) = (self.x, self.y, self.z, self.w);
         let (xx, yy, zz, ww) = (x * x, y * y, z * z, w * w);
-        let s = T::lit(2.0);
-        let m = Mat3::from_rows([
-            [ww + xx - yy - zz, s * (x * y - w * z), s * (x * z + w * y)],
-            [s * (x * y + w * z), ww - xx + yy - zz, s * (y * z - w * x)],
-            [s * (x * z - w * y), s * (y * z + w * x), ww - xx - yy + zz],
-        ]);
-        let mut out = m;
-        out.m.iter_mut().for_each(|e| *e /= n2);
-        Some(out)
+        let r = T::one() / n2;
+        let s = r + r; // 2 / n2 exactly as rounded: doubling is exact
+        Mat3::from_rows([
+            [
+                (ww + xx - yy - zz) * r,
+                s * (x * y - w * z),
+                s * (x * z + w * y),
+            ],
+            [
+                s * (x * y + w * z),
+                (ww - xx + yy - zz) * r,
+                s * (y * z - w * x),
+            ],
+            [
+                s * (x * z - w * y),
+                s * (y * z + w * x),
+                (ww - xx - yy + zz) * r,
+            ],
+        ])
     }
     /// The unit quaternion of a rotation matrix, by Shoemake's method: pivot on the largest of
     /// the trace and the three diagonal elements, so that the divisor is never small.
