@@ -91,7 +91,7 @@ pub fn shear_xy<T: Real>(theta: T) -> Result<Mat4<T>> {
     if !theta.is_finite() {
         return Err(Error::NonFinite { arg: "theta" });
     }
-    let (s, c) = theta.sin_cos();
+    let (s, c) = crate::trig::sin_cos(theta);
     let cot = c / s;
     // sin θ near kπ (k ≠ 0) carries a rounding error of about ε|θ|; below that it is zero.
     if s.abs() <= T::lit(8.0) * T::EPS * theta.abs() || !cot.is_finite() {

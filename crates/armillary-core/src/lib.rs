@@ -41,6 +41,7 @@ pub mod linalg;
 mod real;
 pub mod rotation;
 pub mod scene;
+pub mod trig;
 pub mod unity;
 
 pub use error::{Error, Result};

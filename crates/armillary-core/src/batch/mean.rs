@@ -265,7 +265,8 @@ pub fn davenport_angles<T: Real>(
         nc = -nc;
     }
     let half = T::lit(0.5);
-    let ql = Quat::from_vs(n2 * (lamb * half).sin(), (lamb * half).cos());
+    let (s, c) = crate::trig::sin_cos(lamb * half);
+    let ql = Quat::from_vs(n2 * s, c);
     let qt = ql * Quat::from_array(q);
     let v = qt.vector();
     let (a, b, c, d) = (qt.w, v.dot(n1), v.dot(n2), v.dot(nc));

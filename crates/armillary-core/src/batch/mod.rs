@@ -282,26 +282,32 @@ where
     })
 }
 
-/// As [`map1`] for a kernel whose rows rarely fail: `fast(x)` returns the row and whether
-/// it is valid, without branching, so that the loop vectorises; each block of rows with an
-/// invalid one is computed again by `slow` (the checked function, which gives the NaN row
-/// or the error). `fast` must equal `slow` on valid rows.
-pub(crate) fn map1_checked<T, const A: usize, const O: usize, F, S>(
+/// A per-row function whose rows rarely fail, in two forms (see [`map1_checked`]). Both
+/// methods must be `#[inline(always)]`, so that they are compiled into the vector loop.
+pub(crate) trait CheckedRow<T, const A: usize, const O: usize>: Sync {
+    /// The row and whether it is valid, without branches (so that the loop vectorises).
+    fn fast(&self, a: [T; A]) -> ([T; O], bool);
+    /// The checked function: equal to `fast` on valid rows; the NaN row (`NonFinite`) or
+    /// the error otherwise.
+    fn slow(&self, a: [T; A]) -> crate::Result<[T; O]>;
+}
+
+/// As [`map1`] for a [`CheckedRow`]: every row by `fast`, and each block of rows with an
+/// invalid one again by `slow`.
+pub(crate) fn map1_checked<T, const A: usize, const O: usize, K>(
     a: &[T],
     arg: &'static str,
     out: &mut [T],
-    fast: F,
-    slow: S,
+    kernel: K,
 ) -> BatchResult
 where
     T: Real,
-    F: Fn([T; A]) -> ([T; O], bool) + Sync,
-    S: Fn([T; A]) -> crate::Result<[T; O]> + Sync,
+    K: CheckedRow<T, A, O>,
 {
     let n = out_rows::<T, O>(out)?;
     check_rows(a, A, n, arg)?;
     if a.len() != n * A || n == 1 {
-        return for_each_row::<T, O, _>(out, |i| slow(row::<T, A>(a, i)));
+        return for_each_row::<T, O, _>(out, |i| kernel.slow(row::<T, A>(a, i)));
     }
     let ptr = OutPtr(out.as_mut_ptr());
     run_chunks(n, |start, rows| {
@@ -312,8 +318,7 @@ where
             a,
             out,
             start,
-            fast: &fast,
-            slow: &slow,
+            kernel: &kernel,
         })
     })
 }
@@ -322,18 +327,16 @@ where
 const CHECK_BLOCK: usize = 64;
 
 /// The loop of [`map1_checked`] over one chunk.
-struct Map1Checked<'a, T, const A: usize, const O: usize, F, S> {
+struct Map1Checked<'a, T, const A: usize, const O: usize, K> {
     a: &'a [T],
     out: &'a mut [T],
     start: usize,
-    fast: &'a F,
-    slow: &'a S,
+    kernel: &'a K,
 }
 
-impl<T: Real, const A: usize, const O: usize, F, S> simd::Kernel for Map1Checked<'_, T, A, O, F, S>
+impl<T: Real, const A: usize, const O: usize, K> simd::Kernel for Map1Checked<'_, T, A, O, K>
 where
-    F: Fn([T; A]) -> ([T; O], bool),
-    S: Fn([T; A]) -> crate::Result<[T; O]>,
+    K: CheckedRow<T, A, O>,
 {
     type Output = Option<(usize, Error)>;
     #[inline(always)]
@@ -346,7 +349,7 @@ where
             let mut valid = true;
             for (r, xa) in ob.chunks_exact_mut(O).zip(ab.chunks_exact(A)) {
                 let xa: [T; A] = xa.try_into().expect("chunk of A");
-                let (v, ok) = (self.fast)(xa);
+                let (v, ok) = self.kernel.fast(xa);
                 r.copy_from_slice(&v);
                 valid &= ok;
             }
@@ -354,7 +357,7 @@ where
                 let first = self.start + b * CHECK_BLOCK;
                 for (k, (r, xa)) in ob.chunks_exact_mut(O).zip(ab.chunks_exact(A)).enumerate() {
                     let xa: [T; A] = xa.try_into().expect("chunk of A");
-                    if let Some(e) = put(r, first + k, (self.slow)(xa)) {
+                    if let Some(e) = put(r, first + k, self.kernel.slow(xa)) {
                         return Some(e);
                     }
                 }

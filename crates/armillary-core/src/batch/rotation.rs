@@ -5,7 +5,7 @@
 //! computed by the core function named in the doc comment. See [`crate::batch`] for the
 //! broadcasting and error rules.
 
-use super::{check_rows, for_each_row, map1, map1_checked, map2, BatchResult};
+use super::{check_rows, for_each_row, map1, map1_checked, map2, BatchResult, CheckedRow};
 use crate::rotation::euler::EulerSequence;
 use crate::rotation::{axis_angle, euler};
 use crate::{deg_to_rad, rad_to_deg, unity, Error, Mat3, Quat, Real, Vec3};
@@ -51,10 +51,7 @@ pub fn quat_from_euler<T: Real>(
     degrees: bool,
     out: &mut [T],
 ) -> BatchResult {
-    map1(angles, "angles", out, move |a: [T; 3]| {
-        let a = if degrees { a.map(deg_to_rad) } else { a };
-        euler::euler_to_quat(a, seq).map(Quat::to_array)
-    })
+    map1_checked(angles, "angles", out, EulerToQuat { seq, degrees })
 }
 
 /// Quaternions (any non-zero norm) to Euler angles in `seq`, by [`euler::quat_to_euler`]
@@ -90,21 +87,7 @@ pub fn quat_to_unity_euler<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 /// Quaternions to rotation matrices of the normalised quaternion, by
 /// [`Quat::to_rotation_mat3`]; a zero quaternion is an error.
 pub fn quat_to_matrix<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    let fast = |a: [T; 4]| {
-        let q = q4(a);
-        let n2 = q.norm_squared();
-        let valid = n2 > T::zero() && n2.is_finite();
-        (mat3_to_row(&q.homogeneous_mat3_over(n2)), valid)
-    };
-    let slow = |a: [T; 4]| {
-        let q = q4(a);
-        match q.to_rotation_mat3() {
-            Some(m) => Ok(mat3_to_row(&m)),
-            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
-            None => Err(Error::ZeroLength { arg: "q" }),
-        }
-    };
-    map1_checked(q, "q", out, fast, slow)
+    map1_checked(q, "q", out, QuatToMatrix)
 }
 
 /// Rotation matrices to unit quaternions, by [`Quat::from_mat3`] (Shoemake). With
@@ -189,10 +172,7 @@ pub fn quat_to_rotvec<T: Real>(q: &[T], degrees: bool, out: &mut [T]) -> BatchRe
 /// Unit quaternions of rotation vectors (radians, or degrees when `degrees`), by
 /// [`axis_angle::rotvec_to_quat`].
 pub fn rotvec_to_quat<T: Real>(v: &[T], degrees: bool, out: &mut [T]) -> BatchResult {
-    map1(v, "rotvec", out, move |a: [T; 3]| {
-        let a = if degrees { a.map(deg_to_rad) } else { a };
-        Ok(axis_angle::rotvec_to_quat(v3(a))?.to_array())
-    })
+    map1_checked(v, "rotvec", out, RotvecToQuat { degrees })
 }
 
 /// Shortest-arc rotations taking the directions `a` onto `b` (Unity's
@@ -278,6 +258,76 @@ pub fn quat_canonical<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
     map1(q, "q", out, move |a: [T; 4]| {
         Ok(q4(a).canonical().to_array())
     })
+}
+
+/// The row function of [`quat_to_matrix`].
+struct QuatToMatrix;
+
+impl<T: Real> CheckedRow<T, 4, 9> for QuatToMatrix {
+    #[inline(always)]
+    fn fast(&self, a: [T; 4]) -> ([T; 9], bool) {
+        let q = q4(a);
+        let n2 = q.norm_squared();
+        let valid = n2 > T::zero() && n2.is_finite();
+        (mat3_to_row(&q.homogeneous_mat3_over(n2)), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, a: [T; 4]) -> crate::Result<[T; 9]> {
+        let q = q4(a);
+        match q.to_rotation_mat3() {
+            Some(m) => Ok(mat3_to_row(&m)),
+            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
+            None => Err(Error::ZeroLength { arg: "q" }),
+        }
+    }
+}
+
+/// The row function of [`quat_from_euler`].
+struct EulerToQuat {
+    seq: EulerSequence,
+    degrees: bool,
+}
+
+impl EulerToQuat {
+    #[inline(always)]
+    fn radians<T: Real>(&self, a: [T; 3]) -> [T; 3] {
+        if self.degrees {
+            a.map(deg_to_rad)
+        } else {
+            a
+        }
+    }
+}
+
+impl<T: Real> CheckedRow<T, 3, 4> for EulerToQuat {
+    #[inline(always)]
+    fn fast(&self, a: [T; 3]) -> ([T; 4], bool) {
+        let (q, valid) = euler::euler_to_quat_reduced(self.radians(a), self.seq);
+        (q.to_array(), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, a: [T; 3]) -> crate::Result<[T; 4]> {
+        euler::euler_to_quat(self.radians(a), self.seq).map(Quat::to_array)
+    }
+}
+
+/// The row function of [`rotvec_to_quat`].
+struct RotvecToQuat {
+    degrees: bool,
+}
+
+impl<T: Real> CheckedRow<T, 3, 4> for RotvecToQuat {
+    #[inline(always)]
+    fn fast(&self, a: [T; 3]) -> ([T; 4], bool) {
+        let a = if self.degrees { a.map(deg_to_rad) } else { a };
+        let (q, valid) = axis_angle::rotvec_to_quat_reduced(v3(a));
+        (q.to_array(), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, a: [T; 3]) -> crate::Result<[T; 4]> {
+        let a = if self.degrees { a.map(deg_to_rad) } else { a };
+        Ok(axis_angle::rotvec_to_quat(v3(a))?.to_array())
+    }
 }
 
 /// Checks the input lengths of a kernel with inputs of the given row widths.

@@ -1,7 +1,7 @@
 //! Quaternion interpolation: nlerp, slerp, squad (lecture, "Quaternion Interpolation").
 
 use super::locate;
-use crate::{Quat, Real, Result};
+use crate::{trig, Quat, Real, Result};
 
 /// Normalised linear interpolation `normalize((1 − t) p + t q')`, with `q' = ±q` on the short
 /// way (`p·q ≥ 0`) unless `shortest` is false. Unclamped `t`. `None` if the blend is zero
@@ -40,11 +40,11 @@ pub fn slerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Quat<T> {
     if sum == T::zero() {
         // q = −p on the long way: the great circle through p and an orthogonal quaternion.
         let r = Quat::new(-p.w, p.z, -p.y, p.x); // p·r = 0
-        let (s, c) = (t * T::PI()).sin_cos();
+        let (s, c) = trig::sin_cos(t * T::PI());
         return p * c + r * s;
     }
-    let s = theta.sin();
-    p * (((T::one() - t) * theta).sin() / s) + q * ((t * theta).sin() / s)
+    let s = trig::sin(theta);
+    p * (trig::sin((T::one() - t) * theta) / s) + q * (trig::sin(t * theta) / s)
 }
 
 /// The lecture's squad control point (with non-uniform key times, the time-scaled form that

@@ -45,10 +45,8 @@ fn rate_to_rotvec_dot<T: Real>(r: Vec3<T>) -> Mat3<T> {
 fn rotvec_dot_to_rate<T: Real>(r: Vec3<T>) -> Mat3<T> {
     let th = r.length();
     let (k1, k2) = if th > T::lit(1e-4) {
-        (
-            (T::one() - th.cos()) / (th * th),
-            (th - th.sin()) / (th * th * th),
-        )
+        let (s, c) = crate::trig::sin_cos(th);
+        ((T::one() - c) / (th * th), (th - s) / (th * th * th))
     } else {
         (
             T::lit(0.5) - th * th / T::lit(24.0),
@@ -67,7 +65,7 @@ fn accel_nonlinear<T: Real>(r: Vec3<T>, rd: Vec3<T>) -> Vec3<T> {
     let ccp = r.cross(cp);
     let dccp = rd.cross(cp);
     let (k1, k2, k3) = if th > T::lit(1e-4) {
-        let (s, c) = th.sin_cos();
+        let (s, c) = crate::trig::sin_cos(th);
         let th2 = th * th;
         (
             (-th * s - T::lit(2.0) * (c - T::one())) / (th2 * th2),

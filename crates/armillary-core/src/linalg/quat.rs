@@ -65,7 +65,7 @@ impl<T: Real> Quat<T> {
     /// (lecture, "Quaternions as Rotations"). The axis is not normalised here.
     #[inline]
     pub fn from_axis_angle(axis: Vec3<T>, angle: T) -> Self {
-        let (s, c) = (angle * T::lit(0.5)).sin_cos();
+        let (s, c) = crate::trig::sin_cos(angle * T::lit(0.5));
         Self::from_vs(axis * s, c)
     }
     /// Four-component dot product `x x' + y y' + z z' + w w'`.
@@ -249,12 +249,13 @@ impl<T: Real> Quat<T> {
         let theta = v.length();
         let es = self.w.exp();
         // sin(θ)/θ → 1 as θ → 0; the Taylor form keeps full precision for tiny θ.
+        let (s, c) = crate::trig::sin_cos(theta);
         let sinc = if theta < T::lit(1e-4) {
             T::one() - theta * theta / T::lit(6.0)
         } else {
-            theta.sin() / theta
+            s / theta
         };
-        Self::from_vs(v * (es * sinc), es * theta.cos())
+        Self::from_vs(v * (es * sinc), es * c)
     }
     /// Quaternion logarithm `log(q) = ⟨v̂ · atan2(|v|, s), ln|q|⟩`, the principal branch
     /// (angle in [0, π]). For a unit quaternion `⟨a sin θ, cos θ⟩` this is `⟨a θ, 0⟩`

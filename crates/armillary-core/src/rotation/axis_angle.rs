@@ -6,7 +6,7 @@
 //! Radians throughout. `1 − cos θ` is evaluated as `2 sin²(θ/2)`, the same number without
 //! the cancellation at small `θ`.
 
-use crate::{Error, Mat3, Quat, Real, Result, Vec3};
+use crate::{trig, Error, Mat3, Quat, Real, Result, Vec3};
 
 /// Euclidean length without spurious under- or overflow for extreme components.
 fn norm3<T: Real>(v: Vec3<T>) -> T {
@@ -79,6 +79,8 @@ pub fn skew<T: Real>(a: Vec3<T>) -> Mat3<T> {
 pub fn axis_angle_to_mat3<T: Real>(axis: Vec3<T>, angle: T) -> Result<Mat3<T>> {
     let a = unit_axis(axis, "axis")?;
     let angle = finite_angle(angle)?;
+    // The C library's sine (correctly rounded): this scalar-only formula has no batch
+    // kernel, and Rodrigues' sum is the most sensitive to it (docs/accuracy.md).
     let s = angle.sin();
     let h = (angle * T::lit(0.5)).sin();
     let one_minus_c = T::lit(2.0) * h * h;
@@ -168,15 +170,39 @@ pub fn rotvec_to_quat<T: Real>(v: Vec3<T>) -> Result<Quat<T>> {
     if !v.is_finite() {
         return Err(Error::NonFinite { arg: "rotvec" });
     }
-    let theta = norm3(v);
-    let half = theta * T::lit(0.5);
+    match rotvec_to_quat_reduced(v) {
+        (q, true) => Ok(q),
+        // |v|² overflows (|v| > 1e154 in f64) or θ/2 is beyond the reduced range.
+        _ => Ok(rotvec_quat_with::<T, false>(v, norm3(v))),
+    }
+}
+
+/// [`rotvec_to_quat`] without branches, for the batch kernel: the quaternion with
+/// `θ = sqrt(|v|²)` and [`trig::sin_cos_reduced`], and whether that equals
+/// [`rotvec_to_quat`]'s (`|v|²` finite and `θ/2` within [`trig::reduced_limit`]). An
+/// underflowing `|v|²` is harmless: below θ = 1e-3 the result depends on θ² only through
+/// `0.5 − θ²/48`, which is then 0.5.
+#[inline(always)]
+pub fn rotvec_to_quat_reduced<T: Real>(v: Vec3<T>) -> (Quat<T>, bool) {
+    let n2 = v.length_squared();
+    let theta = n2.sqrt();
+    let valid = n2.is_finite() & (theta * T::lit(0.5) <= trig::reduced_limit());
+    (rotvec_quat_with::<T, true>(v, theta), valid)
+}
+
+/// `(v sin(θ/2)/θ, cos(θ/2))` (sine and cosine as [`trig::sin_cos_by`]), with the series `1/2 − θ²/48 + θ⁴/3840` for `sin(θ/2)/θ`
+/// below θ = 1e-3 (truncation below 1e-22).
+#[inline(always)]
+fn rotvec_quat_with<T: Real, const REDUCED: bool>(v: Vec3<T>, theta: T) -> Quat<T> {
+    let (s, c) = trig::sin_cos_by::<T, REDUCED>(theta * T::lit(0.5));
+    let t2 = theta * theta;
+    let series = T::lit(0.5) - t2 / T::lit(48.0) + t2 * t2 / T::lit(3840.0);
     let k = if theta <= T::lit(1e-3) {
-        let t2 = theta * theta;
-        T::lit(0.5) - t2 / T::lit(48.0) + t2 * t2 / T::lit(3840.0)
+        series
     } else {
-        half.sin() / theta
+        s / theta
     };
-    Ok(Quat::from_vs(v * k, half.cos()))
+    Quat::from_vs(v * k, c)
 }
 
 /// The rotation vector `θ â` of a non-zero quaternion, the shortest one (`|θ| ≤ π`):

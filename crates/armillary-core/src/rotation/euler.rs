@@ -131,18 +131,23 @@ impl fmt::Display for EulerSequence {
 /// The elementary rotation quaternion about basis axis `axis` (0, 1, 2):
 /// `sin(θ/2)` on that component, `cos(θ/2)` real.
 pub fn axis_quat<T: Real>(axis: usize, angle: T) -> Quat<T> {
-    let (s, c) = (angle * T::lit(0.5)).sin_cos();
-    let mut v = [T::zero(); 4];
-    v[axis] = s;
-    v[3] = c;
-    Quat::from_array(v)
+    axis_quat_with::<T, false>(axis, angle)
+}
+
+/// [`axis_quat`] by [`crate::trig::sin_cos`], or by [`crate::trig::sin_cos_reduced`] when
+/// `REDUCED` (selects, not a store at a variable index: the batch loop vectorises).
+#[inline(always)]
+fn axis_quat_with<T: Real, const REDUCED: bool>(axis: usize, angle: T) -> Quat<T> {
+    let (s, c) = crate::trig::sin_cos_by::<T, REDUCED>(angle * T::lit(0.5));
+    let on = |i: usize| if axis == i { s } else { T::zero() };
+    Quat::new(on(0), on(1), on(2), c)
 }
 
 /// The textbook elementary rotation matrix about basis axis `axis` (spec §1.2):
 /// `Rx = [[1,0,0],[0,c,−s],[0,s,c]]`, `Ry = [[c,0,s],[0,1,0],[−s,0,c]]`,
 /// `Rz = [[c,−s,0],[s,c,0],[0,0,1]]`.
 pub fn axis_matrix<T: Real>(axis: usize, angle: T) -> Mat3<T> {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = crate::trig::sin_cos(angle);
     let (o, z) = (T::one(), T::zero());
     match axis {
         0 => Mat3::from_rows([[o, z, z], [z, c, -s], [z, s, c]]),
@@ -176,12 +181,28 @@ fn check_angles<T: Real>(angles: [T; 3]) -> Result<()> {
 /// ```
 pub fn euler_to_quat<T: Real>(angles: [T; 3], seq: EulerSequence) -> Result<Quat<T>> {
     check_angles(angles)?;
-    let [q1, q2, q3] = core::array::from_fn(|i| axis_quat(seq.axes[i], angles[i]));
-    Ok(if seq.intrinsic {
+    Ok(euler_quat_with::<T, false>(angles, seq))
+}
+
+/// [`euler_to_quat`] without branches, for the batch kernel: the quaternion by
+/// [`crate::trig::sin_cos_reduced`], and whether that equals [`euler_to_quat`]'s (every
+/// half angle finite and within [`crate::trig::reduced_limit`]).
+#[inline(always)]
+pub fn euler_to_quat_reduced<T: Real>(angles: [T; 3], seq: EulerSequence) -> (Quat<T>, bool) {
+    let limit = crate::trig::reduced_limit::<T>() + crate::trig::reduced_limit::<T>();
+    let valid = angles.iter().fold(true, |ok, a| ok & (a.abs() <= limit));
+    (euler_quat_with::<T, true>(angles, seq), valid)
+}
+
+#[inline(always)]
+fn euler_quat_with<T: Real, const REDUCED: bool>(angles: [T; 3], seq: EulerSequence) -> Quat<T> {
+    let [q1, q2, q3] =
+        core::array::from_fn(|i| axis_quat_with::<T, REDUCED>(seq.axes[i], angles[i]));
+    if seq.intrinsic {
         q1 * q2 * q3
     } else {
         q3 * q2 * q1
-    })
+    }
 }
 
 /// The rotation matrix of Euler angles as a product of elementary matrices: intrinsic

@@ -1,5 +1,6 @@
 //! Unity's `Quaternion` functions (spec §2), in degrees.
 
+use crate::trig::sin;
 use crate::{clamp, deg_to_rad, rad_to_deg, Mat3, Quat, Real, Vec3};
 
 /// `Quaternion.kEpsilon` (spec §0.3): the tolerance of `==`.
@@ -16,9 +17,9 @@ pub const K_EPSILON: f64 = 1e-6;
 /// ```
 pub fn euler<T: Real>(deg: Vec3<T>) -> Quat<T> {
     let h = T::lit(0.5);
-    let (sx, cx) = (deg_to_rad(deg.x) * h).sin_cos();
-    let (sy, cy) = (deg_to_rad(deg.y) * h).sin_cos();
-    let (sz, cz) = (deg_to_rad(deg.z) * h).sin_cos();
+    let (sx, cx) = crate::trig::sin_cos(deg_to_rad(deg.x) * h);
+    let (sy, cy) = crate::trig::sin_cos(deg_to_rad(deg.y) * h);
+    let (sz, cz) = crate::trig::sin_cos(deg_to_rad(deg.z) * h);
     Quat::new(
         sx * cy * cz + cx * sy * sz,
         cx * sy * cz - sx * cy * sz,
@@ -174,7 +175,7 @@ pub fn shortest_arc<T: Real>(a: Vec3<T>, b: Vec3<T>) -> Quat<T> {
             Quat::from_vs(a.any_orthonormal(), T::zero())
         };
     }
-    let (sh, ch) = (s.atan2(d) * T::lit(0.5)).sin_cos();
+    let (sh, ch) = crate::trig::sin_cos(s.atan2(d) * T::lit(0.5));
     Quat::from_vs(c * (sh / s), ch)
 }
 
@@ -224,8 +225,8 @@ pub fn slerp_unclamped<T: Real>(a: Quat<T>, b: Quat<T>, t: T) -> Quat<T> {
     if theta < T::lit(1e-6) {
         return normalize(a + (b - a) * t);
     }
-    let s = theta.sin();
-    a * (((T::one() - t) * theta).sin() / s) + b * ((t * theta).sin() / s)
+    let s = sin(theta);
+    a * (sin((T::one() - t) * theta) / s) + b * (sin(t * theta) / s)
 }
 
 /// `Quaternion.Slerp(a, b, t)`: [`slerp_unclamped`] with `t` clamped to [0, 1].

@@ -1,0 +1,277 @@
+//! Sine and cosine written as plain arithmetic, so that batch loops over them vectorise.
+//!
+//! `f64::sin_cos` is a call into the C library, one number at a time; a loop that calls it
+//! cannot use vector instructions. [`sin_cos_reduced`] is branch-free arithmetic (multiply,
+//! add, compare, select) and vectorises; [`sin_cos`] is the function the rest of the crate
+//! calls: it is [`sin_cos_reduced`] for `|x| ≤ `[`reduced_limit`] and the C library's
+//! beyond. A batch kernel may therefore call [`sin_cos_reduced`] for rows inside the limit
+//! and get the same bits as the scalar API.
+//!
+//! Method (textbook, e.g. J.-M. Muller, "Elementary Functions", 3rd ed., ch. 11 for the
+//! reduction and ch. 3 for the polynomials):
+//! 1. Reduction: `k = round(x · 2/π)` (by adding and subtracting `1.5 · 2^p`, which rounds
+//!    to nearest without a branch or a rounding instruction), then `r = x − k·π/2` with π/2
+//!    split into three parts (Cody and Waite): the first two have trailing zero bits, so that
+//!    `k · part` is exact for `|k|` below the limit. `|r| ≤ π/4` (slightly more when
+//!    `x · 2/π` rounds across a half), with about 119 (f64) or 48 (f32) bits of π/2.
+//!    The reduced argument is carried as `hi + lo` (its rounding error and the third part),
+//!    folded in by the first-order terms `lo·cos`, `−lo·sin`.
+//! 2. Taylor polynomials in `r²` (Horner), long enough that the truncation error on
+//!    `|r| ≤ π/4` is below a tenth of an ulp: `sin` to `r^17` and `cos` to `r^16` in f64,
+//!    `sin` to `r^9` and `cos` to `r^10` in f32. The coefficients are the exact `±1/n!`.
+//! 3. The quadrant `k mod 4` picks `(±sin r, ±cos r)` or `(±cos r, ∓sin r)` by selects.
+//!
+//! Accuracy: within 1 ulp of the C library's (correctly rounded) result on 400 000 f64
+//! arguments over the whole reduced range and at the multiples of π/2, and of the rounded
+//! f64 result in f32 (`tests` below); the conversions built on it are measured against
+//! mpmath by `scripts/accuracy.py` (`docs/accuracy.md`).
+
+use crate::Real;
+
+/// Largest `|x|` for which [`sin_cos_reduced`] is valid: `10⁶` in f64, `3000` in f32 (so
+/// that `|k| < 2²⁰`, resp. `2¹¹`, and `k` times the first two parts of π/2 is exact).
+///
+/// # Examples
+/// ```
+/// use armillary_core::trig::reduced_limit;
+/// assert_eq!(reduced_limit::<f64>(), 1e6);
+/// assert_eq!(reduced_limit::<f32>(), 3000.0);
+/// ```
+#[inline(always)]
+pub fn reduced_limit<T: Real>() -> T {
+    if is_single::<T>() {
+        T::lit(3000.0)
+    } else {
+        T::lit(1e6)
+    }
+}
+
+/// `(sin x, cos x)` for `|x| ≤ `[`reduced_limit`], without branches (see the module
+/// documentation). Outside the limit the result is meaningless; NaN gives NaN.
+///
+/// # Examples
+/// ```
+/// use armillary_core::trig::sin_cos_reduced;
+/// let (s, c) = sin_cos_reduced(std::f64::consts::FRAC_PI_6);
+/// assert!((s - 0.5).abs() <= 1.2e-16 && (c - 0.75_f64.sqrt()).abs() <= 1.2e-16);
+/// ```
+#[inline(always)]
+pub fn sin_cos_reduced<T: Real>(x: T) -> (T, T) {
+    // π/2 = P1 + P2 + P3 (P1, P2 with 33 bits in f64, 13 and 12 bits in f32), and 1.5·2^p.
+    let (p1, p2, p3, magic) = if is_single::<T>() {
+        (
+            T::lit(1.570_800_781_25),
+            T::lit(-4.453_584_551_811_218e-6),
+            T::lit(-8.705_515_752_716_053e-10),
+            T::lit(12_582_912.0),
+        )
+    } else {
+        (
+            T::lit(1.570_796_326_734_125_6),
+            T::lit(6.077_100_506_303_966e-11),
+            T::lit(2.022_266_248_795_950_6e-21),
+            T::lit(6_755_399_441_055_744.0),
+        )
+    };
+    let k = (x * T::lit(core::f64::consts::FRAC_2_PI) + magic) - magic;
+    // r = hi + lo: `t` and `w` are exact, `hi` is t − w rounded and `(t − hi) − w` its
+    // rounding error, exactly (|t| ≥ |w|); the third part only enters `lo`.
+    let t = x - k * p1;
+    let w = k * p2;
+    let hi = t - w;
+    let lo = ((t - hi) - w) - k * p3;
+    let z = hi * hi;
+    let (ps, pc) = if is_single::<T>() {
+        (horner(z, &SIN_COEFFS[..4]), horner(z, &COS_COEFFS[..5]))
+    } else {
+        (horner(z, &SIN_COEFFS), horner(z, &COS_COEFFS))
+    };
+    // sin(hi + lo) ≈ sin hi + lo cos hi, cos(hi + lo) ≈ cos hi − lo sin hi: `lo` (the
+    // rounding of hi, and k times the third part of π/2) reaches 1e-15 at the limit.
+    let (s_tail, c_tail) = (hi * (z * ps), z * pc);
+    let s = hi + (s_tail + lo * (T::one() + c_tail));
+    let s = if hi == T::zero() { hi } else { s }; // sin(±0) = ±0
+    let c = T::one() + (c_tail - lo * (hi + s_tail));
+    // Quadrant q = k − 4·round(k/4) ∈ {−2, −1, 0, 1, 2} (ties of k/4 round to even).
+    let q = k - T::lit(4.0) * ((k * T::lit(0.25) + magic) - magic);
+    let one = T::one();
+    let half_turn = q.abs() == T::lit(2.0);
+    let (s1, c1) = if q.abs() == one { (c, s) } else { (s, c) };
+    let sin = if half_turn || q == -one { -s1 } else { s1 };
+    let cos = if half_turn || q == one { -c1 } else { c1 };
+    (sin, cos)
+}
+
+/// `(sin x, cos x)` for every `x`: [`sin_cos_reduced`] within [`reduced_limit`], the C
+/// library's beyond (and for NaN and ±∞, which give NaN).
+///
+/// # Examples
+/// ```
+/// use armillary_core::trig::sin_cos;
+/// assert_eq!(sin_cos(0.0_f64), (0.0, 1.0));
+/// let (s, c) = sin_cos(1e9_f64);
+/// assert_eq!((s, c), 1e9_f64.sin_cos());
+/// ```
+#[inline(always)]
+pub fn sin_cos<T: Real>(x: T) -> (T, T) {
+    if x.abs() <= reduced_limit::<T>() {
+        sin_cos_reduced(x)
+    } else {
+        x.sin_cos()
+    }
+}
+
+/// [`sin_cos_reduced`] when `REDUCED`, else [`sin_cos`]: lets a formula be written once
+/// for the scalar API and for the batch kernels' branch-free form.
+#[inline(always)]
+pub fn sin_cos_by<T: Real, const REDUCED: bool>(x: T) -> (T, T) {
+    if REDUCED {
+        sin_cos_reduced(x)
+    } else {
+        sin_cos(x)
+    }
+}
+
+/// `sin x` (as [`sin_cos`]).
+#[inline(always)]
+pub fn sin<T: Real>(x: T) -> T {
+    sin_cos(x).0
+}
+
+/// Whether `T` is `f32` (a constant after monomorphisation).
+#[inline(always)]
+fn is_single<T: Real>() -> bool {
+    T::EPS > T::lit(1e-10)
+}
+
+/// `1/3!, 1/5!, …, 1/17!` with alternating signs: `sin r = r + r·z·(−1/3! + z/5! − …)`.
+const SIN_COEFFS: [f64; 8] = [
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5040.0,
+    1.0 / 362_880.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 1_307_674_368_000.0,
+    1.0 / 355_687_428_096_000.0,
+];
+
+/// `−1/2!, 1/4!, …, 1/16!`: `cos r = 1 + z·(−1/2! + z/4! − …)`.
+const COS_COEFFS: [f64; 8] = [
+    -0.5,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40_320.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 20_922_789_888_000.0,
+];
+
+/// Horner evaluation of `Σ c_i z^i` (highest coefficient last in `c`).
+#[inline(always)]
+fn horner<T: Real>(z: T, c: &[f64]) -> T {
+    let mut p = T::lit(c[c.len() - 1]);
+    for &ci in c[..c.len() - 1].iter().rev() {
+        p = p * z + T::lit(ci);
+    }
+    p
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Distance in ulps between two values (as ordered integers).
+    fn ulps64(a: f64, b: f64) -> u64 {
+        let key = |x: f64| {
+            let i = x.to_bits() as i64;
+            if i < 0 {
+                i64::MIN - i
+            } else {
+                i
+            }
+        };
+        key(a).abs_diff(key(b))
+    }
+
+    fn ulps32(a: f32, b: f32) -> u32 {
+        let key = |x: f32| {
+            let i = x.to_bits() as i32;
+            if i < 0 {
+                i32::MIN - i
+            } else {
+                i
+            }
+        };
+        key(a).abs_diff(key(b))
+    }
+
+    /// Deterministic values covering the range densely near 0 and coarsely far out.
+    fn samples(limit: f64, n: usize) -> Vec<f64> {
+        let mut s = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut out = Vec::with_capacity(n);
+        for i in 0..n {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let u = (s >> 11) as f64 / (1u64 << 53) as f64; // [0, 1)
+            let mag = if i % 2 == 0 {
+                u * 8.0 // the range that rotations use
+            } else {
+                limit.powf(u) // log-uniform up to the limit
+            };
+            out.push(if i % 3 == 0 { -mag } else { mag });
+        }
+        out
+    }
+
+    #[test]
+    fn f64_within_one_ulp_of_the_c_library() {
+        let mut worst = 0;
+        for x in samples(1e6, 400_000) {
+            let (s, c) = sin_cos_reduced(x);
+            let (es, ec) = x.sin_cos();
+            worst = worst.max(ulps64(s, es)).max(ulps64(c, ec));
+        }
+        // glibc's sin/cos are correctly rounded in practice; ours is within 1 ulp of them.
+        assert!(worst <= 1, "worst {worst} ulps");
+    }
+
+    #[test]
+    fn f32_within_one_ulp_of_the_f64_result_rounded() {
+        let mut worst = 0;
+        for x in samples(3000.0, 200_000) {
+            let x32 = x as f32;
+            let (s, c) = sin_cos_reduced(x32);
+            let (es, ec) = (x32 as f64).sin_cos();
+            worst = worst.max(ulps32(s, es as f32)).max(ulps32(c, ec as f32));
+        }
+        assert!(worst <= 1, "worst {worst} ulps");
+    }
+
+    #[test]
+    fn multiples_of_half_pi_and_signed_zero() {
+        for k in -2000..2000 {
+            let x = k as f64 * core::f64::consts::FRAC_PI_2;
+            let (s, c) = sin_cos_reduced(x);
+            let (es, ec) = x.sin_cos();
+            assert!(
+                (s - es).abs() <= 1e-16 * (1.0 + x.abs())
+                    && (c - ec).abs() <= 1e-16 * (1.0 + x.abs())
+            );
+        }
+        let (s, c) = sin_cos_reduced(-0.0_f64);
+        assert!(s == 0.0 && s.is_sign_negative() && c == 1.0);
+        assert!(sin_cos_reduced(f64::NAN).0.is_nan());
+        assert!(sin_cos(f64::INFINITY).1.is_nan());
+    }
+
+    #[test]
+    fn beyond_the_limit_is_the_c_library() {
+        for x in [1e6 + 1.0, -3e7, 1e300_f64] {
+            assert_eq!(sin_cos(x), x.sin_cos());
+        }
+        assert_eq!(sin_cos(3001.0_f32), 3001.0_f32.sin_cos());
+    }
+}
