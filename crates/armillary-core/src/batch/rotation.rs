@@ -5,7 +5,7 @@
 //! computed by the core function named in the doc comment. See [`crate::batch`] for the
 //! broadcasting and error rules.
 
-use super::{check_rows, for_each_row, map1, map1_checked, map2, BatchResult, CheckedRow};
+use super::{check_rows, for_each_row, map1, map2, map_rows, Arg, BatchResult, RowKernel};
 use crate::rotation::euler::EulerSequence;
 use crate::rotation::{axis_angle, euler};
 use crate::{deg_to_rad, rad_to_deg, unity, Error, Mat3, Quat, Real, Vec3};
@@ -51,7 +51,11 @@ pub fn quat_from_euler<T: Real>(
     degrees: bool,
     out: &mut [T],
 ) -> BatchResult {
-    map1_checked(angles, "angles", out, EulerToQuat { seq, degrees })
+    map_rows(
+        Arg::<T, 3>(angles, "angles"),
+        out,
+        EulerToQuat { seq, degrees },
+    )
 }
 
 /// Quaternions (any non-zero norm) to Euler angles in `seq`, by [`euler::quat_to_euler`]
@@ -87,7 +91,7 @@ pub fn quat_to_unity_euler<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 /// Quaternions to rotation matrices of the normalised quaternion, by
 /// [`Quat::to_rotation_mat3`]; a zero quaternion is an error.
 pub fn quat_to_matrix<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1_checked(q, "q", out, QuatToMatrix)
+    map_rows(Arg::<T, 4>(q, "q"), out, QuatToMatrix)
 }
 
 /// Rotation matrices to unit quaternions, by [`Quat::from_mat3`] (Shoemake). With
@@ -172,7 +176,7 @@ pub fn quat_to_rotvec<T: Real>(q: &[T], degrees: bool, out: &mut [T]) -> BatchRe
 /// Unit quaternions of rotation vectors (radians, or degrees when `degrees`), by
 /// [`axis_angle::rotvec_to_quat`].
 pub fn rotvec_to_quat<T: Real>(v: &[T], degrees: bool, out: &mut [T]) -> BatchResult {
-    map1_checked(v, "rotvec", out, RotvecToQuat { degrees })
+    map_rows(Arg::<T, 3>(v, "rotvec"), out, RotvecToQuat { degrees })
 }
 
 /// Shortest-arc rotations taking the directions `a` onto `b` (Unity's
@@ -263,7 +267,7 @@ pub fn quat_canonical<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 /// The row function of [`quat_to_matrix`].
 struct QuatToMatrix;
 
-impl<T: Real> CheckedRow<T, 4, 9> for QuatToMatrix {
+impl<T: Real> RowKernel<[T; 4], T, 9> for QuatToMatrix {
     #[inline(always)]
     fn fast(&self, a: [T; 4]) -> ([T; 9], bool) {
         let q = q4(a);
@@ -299,7 +303,7 @@ impl EulerToQuat {
     }
 }
 
-impl<T: Real> CheckedRow<T, 3, 4> for EulerToQuat {
+impl<T: Real> RowKernel<[T; 3], T, 4> for EulerToQuat {
     #[inline(always)]
     fn fast(&self, a: [T; 3]) -> ([T; 4], bool) {
         let (q, valid) = euler::euler_to_quat_reduced(self.radians(a), self.seq);
@@ -316,7 +320,7 @@ struct RotvecToQuat {
     degrees: bool,
 }
 
-impl<T: Real> CheckedRow<T, 3, 4> for RotvecToQuat {
+impl<T: Real> RowKernel<[T; 3], T, 4> for RotvecToQuat {
     #[inline(always)]
     fn fast(&self, a: [T; 3]) -> ([T; 4], bool) {
         let a = if self.degrees { a.map(deg_to_rad) } else { a };

@@ -1,0 +1,249 @@
+//! The row loop every batch kernel with array inputs runs: inputs, row function, output.
+//!
+//! A kernel is a [`RowKernel`]: a row function in two forms, `fast` (the row and whether it
+//! is valid, without branches) and `slow` (the checked function). [`map_rows`] computes
+//! every row by `fast` and each block of [`BLOCK`] rows holding an invalid one again by
+//! `slow`, which gives the NaN row or the error naming the row. With no input broadcast the
+//! loop reads the rows without bounds or broadcast checks and has no branch per row, so the
+//! compiler vectorises it (compiled once per instruction set by [`super::simd`]). Closures
+//! that return a `Result` ([`map1`], [`map2`], [`map3`]) are kernels through [`Checked`].
+//!
+//! Inputs are [`Arg`]s (a slice of rows of `K` numbers, or one row used for every output
+//! row, and the argument's name), alone or in tuples of up to five.
+
+use super::simd::{self, Kernel};
+use super::{check_rows, out_rows, put, row, run_chunks, BatchResult, OutPtr};
+use crate::{Error, Real};
+
+/// Rows per block: a block holding an invalid row is computed again by `slow`.
+pub(crate) const BLOCK: usize = 64;
+
+/// A row function in its branch-free and its checked form. Implementations mark both
+/// methods `#[inline(always)]`, so that they are compiled into the vector loop.
+pub(crate) trait RowKernel<In, T, const O: usize>: Sync {
+    /// The row and whether it is valid, without branches (so that the loop vectorises).
+    fn fast(&self, x: In) -> ([T; O], bool);
+    /// The checked function: equal to `fast` on valid rows; the NaN row (`NonFinite`) or
+    /// the error otherwise.
+    fn slow(&self, x: In) -> crate::Result<[T; O]>;
+}
+
+/// A closure returning a `Result` as a [`RowKernel`]: rows that are `Ok` are valid.
+pub(crate) struct Checked<F>(pub F);
+
+impl<In, T: Real, const O: usize, F> RowKernel<In, T, O> for Checked<F>
+where
+    F: Fn(In) -> crate::Result<[T; O]> + Sync,
+{
+    #[inline(always)]
+    fn fast(&self, x: In) -> ([T; O], bool) {
+        match (self.0)(x) {
+            Ok(v) => (v, true),
+            Err(_) => ([T::nan(); O], false),
+        }
+    }
+    #[inline(always)]
+    fn slow(&self, x: In) -> crate::Result<[T; O]> {
+        (self.0)(x)
+    }
+}
+
+/// One input: rows of `K` numbers (or exactly one row, broadcast) and the argument's name.
+#[derive(Clone, Copy)]
+pub(crate) struct Arg<'a, T, const K: usize>(pub &'a [T], pub &'static str);
+
+/// The inputs of a kernel: an [`Arg`] or a tuple of them.
+pub(crate) trait Args<T>: Copy + Sync {
+    /// One row of every input.
+    type Row: Copy;
+    /// Checks that every input holds `n` rows or one.
+    fn check(&self, n: usize) -> BatchResult;
+    /// Whether every input holds `n` rows (none is broadcast).
+    fn exact(&self, n: usize) -> bool;
+    /// Row `i` (row 0 of a broadcast input).
+    fn row(&self, i: usize) -> Self::Row;
+    /// Row `i` without checks.
+    ///
+    /// # Safety
+    /// Every input must hold more than `i` rows.
+    unsafe fn row_unchecked(&self, i: usize) -> Self::Row;
+}
+
+impl<T: Copy + Sync, const K: usize> Args<T> for Arg<'_, T, K> {
+    type Row = [T; K];
+    #[inline(always)]
+    fn check(&self, n: usize) -> BatchResult {
+        check_rows(self.0, K, n, self.1)
+    }
+    #[inline(always)]
+    fn exact(&self, n: usize) -> bool {
+        self.0.len() == n * K
+    }
+    #[inline(always)]
+    fn row(&self, i: usize) -> [T; K] {
+        row::<T, K>(self.0, i)
+    }
+    #[inline(always)]
+    unsafe fn row_unchecked(&self, i: usize) -> [T; K] {
+        debug_assert!((i + 1) * K <= self.0.len());
+        // SAFETY: the caller guarantees that row i is inside the slice.
+        core::array::from_fn(|k| unsafe { *self.0.get_unchecked(i * K + k) })
+    }
+}
+
+/// [`Args`] for tuples of inputs (each element an [`Args`]).
+macro_rules! tuple_args {
+    ($($a:ident . $i:tt),+) => {
+        impl<T, $($a: Args<T>),+> Args<T> for ($($a,)+) {
+            type Row = ($($a::Row,)+);
+            #[inline(always)]
+            fn check(&self, n: usize) -> BatchResult {
+                $(self.$i.check(n)?;)+
+                Ok(())
+            }
+            #[inline(always)]
+            fn exact(&self, n: usize) -> bool {
+                true $(&& self.$i.exact(n))+
+            }
+            #[inline(always)]
+            fn row(&self, i: usize) -> Self::Row {
+                ($(self.$i.row(i),)+)
+            }
+            #[inline(always)]
+            unsafe fn row_unchecked(&self, i: usize) -> Self::Row {
+                // SAFETY: forwarded from the caller.
+                unsafe { ($(self.$i.row_unchecked(i),)+) }
+            }
+        }
+    };
+}
+tuple_args!(A.0);
+tuple_args!(A.0, B.1);
+tuple_args!(A.0, B.1, C.2);
+tuple_args!(A.0, B.1, C.2, D.3);
+tuple_args!(A.0, B.1, C.2, D.3, E.4);
+
+/// Computes `out` (rows of `O`) from `args` row by row with `kernel`, in parallel above
+/// [`super::PARALLEL_THRESHOLD`] rows; see the module documentation.
+pub(crate) fn map_rows<T, X, K, const O: usize>(args: X, out: &mut [T], kernel: K) -> BatchResult
+where
+    T: Real,
+    X: Args<T>,
+    K: RowKernel<X::Row, T, O>,
+{
+    let n = out_rows::<T, O>(out)?;
+    args.check(n)?;
+    if !args.exact(n) || n == 1 {
+        return super::for_each_row::<T, O, _>(out, |i| kernel.slow(args.row(i)));
+    }
+    let ptr = OutPtr(out.as_mut_ptr());
+    run_chunks(n, |start, rows| {
+        // SAFETY: `run_chunks` hands out disjoint in-range row ranges.
+        let out = unsafe { ptr.rows(start, rows, O) };
+        simd::with_simd(Rows::<T, X, K, O> {
+            args,
+            out,
+            start,
+            kernel: &kernel,
+        })
+    })
+}
+
+/// Rows `start ..` of the output (every input exact), as one [`Kernel`] loop.
+struct Rows<'a, T, X, K, const O: usize> {
+    args: X,
+    out: &'a mut [T],
+    start: usize,
+    kernel: &'a K,
+}
+
+impl<T: Real, X: Args<T>, K, const O: usize> Kernel for Rows<'_, T, X, K, O>
+where
+    K: RowKernel<X::Row, T, O>,
+{
+    type Output = Option<(usize, Error)>;
+    #[inline(always)]
+    fn run(self) -> Self::Output {
+        rows_loop(self.args, self.out, self.start, self.kernel)
+    }
+}
+
+/// The loop itself, a function of its own so that `out` is a `&mut` argument (known not to
+/// alias the inputs; the compiler then keeps loop-invariant values in registers).
+#[inline(always)]
+fn rows_loop<T: Real, X: Args<T>, K, const O: usize>(
+    args: X,
+    out: &mut [T],
+    start: usize,
+    kernel: &K,
+) -> Option<(usize, Error)>
+where
+    K: RowKernel<X::Row, T, O>,
+{
+    for (b, block) in out.chunks_mut(BLOCK * O).enumerate() {
+        let first = start + b * BLOCK;
+        let mut valid = true;
+        for (k, r) in block.chunks_exact_mut(O).enumerate() {
+            // SAFETY: `map_rows` checked that every input holds all n rows, and
+            // first + k < start + rows ≤ n.
+            let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
+            r.copy_from_slice(&v);
+            valid &= ok;
+        }
+        if !valid {
+            for (k, r) in block.chunks_exact_mut(O).enumerate() {
+                // SAFETY: as above.
+                let v = kernel.slow(unsafe { args.row_unchecked(first + k) });
+                if let Some(e) = put(r, first + k, v) {
+                    return Some(e);
+                }
+            }
+        }
+    }
+    None
+}
+
+/// A kernel of one input (rows of `A`) by a closure returning a `Result`.
+pub(crate) fn map1<T, const A: usize, const O: usize, F>(
+    a: &[T],
+    arg: &'static str,
+    out: &mut [T],
+    f: F,
+) -> BatchResult
+where
+    T: Real,
+    F: Fn([T; A]) -> crate::Result<[T; O]> + Sync,
+{
+    map_rows(Arg::<T, A>(a, arg), out, Checked(f))
+}
+
+/// A kernel of two inputs by a closure returning a `Result`.
+pub(crate) fn map2<T, const A: usize, const B: usize, const O: usize, F>(
+    (a, an): (&[T], &'static str),
+    (b, bn): (&[T], &'static str),
+    out: &mut [T],
+    f: F,
+) -> BatchResult
+where
+    T: Real,
+    F: Fn([T; A], [T; B]) -> crate::Result<[T; O]> + Sync,
+{
+    let args = (Arg::<T, A>(a, an), Arg::<T, B>(b, bn));
+    map_rows(args, out, Checked(move |(x, y)| f(x, y)))
+}
+
+/// A kernel of three inputs by a closure returning a `Result`.
+pub(crate) fn map3<T, const A: usize, const B: usize, const C: usize, const O: usize, F>(
+    (a, an): (&[T], &'static str),
+    (b, bn): (&[T], &'static str),
+    (c, cn): (&[T], &'static str),
+    out: &mut [T],
+    f: F,
+) -> BatchResult
+where
+    T: Real,
+    F: Fn([T; A], [T; B], [T; C]) -> crate::Result<[T; O]> + Sync,
+{
+    let args = (Arg::<T, A>(a, an), Arg::<T, B>(b, bn), Arg::<T, C>(c, cn));
+    map_rows(args, out, Checked(move |(x, y, z)| f(x, y, z)))
+}
