@@ -279,5 +279,56 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(batch_quat_mean, m)?)?;
     m.add_function(wrap_pyfunction!(batch_align_vectors, m)?)?;
     m.add_function(wrap_pyfunction!(batch_quat_to_davenport, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_align_vectors_with_sensitivity, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_align_vectors_primary, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_matrix_to_quat_orthogonalized, m)?)?;
     Ok(())
+}
+
+// ------------------------------------------------------------------ fitting rotations
+// (armillary_core::batch::align: Wahba's problem and the nearest rotation to a matrix)
+
+simple!(
+    batch_align_vectors_with_sensitivity,
+    armillary_core::batch::align::align_vectors_with_sensitivity,
+    [a, b, weights]
+);
+
+#[pyfunction]
+fn batch_align_vectors_primary(
+    py: Python<'_>,
+    a: &Bound<'_, PyAny>,
+    b: &Bound<'_, PyAny>,
+    weights: &Bound<'_, PyAny>,
+    primary: usize,
+    out: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    dispatch!(py, [a, b, weights], out, |x, o| {
+        armillary_core::batch::align::align_vectors_primary(x[0], x[1], x[2], primary, o)
+    })
+}
+
+/// Runs `matrix_to_quat_orthogonalized`; returns the flat index of the first matrix with a
+/// determinant ≤ 0 (the kernel's `NotRotation` error) instead of raising, so that Python
+/// can word scipy's message with that matrix; other errors raise `ValueError`.
+#[pyfunction]
+fn batch_matrix_to_quat_orthogonalized(
+    py: Python<'_>,
+    m: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+) -> PyResult<Option<usize>> {
+    let mut bad = None;
+    dispatch!(py, [m], out, |x, o| {
+        match armillary_core::batch::align::matrix_to_quat_orthogonalized(x[0], o) {
+            Err(BatchError {
+                index: Some(i),
+                error: armillary_core::Error::NotRotation { .. },
+            }) => {
+                bad = Some(i);
+                Ok(())
+            }
+            r => r,
+        }
+    })?;
+    Ok(bad)
 }

@@ -1,5 +1,6 @@
-//! Rotation averaging and fitting: the quaternion mean, vector alignment (Davenport's
-//! q-method) and Davenport angles, all built on one symmetric 4x4 eigen solver.
+//! Rotation averaging: the quaternion mean and Davenport angles, and the symmetric 4x4
+//! eigen solver that the mean and vector alignment ([`crate::batch::align`], Davenport's
+//! q-method) are built on.
 //!
 //! Quaternions are rows of 4 `(x, y, z, w)`, vectors rows of 3. See [`crate::batch`] for the
 //! broadcasting and error rules.
@@ -7,23 +8,24 @@
 use super::{check_rows, for_each_row, row, BatchError, BatchResult};
 use crate::{Error, Quat, Real, Vec3};
 
-/// Largest eigenvalue of a symmetric 4x4 matrix and a unit eigenvector of it, by cyclic
-/// Jacobi rotations (Golub & Van Loan, "Matrix Computations", §8.5; Numerical Recipes
-/// §11.1 for the stable rotation formulas). Of equal largest eigenvalues the one of the
-/// highest index is returned, as LAPACK's ascending `eigh` order gives for `v[:, -1]`
-/// (the zero matrix gives `e₄`).
+/// All eigenvalues of a symmetric 4x4 matrix in descending order, and unit eigenvectors
+/// (`vectors[i]` belongs to `values[i]`), by cyclic Jacobi rotations (Golub & Van Loan,
+/// "Matrix Computations", §8.5; Numerical Recipes §11.1 for the stable rotation formulas).
+/// Each eigenvalue is accurate to about `ε · |K|` (absolute). Equal eigenvalues keep the
+/// order of their indices reversed (the highest index first), so that `vectors[0]` is the
+/// one LAPACK's ascending `eigh` gives as `v[:, -1]` (the zero matrix gives `e₄` first).
 ///
 /// # Examples
 /// ```
-/// use armillary_core::batch::mean::sym4_max_eigen;
-/// let k = [[2.0_f64, 1.0, 0.0, 0.0], [1.0, 2.0, 0.0, 0.0], [0.0; 4], [0.0; 4]];
-/// let (v, l) = sym4_max_eigen(k);
-/// let h = 0.5_f64.sqrt();
-/// assert!((l - 3.0).abs() < 1e-15 && (v[0].abs() - h).abs() < 1e-15 && (v[1] - v[0]).abs() < 1e-15);
+/// use armillary_core::batch::mean::sym4_eigen;
+/// let k = [[2.0_f64, 1.0, 0.0, 0.0], [1.0, 2.0, 0.0, 0.0], [0.0; 4], [0.0, 0.0, 0.0, -1.0]];
+/// let (_, l) = sym4_eigen(k);
+/// assert!((l[0] - 3.0).abs() < 1e-15 && (l[1] - 1.0).abs() < 1e-15);
+/// assert!(l[2] == 0.0 && l[3] == -1.0);
 /// ```
 // Index loops mirror the textbook's (p, q, r) notation of the rotations.
 #[allow(clippy::needless_range_loop)]
-pub fn sym4_max_eigen<T: Real>(k: [[T; 4]; 4]) -> ([T; 4], T) {
+pub fn sym4_eigen<T: Real>(k: [[T; 4]; 4]) -> ([[T; 4]; 4], [T; 4]) {
     let mut a = k;
     let mut v = [[T::zero(); 4]; 4];
     for (i, r) in v.iter_mut().enumerate() {
@@ -72,18 +74,46 @@ pub fn sym4_max_eigen<T: Real>(k: [[T; 4]; 4]) -> ([T; 4], T) {
             }
         }
     }
-    let mut best = 3;
-    for i in (0..3).rev() {
-        if a[i][i] > a[best][best] {
-            best = i;
+    // Sort descending; among equal values the higher index first (a stable sort of the
+    // reversed index order), as `eigh`'s last column for the largest.
+    let mut order = [3, 2, 1, 0];
+    for i in 1..4 {
+        let mut j = i;
+        while j > 0 && a[order[j]][order[j]] > a[order[j - 1]][order[j - 1]] {
+            order.swap(j, j - 1);
+            j -= 1;
         }
     }
-    let mut e = [v[0][best], v[1][best], v[2][best], v[3][best]];
-    let n = e.iter().map(|x| *x * *x).sum::<T>().sqrt();
-    if n > T::zero() {
-        e = e.map(|x| x / n);
+    let mut vectors = [[T::zero(); 4]; 4];
+    let mut values = [T::zero(); 4];
+    for (slot, &c) in order.iter().enumerate() {
+        let mut e = [v[0][c], v[1][c], v[2][c], v[3][c]];
+        let n = e.iter().map(|x| *x * *x).sum::<T>().sqrt();
+        if n > T::zero() {
+            e = e.map(|x| x / n);
+        }
+        vectors[slot] = e;
+        values[slot] = a[c][c];
     }
-    (e, a[best][best])
+    (vectors, values)
+}
+
+/// Largest eigenvalue of a symmetric 4x4 matrix and a unit eigenvector of it: the first
+/// pair of [`sym4_eigen`]. Of equal largest eigenvalues the one of the highest index is
+/// returned, as LAPACK's ascending `eigh` order gives for `v[:, -1]` (the zero matrix gives
+/// `e₄`).
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::mean::sym4_max_eigen;
+/// let k = [[2.0_f64, 1.0, 0.0, 0.0], [1.0, 2.0, 0.0, 0.0], [0.0; 4], [0.0; 4]];
+/// let (v, l) = sym4_max_eigen(k);
+/// let h = 0.5_f64.sqrt();
+/// assert!((l - 3.0).abs() < 1e-15 && (v[0].abs() - h).abs() < 1e-15 && (v[1] - v[0]).abs() < 1e-15);
+/// ```
+pub fn sym4_max_eigen<T: Real>(k: [[T; 4]; 4]) -> ([T; 4], T) {
+    let (vectors, values) = sym4_eigen(k);
+    (vectors[0], values[0])
 }
 
 /// Chordal L2 means of groups of unit quaternions: the eigenvector of the largest
@@ -141,80 +171,9 @@ pub fn quat_mean<T: Real>(q: &[T], w: &[T], out: &mut [T]) -> BatchResult {
     })
 }
 
-/// The rotation `R` minimising `Σ wᵢ |aᵢ − R bᵢ|²` and the root of that minimum (scipy's
-/// `rssd`), by Davenport's q-method: `q` is the eigenvector of the largest eigenvalue λ of
-/// the 4x4 matrix built from `B = Σ wᵢ bᵢ aᵢᵀ` (Horn 1987, "Closed-form solution of
-/// absolute orientation using unit quaternions", eq. of `N`), and the minimum is
-/// `Σ wᵢ (|aᵢ|² + |bᵢ|²) − 2λ` (clamped at 0). `out` is `(x, y, z, w, rssd)`.
-///
-/// # Examples
-/// ```
-/// use armillary_core::batch::mean::align_vectors;
-/// // x → y and y → −x: 90° about z
-/// let (a, b) = ([0.0, 1.0, 0.0, -1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0_f64]);
-/// let mut out = [0.0; 5];
-/// align_vectors(&a, &b, &[1.0], &mut out).unwrap();
-/// let h = 0.5_f64.sqrt();
-/// assert!((out[2].abs() - h).abs() < 1e-15 && (out[2] - out[3]).abs() < 1e-15 && out[4] < 1e-7);
-/// ```
-pub fn align_vectors<T: Real>(a: &[T], b: &[T], w: &[T], out: &mut [T]) -> BatchResult {
-    let n = a.len() / 3;
-    if out.len() != 5 {
-        return Err(BatchError {
-            index: None,
-            error: Error::Invalid {
-                arg: "out",
-                detail: format!("holds {} numbers, not 5", out.len()),
-            },
-        });
-    }
-    check_rows(a, 3, n, "a")?;
-    check_rows(b, 3, n, "b")?;
-    check_rows(w, 1, n, "weights")?;
-    if b.len() != a.len() {
-        return Err(BatchError {
-            index: None,
-            error: Error::Invalid {
-                arg: "b",
-                detail: "must hold as many vectors as a".into(),
-            },
-        });
-    }
-    // s[i][j] = Σ w b_i a_j (source b, target a)
-    let mut s = [[T::zero(); 3]; 3];
-    let mut ssq = T::zero();
-    for k in 0..n {
-        let ak = row::<T, 3>(a, k);
-        let bk = row::<T, 3>(b, k);
-        let [wk] = row::<T, 1>(w, k);
-        for i in 0..3 {
-            for j in 0..3 {
-                s[i][j] += wk * bk[i] * ak[j];
-            }
-            ssq += wk * (ak[i] * ak[i] + bk[i] * bk[i]);
-        }
-    }
-    let (sxx, sxy, sxz) = (s[0][0], s[0][1], s[0][2]);
-    let (syx, syy, syz) = (s[1][0], s[1][1], s[1][2]);
-    let (szx, szy, szz) = (s[2][0], s[2][1], s[2][2]);
-    // Horn's N in the order (x, y, z, w) (his is (w, x, y, z))
-    let nm = [
-        [sxx - syy - szz, sxy + syx, szx + sxz, syz - szy],
-        [sxy + syx, -sxx + syy - szz, syz + szy, szx - sxz],
-        [szx + sxz, syz + szy, -sxx - syy + szz, sxy - syx],
-        [syz - szy, szx - sxz, sxy - syx, sxx + syy + szz],
-    ];
-    if nm.iter().flatten().any(|x| !x.is_finite()) || !ssq.is_finite() {
-        out.fill(T::nan());
-        return Ok(());
-    }
-    let (q, lambda) = sym4_max_eigen(nm);
-    // the sign scipy's `from_matrix` picks (Shoemake's pivot > 0), as the SVD method gives
-    let r = Quat::from_mat3(&Quat::from_array(q).to_mat3()).to_array();
-    let rssd = (ssq - T::lit(2.0) * lambda).max(T::zero()).sqrt();
-    out.copy_from_slice(&[r[0], r[1], r[2], r[3], rssd]);
-    Ok(())
-}
+/// Vector alignment (Wahba's problem) lives in [`crate::batch::align`]; re-exported here
+/// where it was first defined.
+pub use super::align::align_vectors;
 
 /// Python's (and NumPy's) floored `x % m` for `m > 0`.
 #[inline(always)]

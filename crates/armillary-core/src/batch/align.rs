@@ -1,0 +1,573 @@
+//! Fitting rotations to data: Wahba's problem (the rotation that best aligns two sets of
+//! vectors, scipy's `Rotation.align_vectors`, with its sensitivity matrix and its
+//! "primary vector" variant) and the nearest rotation to a matrix (the orthogonal
+//! Procrustes problem, scipy's `Rotation.from_matrix`).
+//!
+//! Vectors are rows of 3, quaternions rows of 4 `(x, y, z, w)`, matrices rows of 9 (row
+//! by row). See [`crate::batch`] for the broadcasting and error rules.
+
+use super::mean::sym4_eigen;
+use super::rotation::mat3_from_row;
+use super::{check_rows, map1, row, BatchError, BatchResult};
+use crate::{Error, Mat3, Quat, Real, Vec3};
+
+/// The solution of Wahba's problem `min_R Σ wᵢ |aᵢ − R bᵢ|²` by Davenport's q-method.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Wahba<T> {
+    /// The optimal rotation, with the sign scipy's `from_matrix` gives it (Shoemake's
+    /// pivot component > 0).
+    pub quat: [T; 4],
+    /// `sqrt(Σ wᵢ |aᵢ − R bᵢ|²)` at the optimum (scipy's `rssd`).
+    pub rssd: T,
+    /// The signed singular values `s₁ ≥ s₂ ≥ |s₃|` of `B` (`s₃ < 0` when `det B < 0`): the
+    /// singular values after the Kabsch sign correction.
+    pub singular: [T; 3],
+    /// The attitude profile matrix `B = Σ wᵢ aᵢ bᵢᵀ` (`b[i][k]` is row `i`, column `k`).
+    pub b: [[T; 3]; 3],
+    /// The mean of the weights (NaN for no vectors).
+    pub mean_weight: T,
+}
+
+impl<T: Real> Wahba<T> {
+    /// scipy's test for an optimal rotation that is "not uniquely or poorly defined":
+    /// `s₂ + s₃ < 10⁻¹⁶ s₁` (Markley 1988: the solution is unique iff `s₂ + s₃ > 0`).
+    pub fn is_poorly_defined(&self) -> bool {
+        let [s1, s2, s3] = self.singular;
+        s2 + s3 < T::lit(1e-16) * s1
+    }
+
+    /// The sensitivity matrix of the estimate (scipy's definition, after Markley 1993,
+    /// "Attitude determination using vector observations: a fast optimal matrix
+    /// algorithm", eq. for the covariance `P`):
+    /// `mean(w) / ζ · (κ I + B Bᵀ)` with `ζ = (s₁+s₂)(s₂+s₃)(s₃+s₁)` and
+    /// `κ = s₁s₂ + s₂s₃ + s₃s₁`. Infinite or NaN where `ζ = 0` (the problem is degenerate),
+    /// as scipy.
+    pub fn sensitivity(&self) -> [[T; 3]; 3] {
+        let [s1, s2, s3] = self.singular;
+        let zeta = (s1 + s2) * (s2 + s3) * (s3 + s1);
+        let kappa = s1 * s2 + s2 * s3 + s3 * s1;
+        let f = self.mean_weight / zeta;
+        let b = &self.b;
+        let mut out = [[T::zero(); 3]; 3];
+        for (i, r) in out.iter_mut().enumerate() {
+            for (k, x) in r.iter_mut().enumerate() {
+                let bbt = b[i][0] * b[k][0] + b[i][1] * b[k][1] + b[i][2] * b[k][2];
+                let id = if i == k { kappa } else { T::zero() };
+                *x = f * (id + bbt);
+            }
+        }
+        out
+    }
+}
+
+fn invalid(arg: &'static str, detail: String) -> BatchError {
+    BatchError {
+        index: None,
+        error: Error::Invalid { arg, detail },
+    }
+}
+
+/// Checks `a`, `b` (rows of 3, as many of each) and `w` (one weight or one per row);
+/// returns the number of rows.
+fn pairs<T>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<usize, BatchError> {
+    let n = a.len() / 3;
+    check_rows(a, 3, n, "a")?;
+    if b.len() != a.len() {
+        return Err(invalid("b", "must hold as many vectors as a".into()));
+    }
+    check_rows(w, 1, n, "weights")?;
+    Ok(n)
+}
+
+/// Solves Wahba's problem by Davenport's q-method: `q` is the eigenvector of the largest
+/// eigenvalue λ₁ of the symmetric 4x4 matrix `N` built from `B = Σ wᵢ aᵢ bᵢᵀ` (Horn 1987,
+/// "Closed-form solution of absolute orientation using unit quaternions", the matrix `N`),
+/// and the minimum is `Σ wᵢ (|aᵢ|² + |bᵢ|²) − 2λ₁` (clamped at 0).
+///
+/// The eigenvalues of `N` are `s₁+s₂+s₃, s₁−s₂−s₃, −s₁+s₂−s₃, −s₁−s₂+s₃` in terms of the
+/// signed singular values of `B` (Horn 1987, §5; with Kabsch's sign correction `s₃ < 0`
+/// when `det B < 0`), so that in descending order `sⱼ = (λ₁ + λⱼ₊₁) / 2`: the same
+/// numbers scipy's SVD gives, from the one eigen decomposition.
+///
+/// A non-finite `B` or sum of squares is an error naming the argument that holds a
+/// non-finite number (`a` when the numbers overflow).
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::align::wahba;
+/// // x → y and y → −x: 90° about z, an exact fit
+/// let (a, b) = ([0.0, 1.0, 0.0, -1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0_f64]);
+/// let s = wahba(&a, &b, &[1.0]).unwrap();
+/// let h = 0.5_f64.sqrt();
+/// assert!((s.quat[2] - h).abs() < 1e-15 && (s.quat[3] - h).abs() < 1e-15);
+/// assert!(s.rssd < 1e-7 && !s.is_poorly_defined());
+/// assert!((s.sensitivity()[2][2] - 0.5).abs() < 1e-15);
+/// ```
+pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T>, BatchError> {
+    let n = pairs(a, b, w)?;
+    let mut bm = [[T::zero(); 3]; 3];
+    let mut ssq = T::zero();
+    let mut wsum = T::zero();
+    for k in 0..n {
+        let ak = row::<T, 3>(a, k);
+        let bk = row::<T, 3>(b, k);
+        let [wk] = row::<T, 1>(w, k);
+        let mut sq = T::zero();
+        for i in 0..3 {
+            let wa = wk * ak[i];
+            for j in 0..3 {
+                bm[i][j] += wa * bk[j];
+            }
+            sq += bk[i] * bk[i] + ak[i] * ak[i];
+        }
+        ssq += wk * sq;
+        wsum += wk;
+    }
+    if bm.iter().flatten().any(|x| !x.is_finite()) || !ssq.is_finite() {
+        let bad = |s: &[T]| s.iter().any(|x| !x.is_finite());
+        let arg = if bad(b) && !bad(a) {
+            "b"
+        } else if bad(w) && !bad(a) {
+            "weights"
+        } else {
+            "a"
+        };
+        return Err(BatchError {
+            index: None,
+            error: Error::NonFinite { arg },
+        });
+    }
+    // s[i][j] = Σ w b_i a_j = Bᵀ (source b, target a), Horn's S
+    let s = |i: usize, j: usize| bm[j][i];
+    let (sxx, sxy, sxz) = (s(0, 0), s(0, 1), s(0, 2));
+    let (syx, syy, syz) = (s(1, 0), s(1, 1), s(1, 2));
+    let (szx, szy, szz) = (s(2, 0), s(2, 1), s(2, 2));
+    // Horn's N in the order (x, y, z, w) (his is (w, x, y, z))
+    let nm = [
+        [sxx - syy - szz, sxy + syx, szx + sxz, syz - szy],
+        [sxy + syx, -sxx + syy - szz, syz + szy, szx - sxz],
+        [szx + sxz, syz + szy, -sxx - syy + szz, sxy - syx],
+        [syz - szy, szx - sxz, sxy - syx, sxx + syy + szz],
+    ];
+    let (vectors, l) = sym4_eigen(nm);
+    // the sign scipy's `from_matrix` picks (Shoemake's pivot > 0), as the SVD method gives
+    let quat = Quat::from_mat3(&Quat::from_array(vectors[0]).to_mat3()).to_array();
+    let half = T::lit(0.5);
+    let singular = [
+        (l[0] + l[1]) * half,
+        (l[0] + l[2]) * half,
+        (l[0] + l[3]) * half,
+    ];
+    let rssd = (ssq - T::lit(2.0) * l[0]).max(T::zero()).sqrt();
+    Ok(Wahba {
+        quat,
+        rssd,
+        singular,
+        b: bm,
+        mean_weight: wsum / T::lit(n as f64),
+    })
+}
+
+/// The rotation `R` minimising `Σ wᵢ |aᵢ − R bᵢ|²` and the root of that minimum (scipy's
+/// `rssd`), by [`wahba`]. `out` is `(x, y, z, w, rssd)`; NaN when the input is not finite.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::align::align_vectors;
+/// // x → y and y → −x: 90° about z
+/// let (a, b) = ([0.0, 1.0, 0.0, -1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0_f64]);
+/// let mut out = [0.0; 5];
+/// align_vectors(&a, &b, &[1.0], &mut out).unwrap();
+/// let h = 0.5_f64.sqrt();
+/// assert!((out[2].abs() - h).abs() < 1e-15 && (out[2] - out[3]).abs() < 1e-15 && out[4] < 1e-7);
+/// ```
+pub fn align_vectors<T: Real>(a: &[T], b: &[T], w: &[T], out: &mut [T]) -> BatchResult {
+    if out.len() != 5 {
+        return Err(invalid("out", format!("holds {} numbers, not 5", out.len())));
+    }
+    match wahba(a, b, w) {
+        Ok(s) => {
+            let q = s.quat;
+            out.copy_from_slice(&[q[0], q[1], q[2], q[3], s.rssd]);
+            Ok(())
+        }
+        Err(BatchError {
+            error: Error::NonFinite { .. },
+            ..
+        }) => {
+            out.fill(T::nan());
+            Ok(())
+        }
+        Err(e) => Err(e),
+    }
+}
+
+/// [`wahba`] with everything scipy's `align_vectors(..., return_sensitivity=True)` reports.
+/// `out` holds 15 numbers: the quaternion `(x, y, z, w)`, `rssd`, 1 where the rotation is
+/// not uniquely or poorly defined ([`Wahba::is_poorly_defined`], else 0), and the 3x3
+/// sensitivity matrix ([`Wahba::sensitivity`]) row by row. A non-finite input is an error.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::align::align_vectors_with_sensitivity;
+/// // 90° about z from two pairs weighted 2 and 3: s = (3, 2, 0), ζ = 30, κ = 6
+/// let (a, b) = ([0.0, 1.0, 0.0, -1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0_f64]);
+/// let mut out = [0.0; 15];
+/// align_vectors_with_sensitivity(&a, &b, &[2.0, 3.0], &mut out).unwrap();
+/// let sens = &out[6..];
+/// assert!((sens[0] - 1.25).abs() < 1e-15 && (sens[4] - 2.5 / 3.0).abs() < 1e-15);
+/// assert!((sens[8] - 0.5).abs() < 1e-15 && out[5] == 0.0);
+/// ```
+pub fn align_vectors_with_sensitivity<T: Real>(
+    a: &[T],
+    b: &[T],
+    w: &[T],
+    out: &mut [T],
+) -> BatchResult {
+    if out.len() != 15 {
+        return Err(invalid("out", format!("holds {} numbers, not 15", out.len())));
+    }
+    let s = wahba(a, b, w)?;
+    out[..4].copy_from_slice(&s.quat);
+    out[4] = s.rssd;
+    out[5] = if s.is_poorly_defined() {
+        T::one()
+    } else {
+        T::zero()
+    };
+    for (i, r) in s.sensitivity().iter().enumerate() {
+        out[6 + 3 * i..9 + 3 * i].copy_from_slice(r);
+    }
+    Ok(())
+}
+
+/// The shortest-arc rotation taking the unit vector `from` to the unit vector `to`:
+/// the angle `atan2(|from × to|, from · to)` about `from × to`. For opposite vectors the
+/// axis is scipy's choice `eᵢ × to` (normalised), `i` the first index of the smallest
+/// `|toᵢ|`; for equal ones the identity. The sign is `w ≥ 0`, as scipy's `from_rotvec`.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::align::shortest_arc;
+/// use armillary_core::Vec3;
+/// let q = shortest_arc(Vec3::new(-1.0, 0.0, 0.0_f64), Vec3::new(1.0, 0.0, 0.0));
+/// assert_eq!([q.x, q.y, q.z], [0.0, 0.0, -1.0]); // 180° about e_y × x = −z
+/// ```
+pub fn shortest_arc<T: Real>(from: Vec3<T>, to: Vec3<T>) -> Quat<T> {
+    let c = from.cross(to);
+    let cn = c.length();
+    let theta = cn.atan2(from.dot(to));
+    if cn > T::zero() {
+        return Quat::from_axis_angle(c * (T::one() / cn), theta);
+    }
+    if theta == T::zero() {
+        return Quat::identity();
+    }
+    let t = to.to_array().map(|x| x.abs());
+    let i = if t[0] <= t[1] && t[0] <= t[2] {
+        0
+    } else if t[1] <= t[2] {
+        1
+    } else {
+        2
+    };
+    let mut e = [T::zero(); 3];
+    e[i] = T::one();
+    let r = Vec3::from_array(e).cross(to);
+    Quat::from_axis_angle(r * (T::one() / r.length()), theta)
+}
+
+/// Wahba's problem with row `primary` as a constraint (scipy's infinite weight, and its
+/// one-pair case): `R` takes the direction of `b[primary]` exactly onto that of
+/// `a[primary]` (the shortest arc, [`shortest_arc`]), then turns about `â = a[primary]/|a|`
+/// by the angle that best aligns the other pairs, the weighted 2-D problem in the plane
+/// normal to `â`: with `cᵢ = R₁ bᵢ`, `φ = atan2(Σ wᵢ (cᵢ × aᵢ)·â, Σ wᵢ (cᵢ·aᵢ − (cᵢ·â)(aᵢ·â)))`
+/// (Magner 2018, "Extending target tracking capabilities through trajectory and momentum
+/// setpoint optimization", the align-constrain algorithm, generalised to several secondary
+/// vectors as in scipy). The primary row's weight is not used.
+///
+/// `rssd` is `sqrt(Σ wᵢ |aᵢ − R bᵢ|²)` with infinite weights counted as 0 (the primary
+/// pair aligns exactly, whatever its lengths). `out` is `(x, y, z, w, rssd)`. A zero
+/// primary vector is a `ZeroLength` error at row `primary`; a non-finite input is an
+/// error.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::align::align_vectors_primary;
+/// // primary x → y exactly; the secondary (x + y → y + 2z) is fitted about y: 90° about x
+/// let a = [0.0, 1.0, 0.0, 0.0, 1.0, 2.0];
+/// let b = [1.0, 0.0, 0.0, 1.0, 2.0, 0.0_f64];
+/// let mut out = [0.0; 5];
+/// align_vectors_primary(&a, &b, &[f64::INFINITY, 1.0], 0, &mut out).unwrap();
+/// assert!((out[0] - 0.5).abs() < 1e-15 && (out[3] - 0.5).abs() < 1e-15 && out[4] < 1e-15);
+/// ```
+pub fn align_vectors_primary<T: Real>(
+    a: &[T],
+    b: &[T],
+    w: &[T],
+    primary: usize,
+    out: &mut [T],
+) -> BatchResult {
+    if out.len() != 5 {
+        return Err(invalid("out", format!("holds {} numbers, not 5", out.len())));
+    }
+    let n = pairs(a, b, w)?;
+    if primary >= n {
+        return Err(invalid(
+            "primary",
+            format!("is {primary}, not the index of one of the {n} vectors"),
+        ));
+    }
+    for (s, arg) in [(a, "a"), (b, "b")] {
+        if s.iter().any(|x| !x.is_finite()) {
+            return Err(BatchError {
+                index: None,
+                error: Error::NonFinite { arg },
+            });
+        }
+    }
+    if w.iter().any(|x| x.is_nan()) {
+        return Err(BatchError {
+            index: None,
+            error: Error::NonFinite { arg: "weights" },
+        });
+    }
+    let v = |s: &[T], i: usize| Vec3::from_array(row::<T, 3>(s, i));
+    let (ap, bp) = (v(a, primary), v(b, primary));
+    let (la, lb) = (ap.length(), bp.length());
+    for (l, arg) in [(la, "a"), (lb, "b")] {
+        if l == T::zero() {
+            return Err(BatchError {
+                index: Some(primary),
+                error: Error::ZeroLength { arg },
+            });
+        }
+    }
+    let ahat = ap * (T::one() / la);
+    let q_pri = shortest_arc(bp * (T::one() / lb), ahat);
+    let q = if n == 1 {
+        q_pri
+    } else {
+        let (mut sin_sum, mut cos_sum) = (T::zero(), T::zero());
+        for i in (0..n).filter(|&i| i != primary) {
+            let [wi] = row::<T, 1>(w, i);
+            let (ai, ci) = (v(a, i), q_pri.rotate(v(b, i)));
+            sin_sum += wi * ci.cross(ai).dot(ahat);
+            cos_sum += wi * (ci.dot(ai) - ci.dot(ahat) * ai.dot(ahat));
+        }
+        Quat::from_axis_angle(ahat, sin_sum.atan2(cos_sum)) * q_pri
+    };
+    let mut ssd = T::zero();
+    for i in 0..n {
+        let [wi] = row::<T, 1>(w, i);
+        if wi.is_infinite() {
+            continue;
+        }
+        let d = v(a, i) - q.rotate(v(b, i));
+        ssd += wi * d.dot(d);
+    }
+    let q = q.to_array();
+    out.copy_from_slice(&[q[0], q[1], q[2], q[3], ssd.sqrt()]);
+    Ok(())
+}
+
+/// scipy's test that a matrix needs no orthogonalisation: every entry of `M Mᵀ` is
+/// `np.isclose` to the identity's with `atol = 1e-12` (and NumPy's default `rtol = 1e-5`,
+/// which loosens the diagonal to `1e-12 + 1e-5`).
+fn is_orthogonal_like_scipy<T: Real>(m: &Mat3<T>) -> bool {
+    let (atol, rtol) = (T::lit(1e-12), T::lit(1e-5));
+    (0..3).all(|i| {
+        (0..3).all(|k| {
+            let g = (0..3).map(|j| m.get(i, j) * m.get(k, j)).sum::<T>();
+            let id = if i == k { T::one() } else { T::zero() };
+            (g - id).abs() <= atol + rtol * id
+        })
+    })
+}
+
+/// The quaternion of the rotation nearest to `m`, as scipy's `from_matrix` without
+/// `assume_valid`: a determinant ≤ 0 is a `NotRotation` error (a reflection or a singular
+/// matrix has no nearest rotation); a matrix that is not orthogonal to scipy's tolerance
+/// is replaced by its orthogonal polar factor `U Vᵀ` (`m = U Σ Vᵀ`, the nearest orthogonal
+/// matrix in the Frobenius norm: the orthogonal Procrustes solution, Higham, *Functions of
+/// Matrices*, §8.1), computed by [`Mat3::orthonormalize`] after scaling `m` to determinant
+/// 1 (the polar factor does not change, and Newton's iteration then starts well scaled,
+/// Higham §8.6); then [`Quat::from_mat3`]. A non-finite matrix is a `NonFinite` error.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::align::nearest_rotation_quat;
+/// use armillary_core::Mat3;
+/// // 2·I is not orthogonal; its polar factor is I
+/// let q = nearest_rotation_quat(&Mat3::from_rows([[2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0_f64]])).unwrap();
+/// assert_eq!(q.to_array(), [0.0, 0.0, 0.0, 1.0]);
+/// assert!(nearest_rotation_quat(&Mat3::from_rows([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0_f64]])).is_err());
+/// ```
+pub fn nearest_rotation_quat<T: Real>(m: &Mat3<T>) -> crate::Result<Quat<T>> {
+    let arg = "matrix";
+    if !m.is_finite() {
+        return Err(Error::NonFinite { arg });
+    }
+    let det = m.determinant();
+    if det <= T::zero() {
+        return Err(Error::NotRotation {
+            arg,
+            detail: format!(
+                "non-positive determinant {det:.6e} (left-handed or null coordinate frame)"
+            ),
+        });
+    }
+    if is_orthogonal_like_scipy(m) {
+        return Ok(Quat::from_mat3(m));
+    }
+    let polar = m.scale(T::one() / det.cbrt()).orthonormalize()?;
+    Ok(Quat::from_mat3(&polar))
+}
+
+/// Batch [`nearest_rotation_quat`]: `m` rows of 9 (each matrix row by row), `out` rows of
+/// 4. A row with a non-finite matrix gives NaN; the lowest row with a determinant ≤ 0
+/// stops the kernel with its index.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::align::matrix_to_quat_orthogonalized;
+/// let m = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, /**/ 1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0_f64];
+/// let mut out = [0.0; 8];
+/// assert_eq!(matrix_to_quat_orthogonalized(&m, &mut out).unwrap_err().index, Some(1));
+/// ```
+pub fn matrix_to_quat_orthogonalized<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
+    map1(m, "matrix", out, |a: [T; 9]| {
+        Ok(nearest_rotation_quat(&mat3_from_row(a))?.to_array())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
+        a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
+    }
+
+    #[test]
+    fn singular_values_of_diagonal_profiles() {
+        // b = e_x, e_y, e_z with weights 3, 2, 1 and a = ±b: B = diag(3, 2, ±1)
+        let b = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+        let w = [3.0, 2.0, 1.0];
+        let s = wahba(&b, &b, &w).unwrap();
+        assert!(close(&s.singular, &[3.0, 2.0, 1.0], 1e-15));
+        assert!(close(&s.quat, &[0.0, 0.0, 0.0, 1.0], 1e-15));
+        let mut a = b;
+        a[8] = -1.0; // B = diag(3, 2, −1): det < 0, s₃ = −1, the best R is the identity
+        let s = wahba(&a, &b, &w).unwrap();
+        assert!(close(&s.singular, &[3.0, 2.0, -1.0], 1e-15));
+        assert!(close(&s.quat, &[0.0, 0.0, 0.0, 1.0], 1e-15));
+        // rssd² = Σ w (|a|² + |b|²) − 2 (s₁ + s₂ + s₃) = 12 − 8 = 4
+        assert!((s.rssd - 2.0).abs() < 1e-15);
+        // ζ = 5·1·2 = 10, κ = 6 − 2 − 3 = 1, mean w = 2: sens = 0.2 (I + diag(9, 4, 1))
+        let sens = s.sensitivity();
+        assert!(close(&[sens[0][0], sens[1][1], sens[2][2]], &[2.0, 1.0, 0.4], 1e-15));
+        assert!(!s.is_poorly_defined());
+    }
+
+    #[test]
+    fn parallel_vectors_are_poorly_defined_with_infinite_sensitivity() {
+        let a = [1.0, 0.0, 0.0, 2.0, 0.0, 0.0];
+        let mut out = [0.0_f64; 15];
+        align_vectors_with_sensitivity(&a, &a, &[1.0], &mut out).unwrap();
+        assert_eq!(out[5], 1.0);
+        assert!(out[6].is_infinite() && out[7].is_nan());
+        // no vectors at all: the identity, rssd 0, NaN sensitivity (mean of no weights)
+        align_vectors_with_sensitivity(&[], &[], &[], &mut out).unwrap();
+        assert_eq!(&out[..6], &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
+        assert!(out[6..].iter().all(|x| x.is_nan()));
+    }
+
+    #[test]
+    fn non_finite_and_bad_lengths_are_errors() {
+        let a = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+        let mut b = a;
+        b[1] = f64::NAN;
+        let mut out = [0.0; 15];
+        let e = align_vectors_with_sensitivity(&a, &b, &[1.0], &mut out).unwrap_err();
+        assert_eq!(e.error, Error::NonFinite { arg: "b" });
+        let mut five = [0.0; 5];
+        align_vectors(&a, &b, &[1.0], &mut five).unwrap();
+        assert!(five.iter().all(|x| x.is_nan()));
+        assert!(align_vectors(&a, &a[..3], &[1.0], &mut five).is_err());
+        assert!(align_vectors(&a, &a, &[1.0, 2.0, 3.0], &mut five).is_err());
+        assert!(align_vectors_with_sensitivity(&a, &a, &[1.0], &mut five).is_err());
+        let e = align_vectors_primary(&a, &a, &[1.0], 2, &mut five).unwrap_err();
+        assert!(e.to_string().contains("primary"));
+        let e = align_vectors_primary(&a, &b, &[1.0], 0, &mut five).unwrap_err();
+        assert_eq!(e.error, Error::NonFinite { arg: "b" });
+    }
+
+    #[test]
+    fn shortest_arc_known_answers() {
+        let h = 0.5_f64.sqrt();
+        let x = Vec3::new(1.0, 0.0, 0.0);
+        let y = Vec3::new(0.0, 1.0, 0.0);
+        let q = shortest_arc(x, y);
+        assert!(close(&q.to_array(), &[0.0, 0.0, h, h], 1e-15));
+        assert_eq!(shortest_arc(x, x).to_array(), [0.0, 0.0, 0.0, 1.0]);
+        // opposite: the axis e_i × to, i the first smallest |to_i|
+        let z = Vec3::new(0.0, 0.0, 1.0);
+        let q = shortest_arc(-z, z);
+        assert!(close(&q.to_array(), &[0.0, -1.0, 0.0, 0.0], 1e-15));
+        let t = Vec3::new(1.0, 2.0, 3.0) * (1.0 / 14.0_f64.sqrt());
+        let q = shortest_arc(-t, t);
+        let r = [0.0, -3.0 / 13.0_f64.sqrt(), 2.0 / 13.0_f64.sqrt(), 0.0];
+        assert!(close(&q.to_array(), &r, 1e-15));
+        // nearly opposite: still takes from onto to
+        let f = Vec3::new(-1.0, 1e-9, 0.0) * (1.0 / (1.0 + 1e-18_f64).sqrt());
+        assert!(close(&q_rot(shortest_arc(f, x), f), &x.to_array(), 1e-15));
+    }
+
+    fn q_rot(q: Quat<f64>, v: Vec3<f64>) -> [f64; 3] {
+        q.rotate(v).to_array()
+    }
+
+    #[test]
+    fn primary_pair_aligns_exactly_and_is_not_counted() {
+        // primary 2·x → y (lengths differ: still exact, not counted in rssd); the
+        // secondary z → x can be met exactly by turning about y: 90° about z then about y
+        let a = [0.0, 1.0, 0.0, 1.0, 0.0, 0.0];
+        let b = [2.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+        let mut out = [0.0; 5];
+        align_vectors_primary(&a, &b, &[f64::INFINITY, 1.0], 0, &mut out).unwrap();
+        let q = Quat::from_array([out[0], out[1], out[2], out[3]]);
+        assert!(close(&q_rot(q, Vec3::new(1.0, 0.0, 0.0)), &[0.0, 1.0, 0.0], 1e-15));
+        assert!(close(&q_rot(q, Vec3::new(0.0, 0.0, 1.0)), &[1.0, 0.0, 0.0], 1e-15));
+        assert!(out[4] < 1e-15);
+        // one pair with a finite weight: counted, w |a − R b|² = 2 · 1²
+        align_vectors_primary(&a[..3], &b[..3], &[2.0], 0, &mut out).unwrap();
+        assert!((out[4] - 2.0_f64.sqrt()).abs() < 1e-15);
+        // zero primary
+        let e = align_vectors_primary(&[0.0; 3], &b[..3], &[1.0], 0, &mut out).unwrap_err();
+        assert_eq!((e.index, e.error), (Some(0), Error::ZeroLength { arg: "a" }));
+    }
+
+    #[test]
+    fn nearest_rotation_of_perturbed_matrices() {
+        let q = Quat::new(0.2, -0.3, 0.5, 0.8_f64).try_normalize().unwrap();
+        let r = q.to_mat3();
+        let sign = |p: Quat<f64>| if p.dot(q) < 0.0 { -p } else { p };
+        // scaled: not orthogonal to scipy's tolerance (diagonal of M Mᵀ off by 0.21)
+        let p = nearest_rotation_quat(&r.scale(1.1)).unwrap();
+        assert!(close(&sign(p).to_array(), &q.to_array(), 1e-15));
+        // U Σ Vᵀ with R = U Vᵀ: R·S for a symmetric positive definite S has polar factor R
+        let s = Mat3::from_rows([[2.0, 0.3, 0.1], [0.3, 1.0, -0.2], [0.1, -0.2, 0.5]]);
+        let p = nearest_rotation_quat(&(r * s)).unwrap();
+        assert!(close(&sign(p).to_array(), &q.to_array(), 1e-14));
+        // a reflection, a singular matrix, a non-finite one
+        let e = nearest_rotation_quat(&r.scale(-1.0)).unwrap_err();
+        assert!(matches!(e, Error::NotRotation { arg: "matrix", .. }));
+        assert!(nearest_rotation_quat(&Mat3::<f64>::zero()).is_err());
+        let mut m = [0.0; 9];
+        m[4] = f64::NAN;
+        let mut out = [0.0; 4];
+        matrix_to_quat_orthogonalized(&m, &mut out).unwrap();
+        assert!(out.iter().all(|x| x.is_nan()));
+    }
+}
