@@ -635,9 +635,7 @@ def batch_quat_to_davenport(q: _Arr, axes: _Arr, extrinsic: bool, out: _Arr) -> 
 def batch_align_vectors_with_sensitivity(a: _Arr, b: _Arr, weights: _Arr, out: _Arr) -> None:
     """out (15,): quaternion, rssd, 1 if poorly defined, sensitivity (3, 3) row by row."""
 
-def batch_align_vectors_primary(
-    a: _Arr, b: _Arr, weights: _Arr, primary: int, out: _Arr
-) -> None:
+def batch_align_vectors_primary(a: _Arr, b: _Arr, weights: _Arr, primary: int, out: _Arr) -> None:
     """out (5,): quaternion, rssd; row `primary` of a and b is aligned exactly."""
 
 def batch_matrix_to_quat_orthogonalized(m: _Arr, out: _Arr) -> int | None:

@@ -20,10 +20,15 @@ Differences from scipy (documented, tested):
   the third one to 0; both describe the same rotation). The ``UserWarning`` is emitted by
   scipy's rule (middle angle within 1e-7 rad of the lock), with scipy's text.
 - ``mean`` and ``align_vectors`` solve scipy's eigen / SVD problem by a 4x4 Jacobi
-  eigen solver (Davenport's q-method for ``align_vectors``): the same rotation to
-  rounding; the *sign* of ``mean``'s quaternion may differ from scipy's (LAPACK's choice).
-- ``align_vectors``: ``return_sensitivity=True`` and infinite weights (with more than one
-  pair) raise ``NotImplementedError``; the "not uniquely defined" warning is not emitted.
+  eigen solver (Davenport's q-method for ``align_vectors``, whose four eigenvalues give
+  the signed singular values scipy's sensitivity matrix and uniqueness warning use): the
+  same rotation to rounding; the *sign* of ``mean``'s quaternion may differ from scipy's
+  (LAPACK's choice). Where the fit is not unique (e.g. parallel vectors) the rotation
+  returned may differ from scipy's (both are optimal), and whether the warning fires can
+  differ when scipy's ``s₂ + s₃ < 1e-16 s₁`` rule is decided by rounding noise.
+- ``align_vectors`` and ``from_matrix`` raise ``numpy.linalg.LinAlgError`` (a
+  ``ValueError``) for non-finite input everywhere; scipy raises it only where it reaches an
+  SVD and otherwise returns NaN (or, for an infinite matrix entry, does not return).
 """
 
 from __future__ import annotations
@@ -216,28 +221,36 @@ class Rotation:
     def from_matrix(matrix: npt.ArrayLike, *, assume_valid: bool = False) -> Rotation:
         """From rotation matrices, shape (3, 3) or (..., 3, 3).
 
-        As scipy: a non-positive determinant raises ``ValueError``; a matrix that is not
-        orthogonal to 1e-12 is replaced by its nearest orthogonal matrix (SVD) first.
+        As scipy: a determinant ≤ 0 raises ``ValueError`` (scipy's message, naming the
+        matrix); a matrix that is not orthogonal to scipy's tolerance (``M Mᵀ`` entrywise
+        ``np.isclose`` to ``I`` with ``atol=1e-12``) is replaced by its nearest rotation,
+        the orthogonal polar factor ``U Vᵀ``; then Shoemake's conversion. All of it runs in
+        Rust (``armillary_core::batch::align::matrix_to_quat_orthogonalized``).
+        ``assume_valid=True`` skips the checks and the orthogonalisation, as scipy.
+        A non-finite matrix raises ``numpy.linalg.LinAlgError`` (a ``ValueError``; scipy
+        raises it from its SVD for NaN, and does not return for ±∞).
         """
         m = _f64(matrix)
         if m.ndim < 2 or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
-        if not assume_valid:
-            det = np.linalg.det(m)
-            bad = det <= 0
-            if np.any(bad):
-                ind = int(np.nonzero(np.atleast_1d(bad))[0][0])
-                raise ValueError(
-                    "Non-positive determinant (left-handed or null coordinate frame) in "
-                    f"rotation matrix {ind}: {m[ind, ...] if m.ndim > 2 else m}."
-                )
-            gram = m @ np.swapaxes(m, -1, -2)
-            ok = np.all(np.isclose(gram, np.eye(3), atol=1e-12), axis=(-2, -1))
-            if not np.all(ok):
-                m = m.copy()
-                u, _, vt = np.linalg.svd(m[~ok], full_matrices=False)
-                m[~ok] = u @ vt
-        return Rotation._raw(batch.matrix_to_quat(m, tol=None))
+        if assume_valid:
+            return Rotation._raw(batch.matrix_to_quat(m, tol=None))
+        flat = np.ascontiguousarray(m).reshape(-1, 9)
+        out = np.empty((flat.shape[0], 4))
+        bad = _core.batch_matrix_to_quat_orthogonalized(flat, out)
+        if bad is not None:
+            ind = 0 if m.ndim == 2 else int(np.unravel_index(bad, m.shape[:-2])[0])
+            raise ValueError(
+                "Non-positive determinant (left-handed or null coordinate frame) in "
+                f"rotation matrix {ind}: {m[ind, ...] if m.ndim > 2 else m}."
+            )
+        nan = np.isnan(out[:, 0])
+        if np.any(nan):
+            raise np.linalg.LinAlgError(
+                f"`matrix` holds a non-finite number (NaN or infinity) at flat index "
+                f"{int(np.argmax(nan))}"
+            )
+        return Rotation._raw(out.reshape(m.shape[:-2] + (4,)))
 
     @staticmethod
     def from_rotvec(rotvec: npt.ArrayLike, degrees: bool = False) -> Rotation:
@@ -381,54 +394,118 @@ class Rotation:
         b: npt.ArrayLike,
         weights: npt.ArrayLike | None = None,
         return_sensitivity: bool = False,
-    ) -> tuple[Rotation, np.float64]:
-        """The rotation ``R`` minimising ``Σ w_i |a_i − R b_i|²`` and the root of that
-        weighted sum, as scipy's ``(rotation, rssd)``.
+    ) -> tuple[Rotation, np.float64] | tuple[Rotation, np.float64, Array]:
+        """The rotation ``R`` minimising ``Σ wᵢ |aᵢ − R bᵢ|²`` (Wahba's problem), as scipy.
 
-        Solved by Davenport's q-method (the largest eigenvector of a 4x4 matrix, in Rust),
-        which gives the same rotation as scipy's Kabsch SVD. One pair of vectors gives the
-        shortest arc, as in scipy. ``return_sensitivity=True`` and infinite weights with
-        more than one pair raise ``NotImplementedError``.
+        Solved in Rust by Davenport's q-method (``armillary_core::batch::align``): the
+        same rotation, ``rssd`` and sensitivity matrix as scipy's Kabsch SVD, to rounding.
+        As scipy, two cases are special:
+
+        - one pair of vectors: the shortest arc taking ``b`` onto ``a``;
+        - one infinite weight: that pair (the primary vectors) is aligned exactly, the
+          others are fitted by the rotation about the primary vector ``a`` that best aligns
+          them; the primary pair does not count in ``rssd``.
+
+        Parameters
+        ----------
+        a : array_like, shape (3,) or (N, 3)
+            The vectors in the target frame.
+        b : array_like, shape (3,) or (N, 3)
+            The same vectors in the source frame (``R b ≈ a``).
+        weights : array_like, shape (N,), optional
+            Non-negative; at most one may be ``inf``. Default: all 1.
+        return_sensitivity : bool, default False
+            Also return scipy's sensitivity matrix ``mean(w) / ζ · (κ I + B Bᵀ)`` (``B =
+            Σ wᵢ aᵢ bᵢᵀ``, ``ζ``, ``κ`` from its singular values; scipy's Notes). Not defined
+            for one pair or an infinite weight (``ValueError``, as scipy).
+
+        Returns
+        -------
+        rotation : Rotation
+            A single rotation.
+        rssd : numpy.float64
+            ``sqrt(Σ wᵢ |aᵢ − R bᵢ|²)`` at the optimum.
+        sensitivity : ndarray, shape (3, 3)
+            Only with ``return_sensitivity=True``.
+
+        Raises
+        ------
+        ValueError
+            Bad shapes, negative or several infinite weights, a zero primary vector, or
+            ``return_sensitivity`` with one pair or an infinite weight (scipy's messages).
+        numpy.linalg.LinAlgError
+            A non-finite ``a``, ``b`` or NaN weight (scipy's SVD raises it there; on its
+            infinite-weight path scipy returns NaN instead).
+
+        Warns
+        -----
+        UserWarning
+            "Optimal rotation is not uniquely or poorly defined …" (scipy's text and rule:
+            signed singular values ``s₂ + s₃ < 1e-16 s₁``), e.g. for parallel vectors.
         """
-        if return_sensitivity:
-            raise NotImplementedError("return_sensitivity is not supported by armillary")
-        a2 = np.atleast_2d(_f64(a))
-        b2 = np.atleast_2d(_f64(b))
-        if a2.shape[-1] != 3 or a2.ndim != 2:
-            raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a2.shape}")
-        if b2.shape != a2.shape:
+        a0, b0 = _f64(a), _f64(b)
+        a2, b2 = np.atleast_2d(a0), np.atleast_2d(b0)
+        if a2.shape[-1] != 3:
+            raise ValueError(f"Expected input `a` to have shape (3,) or (N, 3), got {a0.shape}")
+        if b2.shape[-1] != 3:
+            raise ValueError(f"Expected input `b` to have shape (3,) or (N, 3), got {b0.shape}")
+        if a2.shape != b2.shape:
             raise ValueError(
                 "Expected inputs `a` and `b` to have same shapes, got "
-                f"{np.shape(a)} and {np.shape(b)} respectively."
+                f"{a0.shape} and {b0.shape} respectively."
             )
+        if a2.ndim > 2:
+            raise ValueError(
+                "Expected inputs `a` and `b` to have shape (3,) or (N, 3), got "
+                f"{a0.shape} and {b0.shape} respectively."
+            )
+        n = len(a2)
         if weights is None:
-            w = np.ones(len(a2))
+            w = np.ones(n)
         else:
             w = _f64(weights)
             if w.ndim != 1:
                 raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
-            if len(a2) > 1 and w.shape[0] != len(a2):
+            if (n > 1 or n == 1 and w.shape[0] != 1) and w.shape[0] != n:
                 raise ValueError(
                     "Expected `weights` to have number of values equal to number of input "
-                    f"vectors, got {w.shape[0]} values and {len(a2)} vectors."
+                    f"vectors, got {w.shape[0]} values and {n} vectors."
                 )
-        if np.any(w < 0):
-            raise ValueError("`weights` may not contain negative values")
-        n_inf = int(np.sum(np.isinf(w)))
+            if np.any(w < 0):
+                raise ValueError("`weights` may not contain negative values")
+        is_inf = np.array([True]) if n == 1 else np.isposinf(w)
+        n_inf = int(np.sum(is_inf))
         if n_inf > 1:
             raise ValueError("Only one infinite weight is allowed")
-        if n_inf == 1 and len(a2) > 1:
-            raise NotImplementedError("infinite weights are not supported by armillary")
-        if len(a2) == 1 and not np.isinf(w).any():
-            # One pair: the shortest arc (scipy does the same and warns nothing here).
-            q = batch.from_to_rotation(b2[0], a2[0])
-            r = Rotation._raw(q)
-            return r, np.float64(np.sqrt(w[0]) * np.linalg.norm(a2[0] - r.apply(b2[0])))
-        out = np.empty(5)
-        _core.batch_align_vectors(
-            np.ascontiguousarray(a2), np.ascontiguousarray(b2), np.ascontiguousarray(w), out
-        )
-        return Rotation._raw(out[:4].copy()), np.float64(out[4])
+        if n_inf == 1 and return_sensitivity:
+            raise ValueError(
+                "Cannot return sensitivity matrix with an infinite weight or one vector pair"
+            )
+        for x, name in ((a2, "a"), (b2, "b")):
+            if not np.all(np.isfinite(x)):
+                raise np.linalg.LinAlgError(f"`{name}` must hold finite numbers (no NaN or inf)")
+        if np.any(np.isnan(w)):
+            raise np.linalg.LinAlgError("`weights` must not contain NaN")
+        a2, b2, w = (np.ascontiguousarray(x) for x in (a2, b2, w))
+        if n_inf == 1:
+            k = int(np.argmax(is_inf))
+            if np.sqrt(a2[k] @ a2[k]) == 0 or np.sqrt(b2[k] @ b2[k]) == 0:
+                raise ValueError("Cannot align zero length primary vectors")
+            out = np.empty(5)
+            _core.batch_align_vectors_primary(a2, b2, w, k, out)
+            return Rotation._raw(out[:4].copy()), np.float64(out[4])
+        out = np.empty(15)
+        _core.batch_align_vectors_with_sensitivity(a2, b2, w, out)
+        if out[5] != 0:
+            warnings.warn(
+                "Optimal rotation is not uniquely or poorly defined for the given sets of vectors.",
+                UserWarning,
+                stacklevel=2,
+            )
+        r = Rotation._raw(out[:4].copy())
+        if return_sensitivity:
+            return r, np.float64(out[4]), out[6:].reshape(3, 3).copy()
+        return r, np.float64(out[4])
 
     # ------------------------------------------------------------------ converters
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> Array:

@@ -82,7 +82,8 @@ fn pairs<T>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<usize, BatchError
 /// Solves Wahba's problem by Davenport's q-method: `q` is the eigenvector of the largest
 /// eigenvalue λ₁ of the symmetric 4x4 matrix `N` built from `B = Σ wᵢ aᵢ bᵢᵀ` (Horn 1987,
 /// "Closed-form solution of absolute orientation using unit quaternions", the matrix `N`),
-/// and the minimum is `Σ wᵢ (|aᵢ|² + |bᵢ|²) − 2λ₁` (clamped at 0).
+/// and the minimum is `Σ wᵢ (|aᵢ|² + |bᵢ|²) − 2λ₁`; `rssd` is computed as the residual
+/// `sqrt(Σ wᵢ |aᵢ − R bᵢ|²)` itself, the same number without the cancellation.
 ///
 /// The eigenvalues of `N` are `s₁+s₂+s₃, s₁−s₂−s₃, −s₁+s₂−s₃, −s₁−s₂+s₃` in terms of the
 /// signed singular values of `B` (Horn 1987, §5; with Kabsch's sign correction `s₃ < 0`
@@ -100,7 +101,7 @@ fn pairs<T>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<usize, BatchError
 /// let s = wahba(&a, &b, &[1.0]).unwrap();
 /// let h = 0.5_f64.sqrt();
 /// assert!((s.quat[2] - h).abs() < 1e-15 && (s.quat[3] - h).abs() < 1e-15);
-/// assert!(s.rssd < 1e-7 && !s.is_poorly_defined());
+/// assert!(s.rssd < 1e-15 && !s.is_poorly_defined());
 /// assert!((s.sensitivity()[2][2] - 0.5).abs() < 1e-15);
 /// ```
 pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T>, BatchError> {
@@ -120,7 +121,7 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T
             }
             sq += bk[i] * bk[i] + ak[i] * ak[i];
         }
-        ssq += wk * sq;
+        ssq += wk * sq; // only to detect overflow: rssd is the residual, below
         wsum += wk;
     }
     if bm.iter().flatten().any(|x| !x.is_finite()) || !ssq.is_finite() {
@@ -158,7 +159,16 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T
         (l[0] + l[2]) * half,
         (l[0] + l[3]) * half,
     ];
-    let rssd = (ssq - T::lit(2.0) * l[0]).max(T::zero()).sqrt();
+    // The residual summed directly: the same number as scipy's `Σ wᵢ(|aᵢ|² + |bᵢ|²) − 2λ₁`
+    // but without its cancellation (which leaves about sqrt(ε Σ wᵢ|aᵢ|²) for an exact fit).
+    let r = Quat::from_array(quat).to_mat3();
+    let mut ssd = T::zero();
+    for k in 0..n {
+        let [wk] = row::<T, 1>(w, k);
+        let d = Vec3::from_array(row::<T, 3>(a, k)) - r.mul_vec(Vec3::from_array(row(b, k)));
+        ssd += wk * d.dot(d);
+    }
+    let rssd = ssd.sqrt();
     Ok(Wahba {
         quat,
         rssd,
@@ -179,7 +189,7 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T
 /// let mut out = [0.0; 5];
 /// align_vectors(&a, &b, &[1.0], &mut out).unwrap();
 /// let h = 0.5_f64.sqrt();
-/// assert!((out[2].abs() - h).abs() < 1e-15 && (out[2] - out[3]).abs() < 1e-15 && out[4] < 1e-7);
+/// assert!((out[2].abs() - h).abs() < 1e-15 && (out[2] - out[3]).abs() < 1e-15 && out[4] < 1e-15);
 /// ```
 pub fn align_vectors<T: Real>(a: &[T], b: &[T], w: &[T], out: &mut [T]) -> BatchResult {
     if out.len() != 5 {
