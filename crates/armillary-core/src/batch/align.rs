@@ -9,6 +9,7 @@
 use super::mean::sym4_eigen;
 use super::rotation::mat3_from_row;
 use super::{check_rows, map1, row, BatchError, BatchResult};
+use crate::rotation::axis_angle::rotvec_to_quat;
 use crate::{Error, Mat3, Quat, Real, Vec3};
 
 /// The solution of Wahba's problem `min_R Σ wᵢ |aᵢ − R bᵢ|²` by Davenport's q-method.
@@ -193,7 +194,10 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T
 /// ```
 pub fn align_vectors<T: Real>(a: &[T], b: &[T], w: &[T], out: &mut [T]) -> BatchResult {
     if out.len() != 5 {
-        return Err(invalid("out", format!("holds {} numbers, not 5", out.len())));
+        return Err(invalid(
+            "out",
+            format!("holds {} numbers, not 5", out.len()),
+        ));
     }
     match wahba(a, b, w) {
         Ok(s) => {
@@ -235,7 +239,10 @@ pub fn align_vectors_with_sensitivity<T: Real>(
     out: &mut [T],
 ) -> BatchResult {
     if out.len() != 15 {
-        return Err(invalid("out", format!("holds {} numbers, not 15", out.len())));
+        return Err(invalid(
+            "out",
+            format!("holds {} numbers, not 15", out.len()),
+        ));
     }
     let s = wahba(a, b, w)?;
     out[..4].copy_from_slice(&s.quat);
@@ -252,39 +259,56 @@ pub fn align_vectors_with_sensitivity<T: Real>(
 }
 
 /// The shortest-arc rotation taking the unit vector `from` to the unit vector `to`:
-/// the angle `atan2(|from × to|, from · to)` about `from × to`. For opposite vectors the
-/// axis is scipy's choice `eᵢ × to` (normalised), `i` the first index of the smallest
-/// `|toᵢ|`; for equal ones the identity. The sign is `w ≥ 0`, as scipy's `from_rotvec`.
+/// the rotation vector `θ n̂`, `θ = atan2(|from × to|, from · to)`, `n̂` along `from × to`.
+/// Written as scipy evaluates it, for the same rounding (and so the same sign of `w` for
+/// half turns, where `w` is ±1e-16): the rotation vector is `(from × to) · θ / sin θ`
+/// (`θ / sin θ = 1 + θ²/6 + 7θ⁴/360 + …`, its Taylor series, below 1e-3 rad); within
+/// 1e-3 rad of a half turn, where `θ / sin θ` is ill-conditioned, it is a half turn about
+/// `n̂` followed by `π − θ` back about `−n̂`. For opposite vectors `n̂` is scipy's choice
+/// `eᵢ × to` (normalised), `i` the first index of the smallest `|toᵢ|`.
 ///
 /// # Examples
 /// ```
 /// use armillary_core::batch::align::shortest_arc;
 /// use armillary_core::Vec3;
-/// let q = shortest_arc(Vec3::new(-1.0, 0.0, 0.0_f64), Vec3::new(1.0, 0.0, 0.0));
+/// let q = shortest_arc(Vec3::new(-1.0, 0.0, 0.0_f64), Vec3::new(1.0, 0.0, 0.0)).unwrap();
 /// assert_eq!([q.x, q.y, q.z], [0.0, 0.0, -1.0]); // 180° about e_y × x = −z
 /// ```
-pub fn shortest_arc<T: Real>(from: Vec3<T>, to: Vec3<T>) -> Quat<T> {
-    let c = from.cross(to);
+pub fn shortest_arc<T: Real>(from: Vec3<T>, to: Vec3<T>) -> crate::Result<Quat<T>> {
+    let tol = T::lit(1e-3);
+    let mut c = from.cross(to);
     let cn = c.length();
-    let theta = cn.atan2(from.dot(to));
-    if cn > T::zero() {
-        return Quat::from_axis_angle(c * (T::one() / cn), theta);
+    let mut theta = cn.atan2(from.dot(to));
+    let mut flip = Quat::identity();
+    if T::PI() - theta < tol {
+        let axis = if cn > T::zero() {
+            c
+        } else {
+            let t = to.to_array().map(|x| x.abs());
+            let i = if t[0] <= t[1] && t[0] <= t[2] {
+                0
+            } else if t[1] <= t[2] {
+                1
+            } else {
+                2
+            };
+            let mut e = [T::zero(); 3];
+            e[i] = T::one();
+            Vec3::from_array(e).cross(to)
+        };
+        let n = axis.length();
+        let unit = Vec3::new(axis.x / n, axis.y / n, axis.z / n);
+        flip = rotvec_to_quat(unit * T::PI())?;
+        theta = T::PI() - theta;
+        c = -c;
     }
-    if theta == T::zero() {
-        return Quat::identity();
-    }
-    let t = to.to_array().map(|x| x.abs());
-    let i = if t[0] <= t[1] && t[0] <= t[2] {
-        0
-    } else if t[1] <= t[2] {
-        1
+    let scale = if theta.abs() < tol {
+        let t2 = theta * theta;
+        T::one() + t2 / T::lit(6.0) + t2 * t2 * T::lit(7.0 / 360.0)
     } else {
-        2
+        theta / theta.sin()
     };
-    let mut e = [T::zero(); 3];
-    e[i] = T::one();
-    let r = Vec3::from_array(e).cross(to);
-    Quat::from_axis_angle(r * (T::one() / r.length()), theta)
+    Ok(rotvec_to_quat(c * scale)? * flip)
 }
 
 /// Wahba's problem with row `primary` as a constraint (scipy's infinite weight, and its
@@ -319,7 +343,10 @@ pub fn align_vectors_primary<T: Real>(
     out: &mut [T],
 ) -> BatchResult {
     if out.len() != 5 {
-        return Err(invalid("out", format!("holds {} numbers, not 5", out.len())));
+        return Err(invalid(
+            "out",
+            format!("holds {} numbers, not 5", out.len()),
+        ));
     }
     let n = pairs(a, b, w)?;
     if primary >= n {
@@ -353,8 +380,11 @@ pub fn align_vectors_primary<T: Real>(
             });
         }
     }
-    let ahat = ap * (T::one() / la);
-    let q_pri = shortest_arc(bp * (T::one() / lb), ahat);
+    // divided (not multiplied by the reciprocal), as scipy, for the same rounding
+    let ahat = Vec3::new(ap.x / la, ap.y / la, ap.z / la);
+    let bhat = Vec3::new(bp.x / lb, bp.y / lb, bp.z / lb);
+    let err = |error| BatchError { index: None, error };
+    let q_pri = shortest_arc(bhat, ahat).map_err(err)?;
     let q = if n == 1 {
         q_pri
     } else {
@@ -365,7 +395,7 @@ pub fn align_vectors_primary<T: Real>(
             sin_sum += wi * ci.cross(ai).dot(ahat);
             cos_sum += wi * (ci.dot(ai) - ci.dot(ahat) * ai.dot(ahat));
         }
-        Quat::from_axis_angle(ahat, sin_sum.atan2(cos_sum)) * q_pri
+        rotvec_to_quat(ahat * sin_sum.atan2(cos_sum)).map_err(err)? * q_pri
     };
     let mut ssd = T::zero();
     for i in 0..n {
@@ -430,7 +460,11 @@ pub fn nearest_rotation_quat<T: Real>(m: &Mat3<T>) -> crate::Result<Quat<T>> {
     if is_orthogonal_like_scipy(m) {
         return Ok(Quat::from_mat3(m));
     }
-    let polar = m.scale(T::one() / det.cbrt()).orthonormalize()?;
+    // scale to determinant 1 in two steps, so that neither det nor its root overflows
+    let unit = m.scale(T::one() / m.max_abs());
+    let polar = unit
+        .scale(T::one() / unit.determinant().cbrt())
+        .orthonormalize()?;
     Ok(Quat::from_mat3(&polar))
 }
 
@@ -476,7 +510,11 @@ mod tests {
         assert!((s.rssd - 2.0).abs() < 1e-15);
         // ζ = 5·1·2 = 10, κ = 6 − 2 − 3 = 1, mean w = 2: sens = 0.2 (I + diag(9, 4, 1))
         let sens = s.sensitivity();
-        assert!(close(&[sens[0][0], sens[1][1], sens[2][2]], &[2.0, 1.0, 0.4], 1e-15));
+        assert!(close(
+            &[sens[0][0], sens[1][1], sens[2][2]],
+            &[2.0, 1.0, 0.4],
+            1e-15
+        ));
         assert!(!s.is_poorly_defined());
     }
 
@@ -518,20 +556,24 @@ mod tests {
         let h = 0.5_f64.sqrt();
         let x = Vec3::new(1.0, 0.0, 0.0);
         let y = Vec3::new(0.0, 1.0, 0.0);
-        let q = shortest_arc(x, y);
+        let q = shortest_arc(x, y).unwrap();
         assert!(close(&q.to_array(), &[0.0, 0.0, h, h], 1e-15));
-        assert_eq!(shortest_arc(x, x).to_array(), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(shortest_arc(x, x).unwrap().to_array(), [0.0, 0.0, 0.0, 1.0]);
         // opposite: the axis e_i × to, i the first smallest |to_i|
         let z = Vec3::new(0.0, 0.0, 1.0);
-        let q = shortest_arc(-z, z);
+        let q = shortest_arc(-z, z).unwrap();
         assert!(close(&q.to_array(), &[0.0, -1.0, 0.0, 0.0], 1e-15));
         let t = Vec3::new(1.0, 2.0, 3.0) * (1.0 / 14.0_f64.sqrt());
-        let q = shortest_arc(-t, t);
+        let q = shortest_arc(-t, t).unwrap();
         let r = [0.0, -3.0 / 13.0_f64.sqrt(), 2.0 / 13.0_f64.sqrt(), 0.0];
         assert!(close(&q.to_array(), &r, 1e-15));
         // nearly opposite: still takes from onto to
         let f = Vec3::new(-1.0, 1e-9, 0.0) * (1.0 / (1.0 + 1e-18_f64).sqrt());
-        assert!(close(&q_rot(shortest_arc(f, x), f), &x.to_array(), 1e-15));
+        assert!(close(
+            &q_rot(shortest_arc(f, x).unwrap(), f),
+            &x.to_array(),
+            1e-15
+        ));
     }
 
     fn q_rot(q: Quat<f64>, v: Vec3<f64>) -> [f64; 3] {
@@ -547,15 +589,26 @@ mod tests {
         let mut out = [0.0; 5];
         align_vectors_primary(&a, &b, &[f64::INFINITY, 1.0], 0, &mut out).unwrap();
         let q = Quat::from_array([out[0], out[1], out[2], out[3]]);
-        assert!(close(&q_rot(q, Vec3::new(1.0, 0.0, 0.0)), &[0.0, 1.0, 0.0], 1e-15));
-        assert!(close(&q_rot(q, Vec3::new(0.0, 0.0, 1.0)), &[1.0, 0.0, 0.0], 1e-15));
+        assert!(close(
+            &q_rot(q, Vec3::new(1.0, 0.0, 0.0)),
+            &[0.0, 1.0, 0.0],
+            1e-15
+        ));
+        assert!(close(
+            &q_rot(q, Vec3::new(0.0, 0.0, 1.0)),
+            &[1.0, 0.0, 0.0],
+            1e-15
+        ));
         assert!(out[4] < 1e-15);
         // one pair with a finite weight: counted, w |a − R b|² = 2 · 1²
         align_vectors_primary(&a[..3], &b[..3], &[2.0], 0, &mut out).unwrap();
         assert!((out[4] - 2.0_f64.sqrt()).abs() < 1e-15);
         // zero primary
         let e = align_vectors_primary(&[0.0; 3], &b[..3], &[1.0], 0, &mut out).unwrap_err();
-        assert_eq!((e.index, e.error), (Some(0), Error::ZeroLength { arg: "a" }));
+        assert_eq!(
+            (e.index, e.error),
+            (Some(0), Error::ZeroLength { arg: "a" })
+        );
     }
 
     #[test]
