@@ -138,6 +138,102 @@ pub fn sin<T: Real>(x: T) -> T {
     sin_cos(x).0
 }
 
+/// `atan2(y, x)` for `y, x ≥ 0` (not both 0), in `[0, π/2]`, without branches.
+///
+/// Method: `z = min/max ∈ [0, 1]`; `atan z = c + atan((z − tan c)/(1 + z tan c))` with the
+/// centre `c = kπ/16 ≤ atan z`, so that the reduced argument is in `[0, tan(π/16) ≈ 0.199]`
+/// (no cancellation in the sum); Taylor series there (to `u^23` in f64,
+/// `u^11` in f32, truncation below a hundredth of an ulp); `π/2 − atan z` when `y > x`.
+/// `c` and `π/2` are added as `hi + lo` pairs. Within 2 ulps of the C library's `atan2`
+/// in the tests (the rounding of `z` is the larger part: half an ulp of `z`, which can be
+/// 1.6 ulps of a result just below 0.5); `atan2_pos(0, 0)` is NaN.
+///
+/// # Examples
+/// ```
+/// use armillary_core::trig::atan2_pos;
+/// assert_eq!(atan2_pos(0.0_f64, 2.0), 0.0);
+/// assert!((atan2_pos(1.0_f64, 1.0) - std::f64::consts::FRAC_PI_4).abs() <= 1.2e-16);
+/// assert!((atan2_pos(3.0_f64, 0.0) - std::f64::consts::FRAC_PI_2).abs() <= 2.3e-16);
+/// ```
+#[inline(always)]
+pub fn atan2_pos<T: Real>(y: T, x: T) -> T {
+    let swap = y > x;
+    let (a, b) = if swap { (x, y) } else { (y, x) };
+    let z = a / b;
+    // The centre c = k π/16 below atan z (k = how many of tan(π/16), tan(π/8), tan(3π/16)
+    // z exceeds): the reduced u is in [0, tan(π/16)] and adds to c without cancellation.
+    let (t1, t2, t3) = (
+        T::lit(0.198_912_367_379_658),
+        T::lit(0.414_213_562_373_095_03),
+        T::lit(0.668_178_637_919_298_9),
+    );
+    let c1 = (
+        T::lit(0.196_349_540_849_362_07),
+        lo::<T>(7.654_042_494_670_958e-18, -5.463_923_750_232_803e-9),
+    );
+    let c2 = (
+        T::lit(core::f64::consts::FRAC_PI_8),
+        lo::<T>(1.530_808_498_934_191_5e-17, -1.092_784_707_168_448_2e-8),
+    );
+    let c3 = (
+        T::lit(0.589_048_622_548_086_2),
+        lo::<T>(2.296_212_748_401_287e-17, -1.490_610_056_850_754_4e-9),
+    );
+    let (pi2, pi2_lo) = (
+        T::lit(core::f64::consts::FRAC_PI_2),
+        lo::<T>(6.123_233_995_736_766e-17, -4.371_138_828_673_793e-8),
+    );
+    let zero = T::zero();
+    let (t, (c, c_lo)) = if z > t3 {
+        (t3, c3)
+    } else if z > t2 {
+        (t2, c2)
+    } else if z > t1 {
+        (t1, c1)
+    } else {
+        (zero, (zero, zero))
+    };
+    let u = (z - t) / (T::one() + z * t);
+    let w = u * u;
+    let p = if is_single::<T>() {
+        horner(w, &ATAN_COEFFS[..5])
+    } else {
+        horner(w, &ATAN_COEFFS)
+    };
+    let r = c + (u + (u * (w * p) + c_lo));
+    if swap {
+        (pi2 - r) + pi2_lo
+    } else {
+        r
+    }
+}
+
+/// The low part of a constant split as `hi + lo`, for f64 or for f32 (whose `hi` is the
+/// constant rounded to f32, so its `lo` differs).
+#[inline(always)]
+fn lo<T: Real>(lo64: f64, lo32: f64) -> T {
+    if is_single::<T>() {
+        T::lit(lo32)
+    } else {
+        T::lit(lo64)
+    }
+}
+
+/// `atan u = u + u·w·(−1/3 + w/5 − …)` with `w = u²`: the coefficients `(−1)^j/(2j + 1)`.
+const ATAN_COEFFS: [f64; 11] = [
+    -1.0 / 3.0,
+    1.0 / 5.0,
+    -1.0 / 7.0,
+    1.0 / 9.0,
+    -1.0 / 11.0,
+    1.0 / 13.0,
+    -1.0 / 15.0,
+    1.0 / 17.0,
+    -1.0 / 19.0,
+    1.0 / 21.0,
+    -1.0 / 23.0,
+];
+
 /// Whether `T` is `f32` (a constant after monomorphisation).
 #[inline(always)]
 fn is_single<T: Real>() -> bool {
@@ -265,6 +361,32 @@ mod tests {
         assert!(s == 0.0 && s.is_sign_negative() && c == 1.0);
         assert!(sin_cos_reduced(f64::NAN).0.is_nan());
         assert!(sin_cos(f64::INFINITY).1.is_nan());
+    }
+
+    #[test]
+    fn atan2_pos_within_two_ulps_of_the_c_library() {
+        let mut worst = 0;
+        let mut worst32 = 0;
+        let xs = samples(1e3, 100_000);
+        for w in xs.windows(2) {
+            let (y, x) = (w[0].abs(), w[1].abs());
+            worst = worst.max(ulps64(atan2_pos(y, x), y.atan2(x)));
+            let (y32, x32) = (y as f32, x as f32);
+            let e = (y32 as f64).atan2(x32 as f64) as f32;
+            worst32 = worst32.max(ulps32(atan2_pos(y32, x32), e));
+        }
+        for (y, x) in [
+            (0.0, 1.0),
+            (1.0, 0.0),
+            (1.0, 1.0),
+            (1e-300, 1.0),
+            (1.0, 1e-300),
+            (0.2, 1.0),
+        ] {
+            worst = worst.max(ulps64(atan2_pos(y, x), f64::atan2(y, x)));
+        }
+        assert!(worst <= 2 && worst32 <= 2, "worst {worst} / {worst32} ulps");
+        assert!(atan2_pos(0.0_f64, 0.0).is_nan());
     }
 
     #[test]

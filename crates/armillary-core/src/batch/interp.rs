@@ -4,8 +4,7 @@
 //! way (`shortest = true`) for slerp and nlerp and along the arcs as given for squad, as the
 //! scalar API does. See [`crate::batch`] for the broadcasting and error rules.
 
-use super::rotation::{check_all, quat_rows};
-use super::{map3, row, BatchResult};
+use super::{map3, map_rows, Arg, BatchResult, RowKernel};
 use crate::interp::quaternion as iq;
 use crate::{Error, Quat, Real};
 
@@ -27,9 +26,27 @@ fn q4<T: Real>(a: [T; 4]) -> Quat<T> {
 /// assert!((out[2] - h).abs() < 1e-15 && (out[3] - h).abs() < 1e-15 && out[6] == 1.0);
 /// ```
 pub fn quat_slerp<T: Real>(p: &[T], q: &[T], t: &[T], out: &mut [T]) -> BatchResult {
-    map3((p, "p"), (q, "q"), (t, "t"), out, |p, q, [t]| {
+    let args = (
+        Arg::<T, 4>(p, "p"),
+        Arg::<T, 4>(q, "q"),
+        Arg::<T, 1>(t, "t"),
+    );
+    map_rows(args, out, Slerp)
+}
+
+/// The row function of [`quat_slerp`].
+struct Slerp;
+
+impl<T: Real> RowKernel<([T; 4], [T; 4], [T; 1]), T, 4> for Slerp {
+    #[inline(always)]
+    fn fast(&self, (p, q, [t]): ([T; 4], [T; 4], [T; 1])) -> ([T; 4], bool) {
+        let (r, valid) = iq::slerp_reduced(q4(p), q4(q), t, true);
+        (r.to_array(), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, (p, q, [t]): ([T; 4], [T; 4], [T; 1])) -> crate::Result<[T; 4]> {
         Ok(iq::slerp(q4(p), q4(q), t, true).to_array())
-    })
+    }
 }
 
 /// Normalised linear interpolation from `p` to `q` at `t` (unclamped), the short way, by
@@ -56,32 +73,36 @@ pub fn quat_squad<T: Real>(
     t: &[T],
     out: &mut [T],
 ) -> BatchResult {
-    let n = out.len() / 4;
-    check_all(
-        &[
-            (q0, 4, "q0"),
-            (q1, 4, "q1"),
-            (a0, 4, "a0"),
-            (b0, 4, "b0"),
-            (t, 1, "t"),
-        ],
-        n,
-    )?;
-    quat_rows(out, |i| {
-        let [tt] = row::<T, 1>(t, i);
-        Ok(iq::squad(
-            q4(row(q0, i)),
-            q4(row(q1, i)),
-            q4(row(a0, i)),
-            q4(row(b0, i)),
-            tt,
-        )
-        .to_array())
-    })
+    let args = (
+        Arg::<T, 4>(q0, "q0"),
+        Arg::<T, 4>(q1, "q1"),
+        Arg::<T, 4>(a0, "a0"),
+        Arg::<T, 4>(b0, "b0"),
+        Arg::<T, 1>(t, "t"),
+    );
+    map_rows(args, out, Squad)
+}
+
+/// The row function of [`quat_squad`].
+struct Squad;
+
+type SquadRow<T> = ([T; 4], [T; 4], [T; 4], [T; 4], [T; 1]);
+
+impl<T: Real> RowKernel<SquadRow<T>, T, 4> for Squad {
+    #[inline(always)]
+    fn fast(&self, (q0, q1, a0, b0, [t]): SquadRow<T>) -> ([T; 4], bool) {
+        let (r, valid) = iq::squad_reduced(q4(q0), q4(q1), q4(a0), q4(b0), t);
+        (r.to_array(), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, (q0, q1, a0, b0, [t]): SquadRow<T>) -> crate::Result<[T; 4]> {
+        Ok(iq::squad(q4(q0), q4(q1), q4(a0), q4(b0), t).to_array())
+    }
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::row;
     use super::*;
 
     #[test]

@@ -5,7 +5,7 @@
 //! computed by the core function named in the doc comment. See [`crate::batch`] for the
 //! broadcasting and error rules.
 
-use super::{check_rows, for_each_row, map1, map2, map_rows, Arg, BatchResult, RowKernel};
+use super::{map1, map2, map_rows, Arg, BatchResult, RowKernel};
 use crate::rotation::euler::EulerSequence;
 use crate::rotation::{axis_angle, euler};
 use crate::{deg_to_rad, rad_to_deg, unity, Error, Mat3, Quat, Real, Vec3};
@@ -332,22 +332,6 @@ impl<T: Real> RowKernel<[T; 3], T, 4> for RotvecToQuat {
         let a = if self.degrees { a.map(deg_to_rad) } else { a };
         Ok(axis_angle::rotvec_to_quat(v3(a))?.to_array())
     }
-}
-
-/// Checks the input lengths of a kernel with inputs of the given row widths.
-pub(crate) fn check_all<T>(inputs: &[(&[T], usize, &'static str)], n: usize) -> BatchResult {
-    for (d, k, name) in inputs {
-        check_rows(d, *k, n, name)?;
-    }
-    Ok(())
-}
-
-/// Runs `f` over `out` rows of 4 (quaternions).
-pub(crate) fn quat_rows<T: Real, F>(out: &mut [T], f: F) -> BatchResult
-where
-    F: Fn(usize) -> crate::Result<[T; 4]> + Sync,
-{
-    for_each_row::<T, 4, _>(out, f)
 }
 
 #[cfg(test)]

@@ -26,6 +26,9 @@ pub fn nlerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Option<Qu
 /// way (`q = −p`, a full 360° turn) has no unique great circle; the one through the
 /// quaternion `(−w, z, −y, x)` ⟂ `p` is used (documented choice).
 pub fn slerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Quat<T> {
+    if let (r, true) = slerp_reduced(p, q, t, shortest) {
+        return r;
+    }
     let q = if shortest && p.dot(q) < T::zero() {
         -q
     } else {
@@ -33,7 +36,7 @@ pub fn slerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Quat<T> {
     };
     let sum = (p + q).norm();
     let diff = (p - q).norm();
-    let theta = T::lit(2.0) * diff.atan2(sum);
+    let theta = T::lit(2.0) * trig::atan2_pos(diff, sum);
     if theta < T::lit(1e-6) {
         return (p * (T::one() - t) + q * t).try_normalize().unwrap_or(p);
     }
@@ -43,8 +46,32 @@ pub fn slerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Quat<T> {
         let (s, c) = trig::sin_cos(t * T::PI());
         return p * c + r * s;
     }
+    // |tθ| beyond the reduced range of the sine (|t| > 3·10⁵), or non-finite input.
     let s = trig::sin(theta);
     p * (trig::sin((T::one() - t) * theta) / s) + q * (trig::sin(t * theta) / s)
+}
+
+/// [`slerp`] without branches, for the batch kernels: the main formula with
+/// [`trig::atan2_pos`] and [`trig::sin_cos_reduced`], and whether it is [`slerp`]'s answer
+/// (θ ≥ 1e-6, not antipodal on the long way, `tθ` and `(1 − t)θ` within
+/// [`trig::reduced_limit`], finite input).
+#[inline(always)]
+pub fn slerp_reduced<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> (Quat<T>, bool) {
+    let q = if shortest && p.dot(q) < T::zero() {
+        -q
+    } else {
+        q
+    };
+    let sum = (p + q).norm();
+    let diff = (p - q).norm();
+    let theta = T::lit(2.0) * trig::atan2_pos(diff, sum);
+    let (a, b) = ((T::one() - t) * theta, t * theta);
+    let limit = trig::reduced_limit::<T>();
+    let valid =
+        (theta >= T::lit(1e-6)) & (sum > T::zero()) & (a.abs() <= limit) & (b.abs() <= limit);
+    let s = trig::sin_cos_reduced(theta).0;
+    let r = p * (trig::sin_cos_reduced(a).0 / s) + q * (trig::sin_cos_reduced(b).0 / s);
+    (r, valid)
 }
 
 /// The lecture's squad control point (with non-uniform key times, the time-scaled form that
@@ -93,6 +120,22 @@ pub fn squad<T: Real>(q0: Quat<T>, q1: Quat<T>, a0: Quat<T>, b0: Quat<T>, t: T) 
     let outer = slerp(q0, q1, t, false);
     let inner = slerp(a0, b0, t, false);
     slerp(outer, inner, T::lit(2.0) * t * (T::one() - t), false)
+}
+
+/// [`squad`] without branches, for the batch kernel: three [`slerp_reduced`], valid when all
+/// three are (then equal to [`squad`]).
+#[inline(always)]
+pub fn squad_reduced<T: Real>(
+    q0: Quat<T>,
+    q1: Quat<T>,
+    a0: Quat<T>,
+    b0: Quat<T>,
+    t: T,
+) -> (Quat<T>, bool) {
+    let (outer, v1) = slerp_reduced(q0, q1, t, false);
+    let (inner, v2) = slerp_reduced(a0, b0, t, false);
+    let (r, v3) = slerp_reduced(outer, inner, T::lit(2.0) * t * (T::one() - t), false);
+    (r, v1 & v2 & v3)
 }
 
 /// Flips signs along a sequence so that each quaternion has a non-negative dot product with
