@@ -262,7 +262,8 @@ def _free_port() -> int:
 def test_demo_command_prints_url_serves_and_stops_on_interrupt():
     pytest.importorskip("viser") if not IN_CI else None
     port = _free_port()
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    # faulthandler: if the demo does not stop, SIGABRT makes it print every thread's stack.
+    env = {**os.environ, "PYTHONUNBUFFERED": "1", "PYTHONFAULTHANDLER": "1"}
     proc = subprocess.Popen(
         [sys.executable, "-m", "armillary.cli", "demo", "--port", str(port)],
         stdout=subprocess.PIPE,
@@ -280,7 +281,12 @@ def test_demo_command_prints_url_serves_and_stops_on_interrupt():
         proc.send_signal(signal.SIGINT)
         # communicate() drains both pipes (an undrained pipe can block the child's last
         # writes); generous timeout for a loaded CI machine.
-        out, err = proc.communicate(timeout=60)
+        try:
+            out, err = proc.communicate(timeout=60)
+        except subprocess.TimeoutExpired:
+            proc.send_signal(signal.SIGABRT)
+            out, err = proc.communicate(timeout=30)
+            pytest.fail(f"the demo did not stop within 60 s of SIGINT; its threads:\n{err[-6000:]}")
         assert proc.returncode == 0, err[-2000:]
     finally:
         if proc.poll() is None:
