@@ -259,6 +259,10 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
+def _default_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_demo_command_prints_url_serves_and_stops_on_interrupt():
     pytest.importorskip("viser") if not IN_CI else None
     port = _free_port()
@@ -270,6 +274,9 @@ def test_demo_command_prints_url_serves_and_stops_on_interrupt():
         stderr=subprocess.PIPE,
         text=True,
         env=env,
+        # As at a terminal: a CI runner that started us in the background passes SIGINT
+        # down as ignored, and Python then never raises KeyboardInterrupt in the child.
+        preexec_fn=_default_sigint,
     )
     try:
         lines = []
