@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import time
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -295,11 +296,22 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
     _OUT_CALLS["trs_matrix"] = lambda o: B.trs_matrix(v, q, s3, out=o)
 
     for name, arm, check, peers, stream, out in ops:
+        # Above N = 10^6, a peer whose rate at a smaller N says one call would take over
+        # PEER_BUDGET seconds is skipped (and named): some take ~20 µs per element.
+        skipped = {
+            pn: _RATES[(np.dtype(dtype).name, name, pn)] * n * 1e-9
+            for pn in peers
+            if n > 10**6
+            and _RATES.get((np.dtype(dtype).name, name, pn), 0.0) * n * 1e-9 > PEER_BUDGET
+        }
+        peers = {pn: pf for pn, pf in peers.items() if pn not in skipped}
         for pn, pf in peers.items():
             check(pf())
         ta = best(arm, n)
         tout = best(lambda: arm_out(name, arm, out), n) if out is not None else float("nan")
         times = {pn: best(pf, n) for pn, pf in peers.items()}
+        for pn, tp in times.items():
+            _RATES[(np.dtype(dtype).name, name, pn)] = tp
         fastest = min(times, key=times.__getitem__) if times else "-"
         ratio = f"{times[fastest] / ta:.1f}x" if times else "-"
         fl = f"{floor(stream):.2f}" if stream else ""
@@ -310,7 +322,10 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
                 name,
                 f"{ta:.2f}",
                 f"{tout:.2f}",
-                " ".join(f"{k}={v:.1f}" for k, v in times.items()),
+                " ".join(
+                    [f"{k}={v:.1f}" for k, v in times.items()]
+                    + [f"{k}=skipped(~{sec:.0f}s/call)" for k, sec in skipped.items()]
+                ),
                 fastest,
                 ratio,
                 fl,
@@ -320,6 +335,11 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
 
 
 _OUT_CALLS: dict[str, Callable[[np.ndarray], Any]] = {}
+
+# ns/element of each (dtype, op, peer) at the last N it ran, and the longest a single peer
+# call may be expected to take (seconds) before it is skipped at a larger N.
+_RATES: dict[tuple[str, str, str], float] = {}
+PEER_BUDGET = 3.0
 
 
 def arm_out(name: str, arm: Callable[[], Any], out: np.ndarray) -> Any:
@@ -362,6 +382,7 @@ def main() -> None:
     ap.add_argument("--big", action="store_true", help="also N = 10^7")
     ap.add_argument("--quick", action="store_true", help="only N = 10^3 and 10^5")
     args = ap.parse_args()
+    print(f"load average at start: {os.getloadavg()}")
     sizes = [10**3, 10**5] if args.quick else [10**3, 10**6] + ([10**7] if args.big else [])
     print(
         "N | dtype | op | armillary ns/el | armillary out= ns/el | peers ns/el | fastest peer |"
@@ -375,6 +396,7 @@ def main() -> None:
     print("\nscalar call latency (ns/call): op | armillary | PyGLM | PyGLM/armillary")
     for r in scalar_table():
         print(" | ".join(r))
+    print(f"load average at end: {os.getloadavg()}")
 
 
 def _bind_out_calls(n: int, dtype: type) -> None:
