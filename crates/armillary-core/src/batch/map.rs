@@ -86,8 +86,9 @@ impl<T: Copy + Sync, const K: usize> Args<T> for Arg<'_, T, K> {
     #[inline(always)]
     unsafe fn row_unchecked(&self, i: usize) -> [T; K] {
         debug_assert!((i + 1) * K <= self.0.len());
-        // SAFETY: the caller guarantees that row i is inside the slice.
-        core::array::from_fn(|k| unsafe { *self.0.get_unchecked(i * K + k) })
+        // SAFETY: the caller guarantees that row i (K numbers from i·K) is inside the slice;
+        // `[T; K]` has the alignment of `T`.
+        unsafe { self.0.as_ptr().add(i * K).cast::<[T; K]>().read() }
     }
 }
 

@@ -196,8 +196,10 @@ pub fn euler_to_quat_reduced<T: Real>(angles: [T; 3], seq: EulerSequence) -> (Qu
 
 #[inline(always)]
 fn euler_quat_with<T: Real, const REDUCED: bool>(angles: [T; 3], seq: EulerSequence) -> Quat<T> {
-    let [q1, q2, q3] =
-        core::array::from_fn(|i| axis_quat_with::<T, REDUCED>(seq.axes[i], angles[i]));
+    // (not `array::from_fn`: its closure, holding the sine, is not always inlined)
+    let q1 = axis_quat_with::<T, REDUCED>(seq.axes[0], angles[0]);
+    let q2 = axis_quat_with::<T, REDUCED>(seq.axes[1], angles[1]);
+    let q3 = axis_quat_with::<T, REDUCED>(seq.axes[2], angles[2]);
     if seq.intrinsic {
         q1 * q2 * q3
     } else {
