@@ -99,14 +99,7 @@ pub fn quat_to_matrix<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 /// [`axis_angle::mat3_to_quat`]); with `None` it is not (as scipy's `from_matrix`, a
 /// non-orthogonal input then gives the quaternion of Shoemake's formula, normalised).
 pub fn matrix_to_quat<T: Real>(m: &[T], tol: Option<T>, out: &mut [T]) -> BatchResult {
-    map1(m, "m", out, move |a: [T; 9]| {
-        let m = mat3_from_row(a);
-        Ok(match tol {
-            Some(t) => axis_angle::mat3_to_quat(&m, "m", t)?,
-            None => Quat::from_mat3(&m),
-        }
-        .to_array())
-    })
+    map_rows(Arg::<T, 9>(m, "m"), out, MatrixToQuat { tol })
 }
 
 /// Hamilton products `a ⊗ b` (`b` applies first).
@@ -283,6 +276,33 @@ impl<T: Real> RowKernel<[T; 4], T, 9> for QuatToMatrix {
             None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
             None => Err(Error::ZeroLength { arg: "q" }),
         }
+    }
+}
+
+/// The row function of [`matrix_to_quat`]: the check as [`Mat3::is_rotation`] (no error
+/// text built in the loop), the errors by [`axis_angle::mat3_to_quat`].
+struct MatrixToQuat<T> {
+    tol: Option<T>,
+}
+
+impl<T: Real> RowKernel<[T; 9], T, 4> for MatrixToQuat<T> {
+    #[inline(always)]
+    fn fast(&self, a: [T; 9]) -> ([T; 4], bool) {
+        let m = mat3_from_row(a);
+        let valid = match self.tol {
+            Some(t) => m.is_rotation(t),
+            None => true,
+        };
+        (Quat::from_mat3(&m).to_array(), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, a: [T; 9]) -> crate::Result<[T; 4]> {
+        let m = mat3_from_row(a);
+        Ok(match self.tol {
+            Some(t) => axis_angle::mat3_to_quat(&m, "m", t)?,
+            None => Quat::from_mat3(&m),
+        }
+        .to_array())
     }
 }
 

@@ -122,6 +122,7 @@ impl<T: Real> Mat3<T> {
         self.m.iter().all(|e| e.is_finite())
     }
     /// Orthonormality error `max |MᵀM − I|` (0 for an exact rotation or reflection).
+    #[inline]
     pub fn orthonormality_error(&self) -> T {
         (self.transpose() * *self - Self::identity()).max_abs()
     }
@@ -130,6 +131,7 @@ impl<T: Real> Mat3<T> {
         self.is_finite() && self.orthonormality_error() <= tol
     }
     /// True when `max |MᵀM − I| ≤ tol` and `det > 0`: a proper rotation.
+    #[inline]
     pub fn is_rotation(&self, tol: T) -> bool {
         self.is_finite() && self.orthonormality_error() <= tol && self.determinant() > T::zero()
     }
