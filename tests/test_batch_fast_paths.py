@@ -1,0 +1,159 @@
+"""The batch kernels' branch-free fast forms agree with the checked scalar forms, bit for bit.
+
+Many rows go through the vectorised fast form of a kernel, and a block of 64 rows holding a
+special row (zero, tiny, huge, NaN, antipodal, ...) is recomputed by the checked form. A
+single row always takes the checked form. So every row of a many-row call must equal the
+same row computed alone — which tests the fast form, the block fallback and the boundaries
+(special rows are put at the first, last and middle positions of blocks).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from armillary import batch as B
+
+# Positions around the 64-row block boundaries and the ends.
+SPECIAL_AT = [0, 1, 62, 63, 64, 65, 127, 128, 199]
+
+
+def _rows_alone(f, *arrays):
+    """f applied to each row alone (the checked path), stacked."""
+    n = len(arrays[0])
+    return np.stack([f(*(a[i] for a in arrays)) for i in range(n)])
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> None:
+    assert a.shape == b.shape
+    both_nan = np.isnan(a) & np.isnan(b)
+    assert np.array_equal(a[~both_nan], b[~both_nan]), np.abs(a - b)[~both_nan].max()
+
+
+def _with_specials(base: np.ndarray, specials: list[np.ndarray]) -> np.ndarray:
+    out = base.copy()
+    for pos, s in zip(SPECIAL_AT, specials * len(SPECIAL_AT)):
+        out[pos] = s
+    return out
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_rotvec_to_quat_fast_rows_equal_checked_rows(dtype):
+    rng = np.random.default_rng(1)
+    v = rng.normal(size=(200, 3)) * 2.0
+    specials = [
+        np.zeros(3),
+        np.array([1e-9, 0.0, 0.0]),  # the series below θ = 1e-3
+        np.array([0.0, 1e-3, 0.0]),  # at the series threshold
+        np.array([4e6, 0.0, 0.0]),  # half angle beyond the reduced range (f32 and f64)
+        np.array([1e200, 1.0, 0.0]),  # |v|² overflows (f64); inf in f32
+        np.array([np.nan, 0.0, 0.0]),
+        np.array([np.pi, 0.0, 0.0]),
+    ]
+    with np.errstate(over="ignore"):  # 1e200 is inf in float32
+        v = _with_specials(v, specials).astype(dtype)
+    _same_bits(B.rotvec_to_quat(v), _rows_alone(B.rotvec_to_quat, v))
+    deg = _rows_alone(lambda r: B.rotvec_to_quat(r, True), v)
+    _same_bits(B.rotvec_to_quat(v, degrees=True), deg)
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+@pytest.mark.parametrize("seq", ["xyz", "ZXZ", "yxz"])
+def test_euler_to_quat_fast_rows_equal_checked_rows(dtype, seq):
+    rng = np.random.default_rng(2)
+    a = rng.uniform(-7, 7, size=(200, 3))
+    specials = [
+        np.array([3e6, 0.1, 0.2]),  # beyond the reduced range of the sine
+        np.array([0.0, np.nan, 0.0]),
+        np.array([-0.0, 0.0, 0.0]),
+        np.array([np.pi / 2, np.pi / 2, -np.pi / 2]),
+    ]
+    a = _with_specials(a, specials).astype(dtype)
+    _same_bits(B.quat_from_euler(a, seq), _rows_alone(lambda r: B.quat_from_euler(r, seq), a))
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_quat_to_matrix_fast_rows_equal_checked_rows_and_errors(dtype):
+    rng = np.random.default_rng(3)
+    q = rng.normal(size=(200, 4))
+    specials = [np.array([np.nan, 0, 0, 1.0]), np.array([1e-15, 0, 0, 0]), np.array([3.0, 0, 0, 4])]
+    q = _with_specials(q, specials).astype(dtype)
+    _same_bits(B.quat_to_matrix(q), _rows_alone(B.quat_to_matrix, q))
+    q[130] = 0.0  # a zero quaternion: an error naming the lowest such row
+    q[150] = 0.0
+    with pytest.raises(ValueError, match="130"):
+        B.quat_to_matrix(q)
+
+
+def test_matrix_to_quat_validated_fast_rows_equal_checked_rows_and_errors():
+    rng = np.random.default_rng(4)
+    q = rng.normal(size=(200, 4))
+    m = B.quat_to_matrix(q)
+    m[64] = np.nan
+    _same_bits(B.matrix_to_quat(m), _rows_alone(B.matrix_to_quat, m))
+    m[65] = np.diag([1.0, 1.0, -1.0])  # a reflection
+    with pytest.raises(ValueError, match="65"):
+        B.matrix_to_quat(m)
+    m[65, 0, 0] = 1.5  # not orthonormal
+    with pytest.raises(ValueError, match="65"):
+        B.matrix_to_quat(m)
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_slerp_and_squad_fast_rows_equal_checked_rows(dtype):
+    rng = np.random.default_rng(5)
+    p = rng.normal(size=(200, 4))
+    p /= np.linalg.norm(p, axis=1, keepdims=True)
+    q = rng.normal(size=(200, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    t = rng.uniform(-0.5, 1.5, 200)
+    for pos in SPECIAL_AT[::3]:
+        q[pos] = p[pos]  # θ = 0: the near-parallel fallback
+    q[63] = -p[63]  # antipodal: the short way is θ = 0
+    q[64] = p[64] + 1e-9  # θ ≈ 1e-9 < 1e-6
+    t[65] = 1e7  # tθ beyond the reduced range
+    t[1] = np.nan
+    p, q, t = p.astype(dtype), q.astype(dtype), t.astype(dtype)
+    _same_bits(B.quat_slerp(p, q, t), _rows_alone(B.quat_slerp, p, q, t))
+    a0, b0 = B.quat_slerp(p, q, 0.3), B.quat_slerp(p, q, 0.6)
+    _same_bits(B.quat_squad(p, q, a0, b0, t), _rows_alone(B.quat_squad, p, q, a0, b0, t))
+
+
+def test_parallel_chunks_with_special_rows_equal_checked_rows():
+    # above the threshold for rayon (2^15 rows): several chunks, specials near their seams
+    n = 70_001
+    rng = np.random.default_rng(6)
+    v = rng.normal(size=(n, 3))
+    idx = [0, 4095, 4096, 17_500, 35_000, 52_501, n - 1]
+    v[idx] = [
+        [0.0, 0.0, 0.0],
+        [5e6, 0, 0],
+        [np.nan, 0, 0],
+        [1e-12, 0, 0],
+        [0, 1e300, 0],
+        [1, 2, 3],
+        [0, 0, 0],
+    ]
+    fast = B.rotvec_to_quat(v)
+    _same_bits(fast[idx], _rows_alone(B.rotvec_to_quat, v[idx]))
+    sample = rng.integers(0, n, 300)
+    _same_bits(fast[sample], _rows_alone(B.rotvec_to_quat, v[sample]))
+
+
+@pytest.mark.parametrize(
+    ("dtype", "angles", "tol"),
+    [
+        (np.float64, [0.5, 700.0, 2.5e6, 4e6, 1e12], 1e-15),
+        (np.float32, [0.5, 700.0, 2500.0, 7000.0, 1e6], 2e-7),
+    ],
+)
+def test_rotvec_and_euler_of_large_angles_match_the_c_library(dtype, angles, tol):
+    # Beyond the reduced range of armillary's sine (1e6 rad in f64, 3000 rad in f32 for the
+    # half angle) the C library's is used; either way the result is the true one.
+    a = np.array(angles, dtype)
+    h = a.astype(np.float64) / 2
+    want = np.stack([np.sin(h), np.zeros_like(h), np.zeros_like(h), np.cos(h)], axis=1)
+    rv = np.stack([a, np.zeros_like(a), np.zeros_like(a)], axis=1)
+    for got in (B.rotvec_to_quat(rv), B.quat_from_euler(rv, "xyz")):
+        assert got.dtype == dtype
+        np.testing.assert_allclose(got, want, rtol=0, atol=tol)
