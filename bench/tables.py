@@ -1,0 +1,115 @@
+# ruff: noqa: E501  (markdown rows)
+"""Markdown tables for docs/performance.md from one or more logs of bench_batch.py.
+
+    python bench/tables.py run1.log run2.log run3.log > tables.md
+
+Each number is the best (lowest ns/element) over the logs given, for armillary and for every
+peer separately; speed-ups and floor ratios are computed from those bests. Rows a log does
+not have (e.g. N = 10^7 from a run without ``--big``) come from the logs that have them.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from collections import defaultdict
+
+Key = tuple[str, str, str]  # (N, dtype, op)
+
+
+def parse(
+    paths: list[str],
+) -> tuple[dict[Key, dict[str, float]], dict[Key, set[str]], dict[str, list[float]]]:
+    best: dict[Key, dict[str, float]] = defaultdict(dict)
+    skipped: dict[Key, set[str]] = defaultdict(set)
+    scalar: dict[str, list[float]] = {}
+    for path in paths:
+        in_scalar = False
+        for line in open(path, encoding="utf-8"):
+            cells = [c.strip() for c in line.rstrip("\n").split("|")]
+            if line.startswith("scalar call latency"):
+                in_scalar = True
+                continue
+            if in_scalar and len(cells) == 4:
+                a, g = float(cells[1]), float(cells[2])
+                old = scalar.get(cells[0], [a, g])
+                scalar[cells[0]] = [min(old[0], a), min(old[1], g)]
+                continue
+            if len(cells) != 9 or not re.match(r"\d\.?\d*e\+\d\d", cells[0]):
+                continue
+            key = (cells[0], cells[1], cells[2])
+            row = best[key]
+            _keep_min(row, "armillary", cells[3])
+            _keep_min(row, "armillary out=", cells[4])
+            _keep_min(row, "floor", cells[8])
+            for item in cells[5].split():
+                name, value = item.split("=", 1)
+                if value.startswith("skipped"):
+                    skipped[key].add(name)
+                else:
+                    _keep_min(row, name, value)
+    return best, skipped, scalar
+
+
+def _keep_min(row: dict[str, float], name: str, value: str) -> None:
+    if value and value != "nan":
+        row[name] = min(row.get(name, float("inf")), float(value))
+
+
+def fmt(x: float) -> str:
+    return f"{x:.3g}" if x < 10 else f"{x:.1f}" if x < 1000 else f"{x:.0f}"
+
+
+def table(
+    best: dict[Key, dict[str, float]], skipped: dict[Key, set[str]], n: str, dtype: str
+) -> list[str]:
+    f64 = dtype == "float64"
+    head = "| op | armillary | armillary out= | peers | fastest peer | speed-up (fresh; out=) |"
+    head += (
+        " vs scipy | copy floor | out= / floor |"
+        if f64
+        else " copy floor | out= / floor | f32 / f64 (out=) |"
+    )
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    for (kn, kd, op), row in best.items():
+        if (kn, kd) != (n, dtype):
+            continue
+        a, ao = row["armillary"], row.get("armillary out=", float("nan"))
+        peers = {k: v for k, v in row.items() if k not in ("armillary", "armillary out=", "floor")}
+        peer_text = ", ".join(f"{k} {fmt(v)}" for k, v in peers.items())
+        peer_text += "".join(f", {k} skipped" for k in sorted(skipped.get((kn, kd, op), ())))
+        if peers:
+            fast = min(peers, key=peers.__getitem__)
+            speed = f"{peers[fast] / a:.1f}x; {peers[fast] / ao:.1f}x"
+        else:
+            fast, speed = "–", "–"
+        floor = row.get("floor")
+        fl = (fmt(floor), f"{ao / floor:.2f}") if floor else ("", "")
+        cells = [op, fmt(a), fmt(ao), peer_text or "–", fast, speed]
+        if f64:
+            cells.append(f"{peers['scipy'] / a:.1f}x" if "scipy" in peers else "")
+            cells += list(fl)
+        else:
+            other = best.get((kn, "float64", op), {}).get("armillary out=")
+            cells += list(fl) + [f"{ao / other:.2f}" if other else ""]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
+def main() -> None:
+    best, skipped, scalar = parse(sys.argv[1:])
+    sizes = sorted({k[0] for k in best}, key=float)
+    for n in sizes:
+        for dtype in ("float64", "float32"):
+            if any(k[:2] == (n, dtype) for k in best):
+                print(f"\nN = {n}, {dtype}:\n")
+                print("\n".join(table(best, skipped, n, dtype)))
+    if scalar:
+        print("\nScalar calls, ns per call (best over the logs):\n")
+        print("| call | armillary | PyGLM | PyGLM / armillary |\n|---|---|---|---|")
+        for name, (a, g) in scalar.items():
+            print(f"| `{name}` | {a:.0f} | {g:.0f} | {g / a:.2f}x |")
+
+
+if __name__ == "__main__":
+    main()
