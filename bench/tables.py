@@ -76,8 +76,11 @@ def table(
             continue
         a, ao = row["armillary"], row.get("armillary out=", float("nan"))
         peers = {k: v for k, v in row.items() if k not in ("armillary", "armillary out=", "floor")}
-        peer_text = ", ".join(f"{k} {fmt(v)}" for k, v in peers.items())
-        peer_text += "".join(f", {k} skipped" for k in sorted(skipped.get((kn, kd, op), ())))
+        # a peer skipped in one run but measured in another is shown measured
+        gone = sorted(set(skipped.get((kn, kd, op), ())) - set(peers))
+        peer_text = ", ".join(
+            [f"{k} {fmt(v)}" for k, v in peers.items()] + [f"{k} skipped" for k in gone]
+        )
         if peers:
             fast = min(peers, key=peers.__getitem__)
             speed = f"{peers[fast] / a:.1f}x; {peers[fast] / ao:.1f}x"
