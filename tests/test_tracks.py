@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation, Slerp
 
-from armillary import Quaternion, QuatTrack, Vec3Track
+from armillary import Quaternion, QuatTrack, SquadSpline, Vec3Track
 from conftest import same_rotation
 
 T = [0.0, 1.0, 3.0, 4.0]
@@ -95,3 +95,34 @@ def test_bad_input():
         Vec3Track([[0, 1]], V[:2])
     with pytest.raises(ValueError, match="zero length"):
         QuatTrack([0, 1], [(0, 0, 0, 1), (0, 0, 0, 0)])
+
+
+@pytest.mark.parametrize("mode", ["linear", "step", "cubic"])
+@pytest.mark.parametrize("wrap", ["clamp", "loop", "ping_pong"])
+def test_arrays_of_times_equal_single_times_bit_for_bit(mode, wrap):
+    # Arrays of times take the two-pass sampler (gather keys, then one vectorised slerp or
+    # squad pass, in chunks of 4096, in parallel); one time takes QuatTrack.sample.
+    rng = np.random.default_rng(7)
+    keys = rng.normal(size=(12, 4)) * rng.uniform(0.5, 2.0, (12, 1))  # not unit: kept as given
+    times = np.cumsum(rng.uniform(0.1, 1.0, 12))
+    tr = QuatTrack(times, keys, mode, wrap=wrap)
+    ts = np.concatenate(
+        [
+            rng.uniform(times[0] - 3, times[-1] + 3, 9000),  # several chunks, both ends
+            times,  # exactly at keys
+            [times[0], times[-1], times[-1] + 1e-12, times[0] - 1e-12],
+        ]
+    )
+    got = tr(ts)
+    one = np.array([np.asarray(tr(float(t))) for t in ts])
+    assert np.array_equal(got, one)
+
+
+def test_squad_spline_arrays_of_times_equal_single_times_bit_for_bit():
+    rng = np.random.default_rng(8)
+    keys = rng.normal(size=(30, 4))
+    times = np.cumsum(rng.uniform(0.05, 1.0, 30))
+    s = SquadSpline(times, keys)
+    ts = np.concatenate([rng.uniform(times[0] - 1, times[-1] + 1, 10_000), times])
+    got = s(ts)
+    assert np.array_equal(got, np.array([np.asarray(s(float(t))) for t in ts]))

@@ -51,6 +51,36 @@ where
     Ok(PyArray1::from_vec(py, out).reshape(shape)?.into_any())
 }
 
+/// As [`dispatch`] for the rotation splines, whose arrays of times are sampled by their
+/// core `sample_many` (gather, then one vectorised interpolation pass).
+fn dispatch_rotations<'py, F, M>(
+    py: Python<'py>,
+    t: &Bound<'py, PyAny>,
+    f: F,
+    many: M,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    F: Fn(f64) -> [f64; 4] + Sync,
+    M: Fn(&[f64], &mut [f64]) -> armillary_core::batch::BatchResult + Sync,
+{
+    if t.extract::<f64>().is_ok() {
+        return dispatch(py, t, "t", f, wrap_q);
+    }
+    let a = f64_array(t, "t")?;
+    let mut shape = a.shape().to_vec();
+    let ts = a.as_slice()?.to_vec();
+    if ts.iter().any(|v| !v.is_finite()) {
+        return Err(PyValueError::new_err(
+            "t must be finite (got NaN or infinity)",
+        ));
+    }
+    let mut out = vec![0.0; ts.len() * 4];
+    py.detach(|| many(&ts, &mut out))
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    shape.push(4);
+    Ok(PyArray1::from_vec(py, out).reshape(shape)?.into_any())
+}
+
 fn wrap_v3(py: Python<'_>, a: [f64; 3]) -> PyResult<Bound<'_, PyAny>> {
     Ok(Bound::new(py, PyVector3::wrap(Vec3::from_array(a)))?.into_any())
 }
@@ -220,7 +250,12 @@ impl PySquadSpline {
     }
     /// The orientation at time(s) `t` (clamped to the key range).
     fn __call__<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        dispatch(py, t, "t", |x| self.inner.sample(x).to_array(), wrap_q)
+        dispatch_rotations(
+            py,
+            t,
+            |x| self.inner.sample(x).to_array(),
+            |ts, out| self.inner.sample_many(ts, out),
+        )
     }
     #[getter]
     fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
@@ -564,7 +599,12 @@ impl PyQuatTrack {
     }
     /// The rotation at time(s) `t`.
     fn __call__<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
-        dispatch(py, t, "t", |x| self.inner.sample(x).to_array(), wrap_q)
+        dispatch_rotations(
+            py,
+            t,
+            |x| self.inner.sample(x).to_array(),
+            |ts, out| self.inner.sample_many(ts, out),
+        )
     }
 }
 

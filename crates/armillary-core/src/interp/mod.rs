@@ -18,7 +18,38 @@ pub mod quaternion;
 pub mod rotation_spline;
 pub mod track;
 
+use crate::batch::{BatchError, BatchResult};
 use crate::{Error, Quat, Real, Result};
+use rayon::prelude::*;
+
+/// Samples per gather-and-interpolate pass of [`sample_chunked`] (the gathered keys stay in
+/// the core's caches).
+const SAMPLE_CHUNK: usize = 4096;
+
+/// Runs `run(times, out)` over chunks of [`SAMPLE_CHUNK`] times (rows of 4 in `out`), in
+/// parallel when there are several; the two-pass samplers of the rotation splines gather the
+/// keys of a chunk, then interpolate the whole chunk with a vectorised batch kernel.
+pub(crate) fn sample_chunked<T: Real>(
+    ts: &[T],
+    out: &mut [T],
+    run: impl Fn(&[T], &mut [T]) -> BatchResult + Sync,
+) -> BatchResult {
+    if out.len() != 4 * ts.len() {
+        return Err(BatchError {
+            index: None,
+            error: Error::Invalid {
+                arg: "out",
+                detail: format!("holds {} numbers for {} times", out.len(), ts.len()),
+            },
+        });
+    }
+    if ts.len() <= SAMPLE_CHUNK {
+        return run(ts, out);
+    }
+    out.par_chunks_mut(4 * SAMPLE_CHUNK)
+        .zip(ts.par_chunks(SAMPLE_CHUNK))
+        .try_for_each(|(o, t)| run(t, o))
+}
 
 /// Checks that key times are finite and strictly increasing, and that there are at least
 /// `min` of them; the error names `arg`.

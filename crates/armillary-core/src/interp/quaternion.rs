@@ -218,6 +218,56 @@ impl<T: Real> SquadSpline<T> {
         let (i, u) = locate(&self.times, t);
         squad(self.keys[i], self.keys[i + 1], self.a[i], self.b[i], u)
     }
+
+    /// [`SquadSpline::sample`] at every time of `ts`, into `out` (rows of 4), the same bits:
+    /// the segments and keys of a chunk of times are gathered first, then the chunk is
+    /// interpolated by the vectorised [`crate::batch::interp::quat_squad`].
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::{interp::quaternion::SquadSpline, Quat};
+    /// let keys = [Quat::identity(), Quat::new(0.0, 0.0, 1.0, 1.0_f64), Quat::new(0.0, 1.0, 0.0, 0.0)];
+    /// let s = SquadSpline::new(&[0.0, 1.0, 2.0], &keys).unwrap();
+    /// let ts = [-1.0, 0.3, 1.0, 1.7, 5.0];
+    /// let mut out = [0.0; 20];
+    /// s.sample_many(&ts, &mut out).unwrap();
+    /// for (k, t) in ts.iter().enumerate() {
+    ///     assert_eq!(&out[4 * k..4 * k + 4], &s.sample(*t).to_array());
+    /// }
+    /// ```
+    pub fn sample_many(&self, ts: &[T], out: &mut [T]) -> crate::batch::BatchResult {
+        let n = self.times.len();
+        let (t0, t1) = (self.times[0], self.times[n - 1]);
+        super::sample_chunked(ts, out, |ts, out| {
+            let m = ts.len();
+            let mut g = vec![T::zero(); 17 * m];
+            let (q0, g) = g.split_at_mut(4 * m);
+            let (q1, g) = g.split_at_mut(4 * m);
+            let (a0, g) = g.split_at_mut(4 * m);
+            let (b0, u) = g.split_at_mut(4 * m);
+            for (k, &t) in ts.iter().enumerate() {
+                // clamped times are overwritten below; any segment will do for them
+                let (i, uk) = if t <= t0 || t >= t1 {
+                    (0, T::zero())
+                } else {
+                    locate(&self.times, t)
+                };
+                let r = 4 * k..4 * k + 4;
+                q0[r.clone()].copy_from_slice(&self.keys[i].to_array());
+                q1[r.clone()].copy_from_slice(&self.keys[i + 1].to_array());
+                a0[r.clone()].copy_from_slice(&self.a[i].to_array());
+                b0[r].copy_from_slice(&self.b[i].to_array());
+                u[k] = uk;
+            }
+            crate::batch::interp::quat_squad(q0, q1, a0, b0, u, out)?;
+            for (k, &t) in ts.iter().enumerate() {
+                if t <= t0 || t >= t1 {
+                    out[4 * k..4 * k + 4].copy_from_slice(&self.sample(t).to_array());
+                }
+            }
+            Ok(())
+        })
+    }
 }
 
 #[cfg(test)]

@@ -266,6 +266,64 @@ impl<T: Real> QuatTrack<T> {
             _ => slerp(self.values[i], self.values[i + 1], u, true),
         }
     }
+
+    /// [`QuatTrack::sample`] at every time of `ts`, into `out` (rows of 4), the same bits.
+    /// Linear and squad tracks gather the keys of a chunk of times first and interpolate the
+    /// chunk with a vectorised batch kernel; step and Hermite tracks sample one by one.
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::interp::track::{Interpolation, QuatTrack, Wrap};
+    /// use armillary_core::Quat;
+    /// let keys = [Quat::identity(), Quat::new(0.0, 0.0, 1.0, 1.0_f64), Quat::new(0.0, 1.0, 0.0, 0.0)];
+    /// let tr = QuatTrack::new(&[0.0, 1.0, 2.0], &keys, Interpolation::Linear, Wrap::Loop).unwrap();
+    /// let ts = [-0.5, 0.25, 1.0, 1.5, 2.0, 7.25];
+    /// let mut out = [0.0; 24];
+    /// tr.sample_many(&ts, &mut out).unwrap();
+    /// for (k, t) in ts.iter().enumerate() {
+    ///     assert_eq!(&out[4 * k..4 * k + 4], &tr.sample(*t).to_array());
+    /// }
+    /// ```
+    pub fn sample_many(&self, ts: &[T], out: &mut [T]) -> crate::batch::BatchResult {
+        let n = self.times.len();
+        let one_by_one = n == 1 || self.hermite.is_some() || self.interp == Interpolation::Step;
+        if one_by_one && self.squad.is_none() {
+            return crate::batch::for_each_row::<T, 4, _>(out, |k| {
+                Ok(self.sample(ts[k]).to_array())
+            });
+        }
+        let (t0, t1) = (self.times[0], self.times[n - 1]);
+        super::sample_chunked(ts, out, |ts, out| {
+            let tw: Vec<T> = ts
+                .iter()
+                .map(|&t| wrap_time(t, t0, t1, self.wrap))
+                .collect();
+            if let Some(s) = &self.squad {
+                return s.sample_many(&tw, out);
+            }
+            let m = ts.len();
+            let mut g = vec![T::zero(); 9 * m];
+            let (p, g) = g.split_at_mut(4 * m);
+            let (q, u) = g.split_at_mut(4 * m);
+            for (k, &t) in tw.iter().enumerate() {
+                let (i, uk) = if t >= t1 {
+                    (0, T::zero())
+                } else {
+                    locate(&self.times, t)
+                };
+                p[4 * k..4 * k + 4].copy_from_slice(&self.values[i].to_array());
+                q[4 * k..4 * k + 4].copy_from_slice(&self.values[i + 1].to_array());
+                u[k] = uk.max(T::zero()).min(T::one());
+            }
+            crate::batch::interp::quat_slerp(p, q, u, out)?;
+            for (k, &t) in ts.iter().enumerate() {
+                if tw[k] >= t1 {
+                    out[4 * k..4 * k + 4].copy_from_slice(&self.sample(t).to_array());
+                }
+            }
+            Ok(())
+        })
+    }
 }
 
 #[cfg(test)]
