@@ -157,3 +157,22 @@ def test_rotvec_and_euler_of_large_angles_match_the_c_library(dtype, angles, tol
     for got in (B.rotvec_to_quat(rv), B.quat_from_euler(rv, "xyz")):
         assert got.dtype == dtype
         np.testing.assert_allclose(got, want, rtol=0, atol=tol)
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_quat_to_rotvec_fast_rows_equal_checked_rows(dtype):
+    rng = np.random.default_rng(9)
+    q = rng.normal(size=(200, 4))
+    specials = [
+        np.array([0.0, 0.0, 0.0, 1.0]),  # identity: the zero vector part takes the checked path
+        np.array([1e-30, 0.0, 0.0, 1.0]),  # |v|² below the sqrt range (f64); 0 in f32
+        np.array([0.0, 1.0, 0.0, -0.0]),  # 180°, w = −0
+        np.array([0.3, -0.2, 0.1, -0.9]),  # w < 0: the w ≥ 0 representative
+        np.array([np.nan, 0.0, 0.0, 1.0]),
+        np.array([1e200, 0.0, 0.0, 1.0]),  # |v|² overflows (f64); inf in f32
+    ]
+    with np.errstate(over="ignore"):
+        q = _with_specials(q, specials).astype(dtype)
+    _same_bits(B.quat_to_rotvec(q), _rows_alone(B.quat_to_rotvec, q))
+    deg = _rows_alone(lambda r: B.quat_to_rotvec(r, True), q)
+    _same_bits(B.quat_to_rotvec(q, degrees=True), deg)

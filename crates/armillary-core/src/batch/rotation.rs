@@ -160,10 +160,7 @@ pub fn quat_log<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 /// Rotation vectors (angle ≤ π; degrees when `degrees`) of non-zero quaternions, by
 /// [`axis_angle::quat_to_rotvec`].
 pub fn quat_to_rotvec<T: Real>(q: &[T], degrees: bool, out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, move |a: [T; 4]| {
-        let v = axis_angle::quat_to_rotvec(q4(a))?.to_array();
-        Ok(if degrees { v.map(rad_to_deg) } else { v })
-    })
+    map_rows(Arg::<T, 4>(q, "q"), out, QuatToRotvec { degrees })
 }
 
 /// Unit quaternions of rotation vectors (radians, or degrees when `degrees`), by
@@ -332,6 +329,34 @@ impl<T: Real> RowKernel<[T; 3], T, 4> for EulerToQuat {
     #[inline(always)]
     fn slow(&self, a: [T; 3]) -> crate::Result<[T; 4]> {
         euler::euler_to_quat(self.radians(a), self.seq).map(Quat::to_array)
+    }
+}
+
+/// The row function of [`quat_to_rotvec`].
+struct QuatToRotvec {
+    degrees: bool,
+}
+
+impl QuatToRotvec {
+    #[inline(always)]
+    fn unit<T: Real>(&self, v: [T; 3]) -> [T; 3] {
+        if self.degrees {
+            v.map(rad_to_deg)
+        } else {
+            v
+        }
+    }
+}
+
+impl<T: Real> RowKernel<[T; 4], T, 3> for QuatToRotvec {
+    #[inline(always)]
+    fn fast(&self, a: [T; 4]) -> ([T; 3], bool) {
+        let (v, valid) = axis_angle::quat_to_rotvec_reduced(q4(a));
+        (self.unit(v.to_array()), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, a: [T; 4]) -> crate::Result<[T; 3]> {
+        Ok(self.unit(axis_angle::quat_to_rotvec(q4(a))?.to_array()))
     }
 }
 

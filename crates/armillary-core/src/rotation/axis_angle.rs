@@ -216,6 +216,10 @@ fn rotvec_quat_with<T: Real, const REDUCED: bool>(v: Vec3<T>, theta: T) -> Quat<
 /// assert!(quat_to_rotvec(q).unwrap().max_abs_diff(Vec3::new(0.0, 0.0, 0.25)) < 1e-16);
 /// ```
 pub fn quat_to_rotvec<T: Real>(q: Quat<T>) -> Result<Vec3<T>> {
+    if let (v, true) = quat_to_rotvec_reduced(q) {
+        return Ok(v);
+    }
+    // Zero, non-finite, or |v|² below the range where sqrt(|v|²) is exact enough.
     let q = check_quat(q, "q")?;
     let v = q.vector();
     let n = norm3(v);
@@ -223,6 +227,20 @@ pub fn quat_to_rotvec<T: Real>(q: Quat<T>) -> Result<Vec3<T>> {
         return Ok(Vec3::zero());
     }
     Ok(v * (T::lit(2.0) * n.atan2(q.w) / n))
+}
+
+/// [`quat_to_rotvec`] without branches, for the batch kernel: `v · 2 atan2(|v|, w) / |v|` on
+/// the representative with `w ≥ 0`, by [`trig::atan2_pos`], and whether that is
+/// [`quat_to_rotvec`]'s answer (finite input, `|v|²` finite and above the range where
+/// `norm3` rescales; the zero vector part is not valid here).
+#[inline(always)]
+pub fn quat_to_rotvec_reduced<T: Real>(q: Quat<T>) -> (Vec3<T>, bool) {
+    let q = if q.w < T::zero() { -q } else { q };
+    let v = q.vector();
+    let n2 = v.length_squared();
+    let n = n2.sqrt();
+    let valid = q.w.is_finite() & n2.is_finite() & (n2 > T::min_positive_value() / T::EPS);
+    (v * (T::lit(2.0) * trig::atan2_pos(n, q.w) / n), valid)
 }
 
 /// The rotation matrix of a rotation vector: [`rotvec_to_quat`] then
