@@ -137,24 +137,12 @@ where
     F: Fn(usize) -> crate::Result<[T; O]> + Sync,
 {
     let n = out_rows::<T, O>(out)?;
-    let run = |start: usize, out: &mut [T]| simd::with_simd(IndexRows { out, start, f: &f });
-    let first = if n < PARALLEL_THRESHOLD {
-        run(0, out)
-    } else {
-        let threads = rayon::current_num_threads().max(1);
-        let rows = n.div_ceil(threads * 4).max(MIN_CHUNK_ROWS);
-        out.par_chunks_mut(rows * O)
-            .enumerate()
-            .filter_map(|(c, chunk)| run(c * rows, chunk))
-            .min_by_key(|(i, _)| *i)
-    };
-    match first {
-        None => Ok(()),
-        Some((i, error)) => Err(BatchError {
-            index: Some(i),
-            error,
-        }),
-    }
+    let ptr = OutPtr(out.as_mut_ptr());
+    run_chunks(n, |start, rows| {
+        // SAFETY: `run_chunks` hands out disjoint in-range row ranges.
+        let out = unsafe { ptr.rows(start, rows, O) };
+        simd::with_simd(IndexRows { out, start, f: &f })
+    })
 }
 
 /// Splits `n` rows into chunks for the threads and runs `run(first_row, rows)` on each

@@ -68,7 +68,7 @@ pub fn quat_to_euler<T: Real>(
 ) -> BatchResult {
     map1(q, "q", out, move |a: [T; 4]| {
         let e = euler::quat_to_euler(q4(a), seq)?;
-        Ok(if degrees { e.map(rad_to_deg) } else { e })
+        Ok(degrees_if(e, degrees))
     })
 }
 
@@ -254,16 +254,34 @@ pub fn quat_canonical<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
     })
 }
 
+/// Angles (or a rotation vector) given in degrees when `degrees`, in radians.
+#[inline(always)]
+fn radians<T: Real, const K: usize>(a: [T; K], degrees: bool) -> [T; K] {
+    if degrees {
+        a.map(deg_to_rad)
+    } else {
+        a
+    }
+}
+
+/// Radians as degrees when `degrees`.
+#[inline(always)]
+fn degrees_if<T: Real, const K: usize>(a: [T; K], degrees: bool) -> [T; K] {
+    if degrees {
+        a.map(rad_to_deg)
+    } else {
+        a
+    }
+}
+
 /// The row function of [`quat_to_matrix`].
 struct QuatToMatrix;
 
 impl<T: Real> RowKernel<[T; 4], T, 9> for QuatToMatrix {
     #[inline(always)]
     fn fast(&self, a: [T; 4]) -> ([T; 9], bool) {
-        let q = q4(a);
-        let n2 = q.norm_squared();
-        let valid = n2 > T::zero() && n2.is_finite();
-        (mat3_to_row(&q.homogeneous_mat3_over(n2)), valid)
+        let (m, valid) = q4(a).to_rotation_mat3_reduced();
+        (mat3_to_row(&m), valid)
     }
     #[inline(always)]
     fn slow(&self, a: [T; 4]) -> crate::Result<[T; 9]> {
@@ -309,26 +327,15 @@ struct EulerToQuat {
     degrees: bool,
 }
 
-impl EulerToQuat {
-    #[inline(always)]
-    fn radians<T: Real>(&self, a: [T; 3]) -> [T; 3] {
-        if self.degrees {
-            a.map(deg_to_rad)
-        } else {
-            a
-        }
-    }
-}
-
 impl<T: Real> RowKernel<[T; 3], T, 4> for EulerToQuat {
     #[inline(always)]
     fn fast(&self, a: [T; 3]) -> ([T; 4], bool) {
-        let (q, valid) = euler::euler_to_quat_reduced(self.radians(a), self.seq);
+        let (q, valid) = euler::euler_to_quat_reduced(radians(a, self.degrees), self.seq);
         (q.to_array(), valid)
     }
     #[inline(always)]
     fn slow(&self, a: [T; 3]) -> crate::Result<[T; 4]> {
-        euler::euler_to_quat(self.radians(a), self.seq).map(Quat::to_array)
+        euler::euler_to_quat(radians(a, self.degrees), self.seq).map(Quat::to_array)
     }
 }
 
@@ -337,26 +344,18 @@ struct QuatToRotvec {
     degrees: bool,
 }
 
-impl QuatToRotvec {
-    #[inline(always)]
-    fn unit<T: Real>(&self, v: [T; 3]) -> [T; 3] {
-        if self.degrees {
-            v.map(rad_to_deg)
-        } else {
-            v
-        }
-    }
-}
-
 impl<T: Real> RowKernel<[T; 4], T, 3> for QuatToRotvec {
     #[inline(always)]
     fn fast(&self, a: [T; 4]) -> ([T; 3], bool) {
         let (v, valid) = axis_angle::quat_to_rotvec_reduced(q4(a));
-        (self.unit(v.to_array()), valid)
+        (degrees_if(v.to_array(), self.degrees), valid)
     }
     #[inline(always)]
     fn slow(&self, a: [T; 4]) -> crate::Result<[T; 3]> {
-        Ok(self.unit(axis_angle::quat_to_rotvec(q4(a))?.to_array()))
+        Ok(degrees_if(
+            axis_angle::quat_to_rotvec(q4(a))?.to_array(),
+            self.degrees,
+        ))
     }
 }
 
@@ -368,13 +367,13 @@ struct RotvecToQuat {
 impl<T: Real> RowKernel<[T; 3], T, 4> for RotvecToQuat {
     #[inline(always)]
     fn fast(&self, a: [T; 3]) -> ([T; 4], bool) {
-        let a = if self.degrees { a.map(deg_to_rad) } else { a };
+        let a = radians(a, self.degrees);
         let (q, valid) = axis_angle::rotvec_to_quat_reduced(v3(a));
         (q.to_array(), valid)
     }
     #[inline(always)]
     fn slow(&self, a: [T; 3]) -> crate::Result<[T; 4]> {
-        let a = if self.degrees { a.map(deg_to_rad) } else { a };
+        let a = radians(a, self.degrees);
         Ok(axis_angle::rotvec_to_quat(v3(a))?.to_array())
     }
 }

@@ -163,16 +163,23 @@ impl<T: Real> Quat<T> {
     /// assert!((m.get(0, 1) + 1.0).abs() < 1e-15 && m.get(0, 0).abs() < 1e-15);
     /// ```
     pub fn to_rotation_mat3(self) -> Option<Mat3<T>> {
-        let n2 = self.norm_squared();
-        if !(n2 > T::zero() && n2.is_finite()) {
-            return None;
+        match self.to_rotation_mat3_reduced() {
+            (m, true) => Some(m),
+            _ => None,
         }
-        Some(self.homogeneous_mat3_over(n2))
+    }
+    /// [`Quat::to_rotation_mat3`] without the branch, for the batch kernel: the matrix and
+    /// whether it is valid (`|q|²` finite and non-zero; otherwise the matrix is garbage).
+    #[inline(always)]
+    pub fn to_rotation_mat3_reduced(self) -> (Mat3<T>, bool) {
+        let n2 = self.norm_squared();
+        (
+            self.homogeneous_mat3_over(n2),
+            n2 > T::zero() && n2.is_finite(),
+        )
     }
     /// The lecture's full ("homogeneous") rotation matrix of `q` divided by `n2`, unchecked:
-    /// with `n2 = |q|²` (finite, non-zero) this is [`Quat::to_rotation_mat3`], which the batch
-    /// kernel calls without the check (it checks the rows afterwards, so that the loop has no
-    /// branch and vectorises). The division is one reciprocal and nine products (one rounding
+    /// with `n2 = |q|²` (finite, non-zero) this is [`Quat::to_rotation_mat3`]. The division is one reciprocal and nine products (one rounding
     /// more than nine divisions; see `docs/accuracy.md`).
     #[inline(always)]
     pub fn homogeneous_mat3_over(self, n2: T) -> Mat3<T> {
