@@ -294,6 +294,22 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
 
     ops.append(("trs_matrix", lambda: B.trs_matrix(v, q, s3), lambda r: close(r, a_trs, tol * 10), {"numpy": np_trs}, 10 * item + 16 * item, np.empty((n, 4, 4), dtype)))  # fmt: skip
     _OUT_CALLS["trs_matrix"] = lambda o: B.trs_matrix(v, q, s3, out=o)
+    # the same calls writing into a preallocated output (the "out=" column)
+    _OUT_CALLS.update(
+        {
+            "euler->quat": lambda o: B.quat_from_euler(ang, "xyz", out=o),
+            "quat->matrix": lambda o: B.quat_to_matrix(q, out=o),
+            "matrix->quat (validated)": lambda o: B.matrix_to_quat(m, out=o),
+            "multiply": lambda o: B.quat_multiply(q, p, out=o),
+            "conjugate": lambda o: B.quat_conjugate(q, out=o),
+            "rotate vectors": lambda o: B.quat_rotate(q, v, out=o),
+            "slerp": lambda o: B.quat_slerp(q, p, t, out=o),
+            "rotvec->quat": lambda o: B.rotvec_to_quat(rv, out=o),
+            "quat->rotvec": lambda o: B.quat_to_rotvec(q, out=o),
+            "squad": lambda o: B.quat_squad(q, p, a0, b0, t, out=o),
+            "transform_points (1 matrix)": lambda o: B.transform_points(mm, v, out=o),
+        }
+    )
 
     for name, arm, check, peers, stream, out in ops:
         # Above N = 10^6, a peer whose rate at a smaller N says one call would take over
@@ -391,43 +407,11 @@ def main() -> None:
     for n in sizes:
         for dtype in (np.float64, np.float32):
             rows: list[list[str]] = []
-            _bind_out_calls(n, dtype)
             run(n, dtype, rows, {})
     print("\nscalar call latency (ns/call): op | armillary | PyGLM | PyGLM/armillary")
     for r in scalar_table():
         print(" | ".join(r))
     print(f"load average at end: {os.getloadavg()}")
-
-
-def _bind_out_calls(n: int, dtype: type) -> None:
-    rng = np.random.default_rng(0)
-    q = rng.normal(size=(n, 4))
-    q /= np.linalg.norm(q, axis=1, keepdims=True)
-    p = rng.normal(size=(n, 4))
-    p /= np.linalg.norm(p, axis=1, keepdims=True)
-    q, p = q.astype(dtype), p.astype(dtype)
-    ang = rng.uniform(-3, 3, (n, 3)).astype(dtype)
-    v = rng.normal(size=(n, 3)).astype(dtype)
-    t = rng.uniform(0, 1, n).astype(dtype)
-    m = B.quat_to_matrix(q)
-    rv = B.quat_to_rotvec(q)
-    a0, b0 = B.quat_slerp(q, p, 0.3), B.quat_slerp(q, p, 0.6)
-    mm = B.trs_matrix([1.0, 2.0, 3.0], q[0], [1.0, 2.0, 0.5]).astype(dtype)
-    _OUT_CALLS.update(
-        {
-            "euler->quat": lambda o: B.quat_from_euler(ang, "xyz", out=o),
-            "quat->matrix": lambda o: B.quat_to_matrix(q, out=o),
-            "matrix->quat (validated)": lambda o: B.matrix_to_quat(m, out=o),
-            "multiply": lambda o: B.quat_multiply(q, p, out=o),
-            "conjugate": lambda o: B.quat_conjugate(q, out=o),
-            "rotate vectors": lambda o: B.quat_rotate(q, v, out=o),
-            "slerp": lambda o: B.quat_slerp(q, p, t, out=o),
-            "rotvec->quat": lambda o: B.rotvec_to_quat(rv, out=o),
-            "quat->rotvec": lambda o: B.quat_to_rotvec(q, out=o),
-            "squad": lambda o: B.quat_squad(q, p, a0, b0, t, out=o),
-            "transform_points (1 matrix)": lambda o: B.transform_points(mm, v, out=o),
-        }
-    )
 
 
 if __name__ == "__main__":
