@@ -123,6 +123,13 @@ pub fn sin_cos<T: Real>(x: T) -> (T, T) {
 
 /// [`sin_cos_reduced`] when `REDUCED`, else [`sin_cos`]: lets a formula be written once
 /// for the scalar API and for the batch kernels' branch-free form.
+///
+/// # Examples
+/// ```
+/// use armillary_core::trig::{sin_cos, sin_cos_by};
+/// assert_eq!(sin_cos_by::<f64, true>(0.5), sin_cos(0.5));
+/// assert_eq!(sin_cos_by::<f64, false>(2e7), sin_cos(2e7));
+/// ```
 #[inline(always)]
 pub fn sin_cos_by<T: Real, const REDUCED: bool>(x: T) -> (T, T) {
     if REDUCED {
@@ -133,6 +140,11 @@ pub fn sin_cos_by<T: Real, const REDUCED: bool>(x: T) -> (T, T) {
 }
 
 /// `sin x` (as [`sin_cos`]).
+///
+/// # Examples
+/// ```
+/// assert_eq!(armillary_core::trig::sin(0.0_f32), 0.0);
+/// ```
 #[inline(always)]
 pub fn sin<T: Real>(x: T) -> T {
     sin_cos(x).0

@@ -55,6 +55,15 @@ pub fn slerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Quat<T> {
 /// [`trig::atan2_pos`] and [`trig::sin_cos_reduced`], and whether it is [`slerp`]'s answer
 /// (θ ≥ 1e-6, not antipodal on the long way, `tθ` and `(1 − t)θ` within
 /// [`trig::reduced_limit`], finite input).
+///
+/// # Examples
+/// ```
+/// use armillary_core::interp::quaternion::{slerp, slerp_reduced};
+/// use armillary_core::Quat;
+/// let (p, q) = (Quat::identity(), Quat::new(0.0, 0.0, 1.0, 0.0_f64));
+/// assert_eq!(slerp_reduced(p, q, 0.25, true), (slerp(p, q, 0.25, true), true));
+/// assert!(!slerp_reduced(p, p, 0.5, true).1); // θ = 0: the near-parallel fallback
+/// ```
 #[inline(always)]
 pub fn slerp_reduced<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> (Quat<T>, bool) {
     let q = if shortest && p.dot(q) < T::zero() {
@@ -124,6 +133,17 @@ pub fn squad<T: Real>(q0: Quat<T>, q1: Quat<T>, a0: Quat<T>, b0: Quat<T>, t: T) 
 
 /// [`squad`] without branches, for the batch kernel: three [`slerp_reduced`], valid when all
 /// three are (then equal to [`squad`]).
+///
+/// # Examples
+/// ```
+/// use armillary_core::interp::quaternion::{squad, squad_reduced};
+/// use armillary_core::Quat;
+/// let h = 0.5_f64.sqrt();
+/// let (q0, q1) = (Quat::identity(), Quat::new(0.0, 0.0, h, h));
+/// let a = Quat::new(0.0, 0.1, 0.0, 1.0).try_normalize().unwrap();
+/// let b = Quat::new(0.1, 0.0, h, h).try_normalize().unwrap();
+/// assert_eq!(squad_reduced(q0, q1, a, b, 0.4), (squad(q0, q1, a, b, 0.4), true));
+/// ```
 #[inline(always)]
 pub fn squad_reduced<T: Real>(
     q0: Quat<T>,

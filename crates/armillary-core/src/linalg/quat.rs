@@ -170,6 +170,14 @@ impl<T: Real> Quat<T> {
     }
     /// [`Quat::to_rotation_mat3`] without the branch, for the batch kernel: the matrix and
     /// whether it is valid (`|q|²` finite and non-zero; otherwise the matrix is garbage).
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::Quat;
+    /// let q = Quat::new(0.0, 0.0, 2.0, 2.0_f64);
+    /// assert_eq!(q.to_rotation_mat3_reduced(), (q.to_rotation_mat3().unwrap(), true));
+    /// assert!(!Quat::new(0.0, 0.0, 0.0, 0.0_f64).to_rotation_mat3_reduced().1);
+    /// ```
     #[inline(always)]
     pub fn to_rotation_mat3_reduced(self) -> (Mat3<T>, bool) {
         let n2 = self.norm_squared();

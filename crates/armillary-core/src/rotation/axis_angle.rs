@@ -182,6 +182,15 @@ pub fn rotvec_to_quat<T: Real>(v: Vec3<T>) -> Result<Quat<T>> {
 /// [`rotvec_to_quat`]'s (`|v|²` finite and `θ/2` within [`trig::reduced_limit`]). An
 /// underflowing `|v|²` is harmless: below θ = 1e-3 the result depends on θ² only through
 /// `0.5 − θ²/48`, which is then 0.5.
+///
+/// # Examples
+/// ```
+/// use armillary_core::rotation::axis_angle::{rotvec_to_quat, rotvec_to_quat_reduced};
+/// use armillary_core::Vec3;
+/// let v = Vec3::new(0.3, -0.2, 0.9_f64);
+/// assert_eq!(rotvec_to_quat_reduced(v), (rotvec_to_quat(v).unwrap(), true));
+/// assert!(!rotvec_to_quat_reduced(Vec3::new(5e6, 0.0, 0.0_f64)).1); // θ/2 beyond 1e6
+/// ```
 #[inline(always)]
 pub fn rotvec_to_quat_reduced<T: Real>(v: Vec3<T>) -> (Quat<T>, bool) {
     let n2 = v.length_squared();
@@ -233,6 +242,15 @@ pub fn quat_to_rotvec<T: Real>(q: Quat<T>) -> Result<Vec3<T>> {
 /// the representative with `w ≥ 0`, by [`trig::atan2_pos`], and whether that is
 /// [`quat_to_rotvec`]'s answer (finite input, `|v|²` finite and above the range where
 /// `norm3` rescales; the zero vector part is not valid here).
+///
+/// # Examples
+/// ```
+/// use armillary_core::rotation::axis_angle::{quat_to_rotvec, quat_to_rotvec_reduced};
+/// use armillary_core::Quat;
+/// let q = Quat::new(0.1, 0.2, 0.3, -0.9_f64);
+/// assert_eq!(quat_to_rotvec_reduced(q), (quat_to_rotvec(q).unwrap(), true));
+/// assert!(!quat_to_rotvec_reduced(Quat::<f64>::identity()).1); // zero vector part: checked path
+/// ```
 #[inline(always)]
 pub fn quat_to_rotvec_reduced<T: Real>(q: Quat<T>) -> (Vec3<T>, bool) {
     let q = if q.w < T::zero() { -q } else { q };

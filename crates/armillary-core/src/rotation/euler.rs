@@ -187,6 +187,15 @@ pub fn euler_to_quat<T: Real>(angles: [T; 3], seq: EulerSequence) -> Result<Quat
 /// [`euler_to_quat`] without branches, for the batch kernel: the quaternion by
 /// [`crate::trig::sin_cos_reduced`], and whether that equals [`euler_to_quat`]'s (every
 /// half angle finite and within [`crate::trig::reduced_limit`]).
+///
+/// # Examples
+/// ```
+/// use armillary_core::rotation::euler::{euler_to_quat, euler_to_quat_reduced, EulerSequence};
+/// let seq = EulerSequence::parse("ZXY").unwrap();
+/// let (q, valid) = euler_to_quat_reduced([0.1, 0.2, 0.3_f64], seq);
+/// assert!(valid && q == euler_to_quat([0.1, 0.2, 0.3], seq).unwrap());
+/// assert!(!euler_to_quat_reduced([f64::NAN, 0.0, 0.0], seq).1);
+/// ```
 #[inline(always)]
 pub fn euler_to_quat_reduced<T: Real>(angles: [T; 3], seq: EulerSequence) -> (Quat<T>, bool) {
     let limit = crate::trig::reduced_limit::<T>() + crate::trig::reduced_limit::<T>();
