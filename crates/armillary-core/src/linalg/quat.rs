@@ -217,6 +217,7 @@ impl<T: Real> Quat<T> {
     /// the trace and the three diagonal elements, so that the divisor is never small.
     /// The pivot component is positive. The input is assumed orthonormal (use
     /// `Mat3::check_rotation` first); the output is normalised.
+    #[inline]
     pub fn from_mat3(m: &Mat3<T>) -> Self {
         // Each branch forms 4·q_p·q (q_p the pivot component) without a square root and
         // normalises once, as scipy does: one rounding fewer than dividing by 4 q_p.
