@@ -176,3 +176,27 @@ def test_quat_to_rotvec_fast_rows_equal_checked_rows(dtype):
     _same_bits(B.quat_to_rotvec(q), _rows_alone(B.quat_to_rotvec, q))
     deg = _rows_alone(lambda r: B.quat_to_rotvec(r, True), q)
     _same_bits(B.quat_to_rotvec(q, degrees=True), deg)
+
+
+# Row counts around the 8-row tiles and 64-row blocks of the staged stores
+# (batch/transpose.rs): partial tiles, partial blocks, one full block and a bit.
+STAGED_COUNTS = [*range(1, 18), 63, 64, 65, 71, 72, 73, 127, 128, 129, 137]
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_staged_matrix_rows_land_in_place_for_every_row_count(dtype):
+    rng = np.random.default_rng(11)
+    q = rng.normal(size=(137, 4)).astype(dtype)
+    t = rng.normal(size=(137, 3)).astype(dtype)
+    s = rng.uniform(0.5, 2.0, size=(137, 3)).astype(dtype)
+    m_alone = _rows_alone(B.quat_to_matrix, q)
+    trs_alone = _rows_alone(B.trs_matrix, t, q, s)
+    for n in STAGED_COUNTS:
+        _same_bits(B.quat_to_matrix(q[:n]), m_alone[:n])
+        _same_bits(B.trs_matrix(t[:n], q[:n], s[:n]), trs_alone[:n])
+        # into an out= that is a view at an odd offset (not 64-byte aligned)
+        buf = np.full((n + 1) * 9 + 1, np.nan, dtype)
+        out = buf[1 : 1 + n * 9].reshape(n, 3, 3)
+        B.quat_to_matrix(q[:n], out=out)
+        _same_bits(out, m_alone[:n])
+        assert np.isnan(buf[0]) and np.isnan(buf[1 + n * 9 :]).all()

@@ -67,7 +67,7 @@ pub fn world_positions<T: Real>(
             detail: "values given for a skeleton without joints".to_string(),
         });
     }
-    if local_t.len() % n != 0 || local_r.len() != local_t.len() {
+    if !local_t.len().is_multiple_of(n) || local_r.len() != local_t.len() {
         return Err(Error::Invalid {
             arg: "local_rotations",
             detail: format!(

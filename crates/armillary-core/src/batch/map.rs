@@ -11,7 +11,8 @@
 //! Inputs are [`Arg`]s (a slice of rows of `K` numbers, or one row used for every output
 //! row, and the argument's name), alone or in tuples of up to five.
 
-use super::simd::{self, Kernel};
+use super::simd::{self, Isa, Kernel};
+use super::transpose;
 use super::{check_rows, out_rows, put, row, run_chunks, BatchResult, OutPtr};
 use crate::{Error, Real};
 
@@ -164,15 +165,19 @@ where
 {
     type Output = Option<(usize, Error)>;
     #[inline(always)]
-    fn run(self) -> Self::Output {
-        rows_loop(self.args, self.out, self.start, self.kernel)
+    fn run<S: Isa>(self) -> Self::Output {
+        rows_loop::<S, T, X, K, O>(self.args, self.out, self.start, self.kernel)
     }
 }
 
 /// The loop itself, a function of its own so that `out` is a `&mut` argument (known not to
 /// alias the inputs; the compiler then keeps loop-invariant values in registers).
+///
+/// Rows for which [`transpose::pays`] (3x3 matrices, f32 4x4 matrices) are computed into a
+/// block held column by column and stored by [`transpose::store_rows`]; other rows are
+/// stored as they are computed.
 #[inline(always)]
-fn rows_loop<T: Real, X: Args<T>, K, const O: usize>(
+fn rows_loop<S: Isa, T: Real, X: Args<T>, K, const O: usize>(
     args: X,
     out: &mut [T],
     start: usize,
@@ -181,15 +186,29 @@ fn rows_loop<T: Real, X: Args<T>, K, const O: usize>(
 where
     K: RowKernel<X::Row, T, O>,
 {
+    let mut stage = Aligned([[T::zero(); BLOCK]; O]); // unused (and removed) unless staged
     for (b, block) in out.chunks_mut(BLOCK * O).enumerate() {
         let first = start + b * BLOCK;
         let mut valid = true;
-        for (k, r) in block.chunks_exact_mut(O).enumerate() {
-            // SAFETY: `map_rows` checked that every input holds all n rows, and
-            // first + k < start + rows ≤ n.
-            let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
-            r.copy_from_slice(&v);
-            valid &= ok;
+        if transpose::pays::<T, O>() {
+            let rows = block.len() / O;
+            for k in 0..rows {
+                // SAFETY: `map_rows` checked that every input holds all n rows, and
+                // first + k < start + rows ≤ n.
+                let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
+                for (c, x) in v.into_iter().enumerate() {
+                    stage.0[c][k] = x;
+                }
+                valid &= ok;
+            }
+            transpose::store_rows::<S, T, BLOCK, O>(&stage.0, rows, block);
+        } else {
+            for (k, r) in block.chunks_exact_mut(O).enumerate() {
+                // SAFETY: as above.
+                let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
+                r.copy_from_slice(&v);
+                valid &= ok;
+            }
         }
         if !valid {
             for (k, r) in block.chunks_exact_mut(O).enumerate() {
@@ -203,6 +222,11 @@ where
     }
     None
 }
+
+/// A value on a cache line of its own (64 bytes): the staged block is read back by whole
+/// vectors, and a vector split over two lines cannot be forwarded from a pending store.
+#[repr(align(64))]
+struct Aligned<A>(A);
 
 /// A kernel of one input (rows of `A`) by a closure returning a `Result`.
 pub(crate) fn map1<T, const A: usize, const O: usize, F>(

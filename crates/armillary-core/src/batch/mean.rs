@@ -135,7 +135,12 @@ pub fn sym4_max_eigen<T: Real>(k: [[T; 4]; 4]) -> ([T; 4], T) {
 pub fn quat_mean<T: Real>(q: &[T], w: &[T], out: &mut [T]) -> BatchResult {
     let m = out.len() / 4;
     let n = q.len() / 4;
-    if m == 0 || out.len() % 4 != 0 || q.len() % 4 != 0 || n % m != 0 || n == 0 {
+    if m == 0
+        || !out.len().is_multiple_of(4)
+        || !q.len().is_multiple_of(4)
+        || !n.is_multiple_of(m)
+        || n == 0
+    {
         return Err(BatchError {
             index: None,
             error: Error::Invalid {

@@ -31,6 +31,7 @@ pub mod mean;
 pub mod rotation;
 pub mod simd;
 pub mod transform;
+mod transpose;
 
 use crate::{Error, Real};
 use core::fmt;
@@ -106,7 +107,7 @@ pub(crate) fn row<T: Copy, const K: usize>(data: &[T], i: usize) -> [T; K] {
 
 /// Number of output rows of `O` numbers in `out`, or an error naming `out`.
 fn out_rows<T, const O: usize>(out: &[T]) -> core::result::Result<usize, BatchError> {
-    if out.len() % O == 0 {
+    if out.len().is_multiple_of(O) {
         Ok(out.len() / O)
     } else {
         Err(BatchError {
@@ -222,7 +223,7 @@ where
 {
     type Output = Option<(usize, Error)>;
     #[inline(always)]
-    fn run(self) -> Self::Output {
+    fn run<S: simd::Isa>(self) -> Self::Output {
         for (k, r) in self.out.chunks_exact_mut(O).enumerate() {
             let i = self.start + k;
             if let Some(e) = put(r, i, (self.f)(i)) {

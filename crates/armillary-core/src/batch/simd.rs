@@ -16,20 +16,49 @@
 pub trait Kernel {
     /// What the loop returns.
     type Output;
-    /// Runs the loop.
-    fn run(self) -> Self::Output;
+    /// Runs the loop, compiled for the instruction set `S` (which code written with
+    /// `core::arch` intrinsics may test: the constants are known at compile time).
+    fn run<S: Isa>(self) -> Self::Output;
+}
+
+/// The instruction set a [`Kernel`] is being compiled for, as compile-time constants.
+pub trait Isa {
+    /// AVX (and AVX2) instructions are enabled.
+    const AVX: bool;
+    /// AVX-512F and AVX-512VL instructions are enabled.
+    const AVX512: bool;
+}
+
+/// The target's baseline (SSE2 on x86-64).
+pub struct Baseline;
+/// AVX2.
+pub struct Avx2;
+/// AVX-512 (F and VL), with AVX2.
+pub struct Avx512;
+
+impl Isa for Baseline {
+    const AVX: bool = false;
+    const AVX512: bool = false;
+}
+impl Isa for Avx2 {
+    const AVX: bool = true;
+    const AVX512: bool = false;
+}
+impl Isa for Avx512 {
+    const AVX: bool = true;
+    const AVX512: bool = true;
 }
 
 /// Runs the kernel, compiled for the widest vector instruction set the CPU supports.
 ///
 /// # Examples
 /// ```
-/// use armillary_core::batch::simd::{with_simd, Kernel};
+/// use armillary_core::batch::simd::{with_simd, Isa, Kernel};
 /// struct Sum<'a>(&'a [f64]);
 /// impl Kernel for Sum<'_> {
 ///     type Output = f64;
 ///     #[inline(always)]
-///     fn run(self) -> f64 {
+///     fn run<S: Isa>(self) -> f64 {
 ///         self.0.iter().sum()
 ///     }
 /// }
@@ -48,12 +77,12 @@ pub fn with_simd<K: Kernel>(k: K) -> K::Output {
             return unsafe { x86::avx2(k) };
         }
     }
-    k.run()
+    k.run::<Baseline>()
 }
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
-    use super::Kernel;
+    use super::{Avx2, Avx512, Kernel};
 
     /// The kernel with AVX-512 (F and VL) enabled.
     ///
@@ -61,7 +90,7 @@ mod x86 {
     /// The CPU must support AVX-512F and AVX-512VL.
     #[target_feature(enable = "avx512f,avx512vl,avx2,avx")]
     pub(super) unsafe fn avx512<K: Kernel>(k: K) -> K::Output {
-        k.run()
+        k.run::<Avx512>()
     }
 
     /// The kernel with AVX2 enabled.
@@ -70,6 +99,6 @@ mod x86 {
     /// The CPU must support AVX2.
     #[target_feature(enable = "avx2,avx")]
     pub(super) unsafe fn avx2<K: Kernel>(k: K) -> K::Output {
-        k.run()
+        k.run::<Avx2>()
     }
 }
