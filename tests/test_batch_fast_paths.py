@@ -200,3 +200,26 @@ def test_staged_matrix_rows_land_in_place_for_every_row_count(dtype):
         B.quat_to_matrix(q[:n], out=out)
         _same_bits(out, m_alone[:n])
         assert np.isnan(buf[0]) and np.isnan(buf[1 + n * 9 :]).all()
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+@pytest.mark.parametrize("seq", ["xyz", "ZXY", "zxz", "YXY"])
+def test_quat_to_euler_fast_rows_equal_checked_rows_and_errors(dtype, seq):
+    rng = np.random.default_rng(12)
+    q = rng.normal(size=(200, 4))
+    h = np.sqrt(0.5)
+    specials = [
+        np.array([np.nan, 0, 0, 1.0]),
+        np.array([1e-20, 2e-20, 0, 3e-20]),  # outside the f32 range taken as it is: rescaled
+        np.array([1e35, 0, 2e35, 1e35]) if dtype == np.float64 else np.array([1e20, 0, 2e20, 1e20]),
+        np.array([0.0, h, 0, h]),  # gimbal lock in some sequences
+        np.array([h, 0, 0, h]),
+        np.array([-0.0, -0.0, -0.0, 1.0]),
+        np.array([0.0, 0.0, 1.0, -0.0]),
+    ]
+    q = _with_specials(q, specials).astype(dtype)
+    f = lambda x: B.quat_to_euler(x, seq, degrees=True)  # noqa: E731
+    _same_bits(f(q), _rows_alone(f, q))
+    q[100] = 0.0  # a zero quaternion: an error naming the lowest such row
+    with pytest.raises(ValueError, match="100"):
+        f(q)

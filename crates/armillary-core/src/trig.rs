@@ -156,9 +156,12 @@ pub fn sin<T: Real>(x: T) -> T {
 /// centre `c = kπ/16 ≤ atan z`, so that the reduced argument is in `[0, tan(π/16) ≈ 0.199]`
 /// (no cancellation in the sum); Taylor series there (to `u^23` in f64,
 /// `u^11` in f32, truncation below a hundredth of an ulp); `π/2 − atan z` when `y > x`.
-/// `c` and `π/2` are added as `hi + lo` pairs. Within 2 ulps of the C library's `atan2`
-/// in the tests (the rounding of `z` is the larger part: half an ulp of `z`, which can be
-/// 1.6 ulps of a result just below 0.5); `atan2_pos(0, 0)` is NaN.
+/// `c` and `π/2` are added as `hi + lo` pairs, and so is the rounding error of `z`: with
+/// `z·b = p + e` exactly (Dekker's product of Veltkamp's halves; Dekker 1971, "A
+/// floating-point technique for extending the available precision"), `y/x = z + δ` with
+/// `δ = ((a − p) − e)/b`, and `atan(z + δ) ≈ atan z + δ/(1 + z²)`. (Without it the half ulp
+/// of `z` was up to 1.6 ulps of a result just below 0.5.) Within 1 ulp of the C library's
+/// `atan2` in the tests; `atan2_pos(0, 0)` is NaN.
 ///
 /// # Examples
 /// ```
@@ -169,9 +172,26 @@ pub fn sin<T: Real>(x: T) -> T {
 /// ```
 #[inline(always)]
 pub fn atan2_pos<T: Real>(y: T, x: T) -> T {
+    let (hi, lo) = atan2_pos_parts(y, x);
+    hi + lo
+}
+
+/// [`atan2_pos`] as an unevaluated sum `hi + lo` (so that [`atan2`] can subtract it from π
+/// without a second rounding of the angle).
+#[inline(always)]
+fn atan2_pos_parts<T: Real>(y: T, x: T) -> (T, T) {
     let swap = y > x;
     let (a, b) = if swap { (x, y) } else { (y, x) };
     let z = a / b;
+    let (zh, zl) = split(z);
+    let (bh, bl) = split(b);
+    let p0 = z * b;
+    let e = ((zh * bh - p0) + zh * bl + zl * bh) + zl * bl;
+    // δ/(1 + z²) with δ = r/b, r = (a − p0) − e (a − p0 is exact: p0 is a to an ulp), as
+    // one division (the correction needs only a few correct bits)
+    let corr = ((a - p0) - e) / (b + b * (z * z));
+    // (a product too large to split gives a NaN or ∞ correction: left out)
+    let corr = if corr.is_finite() { corr } else { T::zero() };
     // The centre c = k π/16 below atan z (k = how many of tan(π/16), tan(π/8), tan(3π/16)
     // z exceeds): the reduced u is in [0, tan(π/16)] and adds to c without cancellation.
     let (t1, t2, t3) = (
@@ -212,12 +232,75 @@ pub fn atan2_pos<T: Real>(y: T, x: T) -> T {
     } else {
         horner(w, &ATAN_COEFFS)
     };
-    let r = c + (u + (u * (w * p) + c_lo));
+    let (s1, e1) = two_sum(u, u * (w * p) + (c_lo + corr));
+    let (hi, e2) = two_sum(c, s1);
+    let lo = e1 + e2;
     if swap {
-        (pi2 - r) + pi2_lo
+        let (h, e3) = two_sum(pi2, -hi);
+        two_sum(h, e3 + (pi2_lo - lo))
+    } else {
+        (hi, lo)
+    }
+}
+
+/// Knuth's two-sum: `s + e = a + b` exactly, `s` the rounded sum.
+#[inline(always)]
+fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `atan2(y, x)` in all four quadrants, without branches, for finite `y` and `x`: as the
+/// C library's on every finite input, signed zeros included (`atan2(±0, +0) = ±0`,
+/// `atan2(±0, −0) = ±π`), within 1 ulp of it (tested); NaN in gives NaN out. (Infinite
+/// inputs give NaN, not the C library's multiples of π/4.)
+///
+/// Method: `a = atan2_pos(|y|, |x|)` (with `0/0` read as `0/1`) kept as `hi + lo`; `π − a`
+/// (as `(π_hi − hi) + (π_lo − lo)`, the first difference exact by two-sum) when `x` is
+/// negative or `−0`; the sign of `y`.
+///
+/// # Examples
+/// ```
+/// use armillary_core::trig::atan2;
+/// assert_eq!(atan2(-0.0_f64, 1.0).to_bits(), (-0.0_f64).to_bits());
+/// assert_eq!(atan2(0.0_f64, -0.0), std::f64::consts::PI);
+/// assert!((atan2(-1.0_f64, -1.0) + 0.75 * std::f64::consts::PI).abs() <= 4.5e-16);
+/// ```
+#[inline(always)]
+pub fn atan2<T: Real>(y: T, x: T) -> T {
+    let (ay, ax) = (y.abs(), x.abs());
+    let both_zero = ay == T::zero() && ax == T::zero();
+    let (a_hi, a_lo) = atan2_pos_parts(ay, if both_zero { T::one() } else { ax });
+    let (pi, pi_lo) = (
+        T::lit(core::f64::consts::PI),
+        lo::<T>(1.224_646_799_147_353_2e-16, -8.742_278_000_372_485e-8),
+    );
+    let r = if x.is_sign_negative() {
+        let (s, e) = two_sum(pi, -a_hi);
+        s + (e + (pi_lo - a_lo))
+    } else {
+        a_hi + a_lo
+    };
+    if y.is_sign_negative() {
+        -r
     } else {
         r
     }
+}
+
+/// Veltkamp's split of `x` into `hi + lo`, each of half the significand's bits, so that
+/// products of halves are exact (splitter `2^27 + 1` in f64, `2^12 + 1` in f32).
+#[inline(always)]
+fn split<T: Real>(x: T) -> (T, T) {
+    let c = T::lit(if is_single::<T>() {
+        4097.0
+    } else {
+        134_217_729.0
+    });
+    let t = c * x;
+    let hi = t - (t - x);
+    (hi, x - hi)
 }
 
 /// The low part of a constant split as `hi + lo`, for f64 or for f32 (whose `hi` is the
@@ -376,7 +459,7 @@ mod tests {
     }
 
     #[test]
-    fn atan2_pos_within_two_ulps_of_the_c_library() {
+    fn atan2_pos_within_one_ulp_of_the_c_library() {
         let mut worst = 0;
         let mut worst32 = 0;
         let xs = samples(1e3, 100_000);
@@ -397,8 +480,33 @@ mod tests {
         ] {
             worst = worst.max(ulps64(atan2_pos(y, x), f64::atan2(y, x)));
         }
-        assert!(worst <= 2 && worst32 <= 2, "worst {worst} / {worst32} ulps");
+        assert!(worst <= 1 && worst32 <= 1, "worst {worst} / {worst32} ulps");
         assert!(atan2_pos(0.0_f64, 0.0).is_nan());
+    }
+
+    #[test]
+    fn atan2_within_one_ulp_of_the_c_library_in_every_quadrant() {
+        let mut worst = 0;
+        let mut worst32 = 0;
+        let xs = samples(1e3, 100_000);
+        for w in xs.windows(2) {
+            let (y, x) = (w[0], w[1]);
+            worst = worst.max(ulps64(atan2(y, x), y.atan2(x)));
+            let (y32, x32) = (y as f32, x as f32);
+            let e = (y32 as f64).atan2(x32 as f64) as f32;
+            worst32 = worst32.max(ulps32(atan2(y32, x32), e));
+        }
+        assert!(worst <= 1 && worst32 <= 1, "worst {worst} / {worst32} ulps");
+        // Signed zeros and the axes, exactly as the C library.
+        let specials = [0.0, -0.0, 1.0, -1.0, 1e-300, -1e-300, 2.5, -2.5];
+        for y in specials {
+            for x in specials {
+                let (ours, c) = (atan2(y, x), f64::atan2(y, x));
+                assert!(ulps64(ours, c) <= 1, "atan2({y}, {x}) = {ours}, C {c}");
+                assert_eq!(ours.is_sign_negative(), c.is_sign_negative(), "{y} {x}");
+            }
+        }
+        assert!(atan2(f64::NAN, 1.0).is_nan() && atan2(1.0, f64::NAN).is_nan());
     }
 
     #[test]

@@ -66,10 +66,12 @@ pub fn quat_to_euler<T: Real>(
     degrees: bool,
     out: &mut [T],
 ) -> BatchResult {
-    map1(q, "q", out, move |a: [T; 4]| {
-        let e = euler::quat_to_euler(q4(a), seq)?;
-        Ok(degrees_if(e, degrees))
-    })
+    let kernel = QuatToEuler {
+        seq,
+        plan: euler::EulerPlan::new(seq),
+        degrees,
+    };
+    map_rows(Arg::<T, 4>(q, "q"), out, kernel)
 }
 
 /// Unity's `Quaternion.Euler(x, y, z)` (degrees, rows of 3), by
@@ -336,6 +338,32 @@ impl<T: Real> RowKernel<[T; 3], T, 4> for EulerToQuat {
     #[inline(always)]
     fn slow(&self, a: [T; 3]) -> crate::Result<[T; 4]> {
         euler::euler_to_quat(radians(a, self.degrees), self.seq).map(Quat::to_array)
+    }
+}
+
+/// The row function of [`quat_to_euler`]: [`euler::EulerPlan::decompose_scaled`] for the
+/// rows [`euler::EulerPlan::scaled`] accepts, [`euler::quat_to_euler`] for the others.
+struct QuatToEuler {
+    seq: EulerSequence,
+    plan: euler::EulerPlan,
+    degrees: bool,
+}
+
+impl<T: Real> RowKernel<[T; 4], T, 3> for QuatToEuler {
+    #[inline(always)]
+    fn fast(&self, a: [T; 4]) -> ([T; 3], bool) {
+        let angles = self.plan.decompose_scaled(q4(a)).angles;
+        (
+            degrees_if(angles, self.degrees),
+            euler::EulerPlan::scaled(q4(a)),
+        )
+    }
+    #[inline(always)]
+    fn slow(&self, a: [T; 4]) -> crate::Result<[T; 3]> {
+        Ok(degrees_if(
+            euler::quat_to_euler(q4(a), self.seq)?,
+            self.degrees,
+        ))
     }
 }
 

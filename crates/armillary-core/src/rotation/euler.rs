@@ -266,6 +266,10 @@ pub fn lock_threshold<T: Real>() -> T {
 /// angle is evaluated as `atan2(2(w qj − ε qi qk), |a,b|·|c,d|)`, which is the same angle
 /// (`|c,d|² − |a,b|² = 4(w qj − ε qi qk)`, `|a,b|² + |c,d|² = 2|q|²`) without cancellation.
 /// At gimbal lock the third angle is set to 0, as scipy does.
+///
+/// The arithmetic is [`EulerPlan::decompose_scaled`]: `atan2` is [`crate::trig::atan2`] and
+/// `|a,b|` is `√(a² + b²)` (inputs outside [`EulerPlan::SCALED`] are first divided by their
+/// largest component, so neither under- nor overflows).
 pub fn decompose<T: Real>(q: Quat<T>, seq: EulerSequence) -> Result<EulerDecomposition<T>> {
     if !q.is_finite() {
         return Err(Error::NonFinite { arg: "q" });
@@ -273,76 +277,149 @@ pub fn decompose<T: Real>(q: Quat<T>, seq: EulerSequence) -> Result<EulerDecompo
     if q.x == T::zero() && q.y == T::zero() && q.z == T::zero() && q.w == T::zero() {
         return Err(Error::ZeroLength { arg: "q" });
     }
-    // Every formula below is scale-invariant; rescale only extreme inputs, so that no
-    // product under- or overflows (unit-scale inputs are left untouched, bit for bit).
-    let big = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
-    let q = if big < T::lit(1e-30) || big > T::lit(1e30) {
-        Quat::new(q.x / big, q.y / big, q.z / big, q.w / big)
-    } else {
+    // Every formula is scale-invariant; rescale only extreme inputs (unit-scale inputs are
+    // left untouched, bit for bit).
+    let plan = EulerPlan::new(seq);
+    let q = if EulerPlan::scaled(q) {
         q
-    };
-    let extrinsic = !seq.intrinsic;
-    let [i, j, k0] = if extrinsic {
-        seq.axes
     } else {
-        [seq.axes[2], seq.axes[1], seq.axes[0]]
+        let big = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
+        Quat::new(q.x / big, q.y / big, q.z / big, q.w / big)
     };
-    let symmetric = i == k0;
-    let k = if symmetric { 3 - i - j } else { k0 };
-    let (ii, jj, kk) = (i as i32, j as i32, k as i32);
-    let sign = T::lit(((ii - jj) * (jj - kk) * (kk - ii) / 2) as f64);
-    let v = [q.x, q.y, q.z];
-    let w = q.w;
-    let (a, b, c, d) = if symmetric {
-        (w, v[i], v[j], v[k] * sign)
-    } else {
-        (w - v[j], v[i] + v[k] * sign, v[j] + w, v[k] * sign - v[i])
-    };
-    let r1 = a.hypot(b);
-    let r2 = c.hypot(d);
-    let two = T::lit(2.0);
-    let middle = if symmetric {
-        two * r2.atan2(r1)
-    } else {
-        (two * (w * v[j] - sign * v[i] * v[k])).atan2(r1 * r2)
-    };
-    let margin = two * r1.min(r2).atan2(r1.max(r2));
-    let half_sum = b.atan2(a);
-    let half_diff = d.atan2(c);
-    let (first, third) = if extrinsic { (0, 2) } else { (2, 0) };
-    let mut ang = [T::zero(), middle, T::zero()];
-    let locked = margin <= lock_threshold::<T>();
-    if !locked {
-        ang[first] = half_sum - half_diff;
-        ang[third] = half_sum + half_diff;
-    } else if r2 <= r1 {
-        // Middle angle 0 (proper) or −π/2 (Tait–Bryan): only θ1 + θ3 is determined.
-        ang[0] = two * half_sum;
-    } else {
-        // Middle angle π (proper) or +π/2 (Tait–Bryan): only θ1 − θ3 is determined.
-        ang[0] = if extrinsic {
+    Ok(plan.decompose_scaled(q))
+}
+
+/// A sequence resolved for [`decompose`]: the extrinsic axis order `(i, j, k)` and the
+/// sign `ε`, found once for many quaternions (the batch kernel's loop then has no branch
+/// on the sequence, and none on the data).
+///
+/// # Examples
+/// ```
+/// use armillary_core::rotation::euler::{decompose, EulerPlan, EulerSequence};
+/// use armillary_core::Quat;
+/// let seq = EulerSequence::parse("ZXY").unwrap();
+/// let q = Quat::new(0.1, 0.2, 0.3, 0.9_f64);
+/// assert!(EulerPlan::scaled(q));
+/// assert_eq!(EulerPlan::new(seq).decompose_scaled(q), decompose(q, seq).unwrap());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EulerPlan {
+    axes: [usize; 3],
+    sign: i8,
+    symmetric: bool,
+    extrinsic: bool,
+}
+
+impl EulerPlan {
+    /// The largest component of a quaternion that [`EulerPlan::decompose_scaled`] takes
+    /// without rescaling lies in `[1e-30, 1e30]` (f64) or `[1e-15, 1e15]` (f32): squares
+    /// of sums of two components stay normal and finite.
+    pub const SCALED: ([f64; 2], [f64; 2]) = ([1e-30, 1e30], [1e-15, 1e15]);
+
+    /// Resolves `seq`.
+    pub fn new(seq: EulerSequence) -> Self {
+        let extrinsic = !seq.intrinsic;
+        let [i, j, k0] = if extrinsic {
+            seq.axes
+        } else {
+            [seq.axes[2], seq.axes[1], seq.axes[0]]
+        };
+        let symmetric = i == k0;
+        let k = if symmetric { 3 - i - j } else { k0 };
+        let (ii, jj, kk) = (i as i32, j as i32, k as i32);
+        Self {
+            axes: [i, j, k],
+            sign: ((ii - jj) * (jj - kk) * (kk - ii) / 2) as i8,
+            symmetric,
+            extrinsic,
+        }
+    }
+
+    /// Whether `q` is finite, non-zero and of a scale that
+    /// [`EulerPlan::decompose_scaled`] takes as it is (see [`EulerPlan::SCALED`]).
+    #[inline(always)]
+    pub fn scaled<T: Real>(q: Quat<T>) -> bool {
+        let big = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
+        let [lo, hi] = if T::EPS > T::lit(1e-10) {
+            Self::SCALED.1
+        } else {
+            Self::SCALED.0
+        };
+        big >= T::lit(lo) && big <= T::lit(hi) && q.is_finite()
+    }
+
+    /// [`decompose`] of a quaternion for which [`EulerPlan::scaled`] holds, without checks
+    /// or branches (any other input gives meaningless numbers).
+    #[inline(always)]
+    pub fn decompose_scaled<T: Real>(&self, q: Quat<T>) -> EulerDecomposition<T> {
+        use crate::trig::{atan2, atan2_pos};
+        let pick = |axis: usize| match axis {
+            0 => q.x,
+            1 => q.y,
+            _ => q.z,
+        };
+        let [i, j, k] = self.axes;
+        let (qi, qj, qk, w) = (pick(i), pick(j), pick(k), q.w);
+        let sign = T::lit(self.sign as f64);
+        let (a, b, c, d) = if self.symmetric {
+            (w, qi, qj, qk * sign)
+        } else {
+            (w - qj, qi + qk * sign, qj + w, qk * sign - qi)
+        };
+        let r1 = (a * a + b * b).sqrt();
+        let r2 = (c * c + d * d).sqrt();
+        let two = T::lit(2.0);
+        let middle = if self.symmetric {
+            two * atan2_pos(r2, r1)
+        } else {
+            atan2(two * (w * qj - sign * qi * qk), r1 * r2)
+        };
+        let margin = two * atan2_pos(r1.min(r2), r1.max(r2));
+        let half_sum = atan2(b, a);
+        let half_diff = atan2(d, c);
+        let locked = margin <= lock_threshold::<T>();
+        // Unlocked: θ1,3 = half_sum ∓ half_diff. Locked with the middle angle 0 (proper) or
+        // −π/2 (Tait–Bryan), only θ1 + θ3 is determined; at π or +π/2 only θ1 − θ3. The
+        // determined one goes into the first angle, the other is 0.
+        let (t_first, t_third) = (half_sum - half_diff, half_sum + half_diff);
+        let (u0, u2) = if self.extrinsic {
+            (t_first, t_third)
+        } else {
+            (t_third, t_first)
+        };
+        let l0 = if r2 <= r1 {
+            two * half_sum
+        } else if self.extrinsic {
             -two * half_diff
         } else {
             two * half_diff
         };
-    }
-    if !symmetric {
-        ang[third] *= sign;
-    }
-    let (pi, tau) = (T::PI(), T::PI() * two);
-    for a in ang.iter_mut() {
+        let (mut a0, mut a2) = if locked { (l0, T::zero()) } else { (u0, u2) };
+        if !self.symmetric {
+            // the third angle (a2 when extrinsic, a0 when intrinsic) carries ε
+            if self.extrinsic {
+                a2 *= sign;
+            } else {
+                a0 *= sign;
+            }
+        }
+        let (pi, tau) = (T::PI(), T::PI() * two);
         // Into (−π, π]: −π (which q and −q may produce through signed zeros) becomes π.
-        if *a > pi {
-            *a -= tau;
-        } else if *a <= -pi {
-            *a += tau;
+        let wrap = |a: T| {
+            if a > pi {
+                a - tau
+            } else if a <= -pi {
+                a + tau
+            } else {
+                a
+            }
+        };
+        EulerDecomposition {
+            angles: [wrap(a0), wrap(middle), wrap(a2)],
+            margin,
+            third_zeroed: locked,
         }
     }
-    Ok(EulerDecomposition {
-        angles: ang,
-        margin,
-        third_zeroed: locked,
-    })
 }
 
 /// Euler angles (radians) of a non-zero quaternion in the sequence `seq`; see [`decompose`].
