@@ -116,6 +116,16 @@ def np_to_matrix(q: np.ndarray) -> np.ndarray:
     return m
 
 
+def np_quat_to_euler_xyz(q: np.ndarray) -> np.ndarray:
+    """Extrinsic xyz angles through the matrix (the usual NumPy way: atan2, asin)."""
+    m = np_to_matrix(q / np.linalg.norm(q, axis=-1, keepdims=True))
+    out = np.empty(q.shape[:-1] + (3,), q.dtype)
+    out[..., 0] = np.arctan2(m[..., 2, 1], m[..., 2, 2])
+    out[..., 1] = -np.arcsin(np.clip(m[..., 2, 0], -1, 1))
+    out[..., 2] = np.arctan2(m[..., 1, 0], m[..., 0, 0])
+    return out
+
+
 def np_rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     u, w = q[..., :3], q[..., 3:]
     t = 2 * np.cross(u, v)
@@ -268,6 +278,11 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
             peers["numpy-quaternion"] = lambda: nq.as_rotation_vector(qa)
     ops.append(("quat->rotvec", lambda: B.quat_to_rotvec(q), lambda r: same_rot(B.rotvec_to_quat(r), q, tol), peers, None, out3))  # fmt: skip
 
+    peers = {"numpy": lambda: np_quat_to_euler_xyz(q)}
+    if f64:
+        peers["scipy"] = lambda: SR.from_quat(q).as_euler("xyz")
+    ops.append(("quat->euler", lambda: B.quat_to_euler(q, "xyz"), lambda r: same_rot(B.quat_from_euler(r, "xyz"), q, tol * 10), peers, None, out3))  # fmt: skip
+
     a0, b0 = B.quat_slerp(q, p, 0.3), B.quat_slerp(q, p, 0.6)
     a_sq = B.quat_squad(q, p, a0, b0, t)
     peers = {
@@ -306,6 +321,7 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
             "slerp": lambda o: B.quat_slerp(q, p, t, out=o),
             "rotvec->quat": lambda o: B.rotvec_to_quat(rv, out=o),
             "quat->rotvec": lambda o: B.quat_to_rotvec(q, out=o),
+            "quat->euler": lambda o: B.quat_to_euler(q, "xyz", out=o),
             "squad": lambda o: B.quat_squad(q, p, a0, b0, t, out=o),
             "transform_points (1 matrix)": lambda o: B.transform_points(mm, v, out=o),
         }

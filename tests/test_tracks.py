@@ -95,6 +95,12 @@ def test_bad_input():
         Vec3Track([[0, 1]], V[:2])
     with pytest.raises(ValueError, match="zero length"):
         QuatTrack([0, 1], [(0, 0, 0, 1), (0, 0, 0, 0)])
+    # times to sample: ragged or non-numeric, a TypeError naming t and saying why
+    track = QuatTrack([0, 1], [(0, 0, 0, 1), (0, 0, 1, 0)])
+    with pytest.raises(TypeError, match=r"t must be a numeric array, not list \(.*inhomogeneous"):
+        track([[0.1], [0.2, 0.3]])
+    with pytest.raises(TypeError, match=r"t must be a numeric array, not list \(.*convert"):
+        Vec3Track(T, V)(["a", "b"])
 
 
 @pytest.mark.parametrize("mode", ["linear", "step", "cubic"])

@@ -155,18 +155,21 @@ pub fn mat3(obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Mat3<f64>> {
 }
 
 /// Any array-like as a C-contiguous float64 NumPy array (`np.ascontiguousarray(obj, float64)`),
-/// with a `TypeError` naming `arg` when it is not numeric.
+/// with a `TypeError` naming `arg` when it is not numeric or is ragged (NumPy's reason
+/// appended, as `armillary.batch` does).
 pub fn f64_array<'py>(
     obj: &Bound<'py, PyAny>,
     arg: &str,
 ) -> PyResult<numpy::PyReadonlyArrayDyn<'py, f64>> {
-    let np = obj.py().import("numpy")?;
+    let py = obj.py();
+    let np = py.import("numpy")?;
     let arr = np
         .call_method1("ascontiguousarray", (obj, "float64"))
-        .map_err(|_| {
+        .map_err(|e| {
             PyTypeError::new_err(format!(
-                "{arg} must be numeric array-like, not {}",
-                type_name(obj)
+                "{arg} must be a numeric array, not {} ({})",
+                type_name(obj),
+                e.value(py)
             ))
         })?;
     arr.extract::<numpy::PyReadonlyArrayDyn<'py, f64>>()
