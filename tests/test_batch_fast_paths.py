@@ -223,3 +223,33 @@ def test_quat_to_euler_fast_rows_equal_checked_rows_and_errors(dtype, seq):
     q[100] = 0.0  # a zero quaternion: an error naming the lowest such row
     with pytest.raises(ValueError, match="100"):
         f(q)
+
+
+def test_streamed_outputs_equal_the_same_rows_computed_in_small_pieces():
+    # Outputs of 32 MiB or more are written with non-temporal stores (batch/transpose.rs);
+    # smaller calls are not. The big call must give the same bits, NaN rows included.
+    n = 600_000  # quat->matrix f64: 43 MB out; multiply f64: 19 MB (not streamed) at 2^20 rows
+    rng = np.random.default_rng(13)
+    q = rng.normal(size=(n, 4))
+    q[[5, 64 * 1000 + 3, n - 1]] = np.nan  # NaN rows inside streamed blocks and at the end
+    big = B.quat_to_matrix(q)
+    pieces = np.concatenate([B.quat_to_matrix(q[i : i + 50_000]) for i in range(0, n, 50_000)])
+    _same_bits(big, pieces)
+    assert np.isnan(big[5]).all() and np.isnan(big[n - 1]).all()
+    m = 1_200_000  # multiply f64: 38 MB out, a direct (unstaged) kernel streamed
+    a = rng.normal(size=(m, 4))
+    b = rng.normal(size=(m, 4))
+    big = B.quat_multiply(a, b)
+    step = 100_000
+    _same_bits(
+        big,
+        np.concatenate(
+            [B.quat_multiply(a[i : i + step], b[i : i + step]) for i in range(0, m, step)]
+        ),
+    )
+    q32 = q.astype(np.float32)[:250_000]  # f32 TRS: 16 MB; quat->matrix: 9 MB, 4x -> streamed
+    q32 = np.tile(q32, (4, 1))
+    big = B.quat_to_matrix(q32)
+    _same_bits(
+        big, np.concatenate([B.quat_to_matrix(q32[i : i + step]) for i in range(0, len(q32), step)])
+    )

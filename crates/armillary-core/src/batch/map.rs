@@ -139,6 +139,7 @@ where
         return super::for_each_row::<T, O, _>(out, |i| kernel.slow(args.row(i)));
     }
     let ptr = OutPtr(out.as_mut_ptr());
+    let stream = core::mem::size_of_val(out) >= transpose::STREAM_BYTES;
     run_chunks(n, |start, rows| {
         // SAFETY: `run_chunks` hands out disjoint in-range row ranges.
         let out = unsafe { ptr.rows(start, rows, O) };
@@ -147,6 +148,7 @@ where
             out,
             start,
             kernel: &kernel,
+            stream,
         })
     })
 }
@@ -157,6 +159,7 @@ struct Rows<'a, T, X, K, const O: usize> {
     out: &'a mut [T],
     start: usize,
     kernel: &'a K,
+    stream: bool,
 }
 
 impl<T: Real, X: Args<T>, K, const O: usize> Kernel for Rows<'_, T, X, K, O>
@@ -166,7 +169,7 @@ where
     type Output = Option<(usize, Error)>;
     #[inline(always)]
     fn run<S: Isa>(self) -> Self::Output {
-        rows_loop::<S, T, X, K, O>(self.args, self.out, self.start, self.kernel)
+        rows_loop::<S, T, X, K, O>(self.args, self.out, self.start, self.kernel, self.stream)
     }
 }
 
@@ -175,18 +178,30 @@ where
 ///
 /// Rows for which [`transpose::pays`] (3x3 matrices, f32 4x4 matrices) are computed into a
 /// block held column by column and stored by [`transpose::store_rows`]; other rows are
-/// stored as they are computed.
+/// stored as they are computed. With `stream` (an output of [`transpose::STREAM_BYTES`] or
+/// more) whole blocks are put together in `rowbuf` and written by
+/// [`transpose::stream_copy`], with a fence before any plain store to the same rows and at
+/// the end.
 #[inline(always)]
 fn rows_loop<S: Isa, T: Real, X: Args<T>, K, const O: usize>(
     args: X,
     out: &mut [T],
     start: usize,
     kernel: &K,
+    stream: bool,
 ) -> Option<(usize, Error)>
 where
     K: RowKernel<X::Row, T, O>,
 {
     let mut stage = Aligned([[T::zero(); BLOCK]; O]); // unused (and removed) unless staged
+    let stream = stream && transpose::can_stream::<S>();
+    // one block of rows, put together before it is streamed (on the heap: only big outputs
+    // stream, and a small call should not pay for clearing it)
+    let mut rowbuf = if stream {
+        vec![T::zero(); BLOCK * O]
+    } else {
+        Vec::new()
+    };
     for (b, block) in out.chunks_mut(BLOCK * O).enumerate() {
         let first = start + b * BLOCK;
         let mut valid = true;
@@ -201,7 +216,22 @@ where
                 }
                 valid &= ok;
             }
-            transpose::store_rows::<S, T, BLOCK, O>(&stage.0, rows, block);
+            if stream && rows == BLOCK {
+                let buf = rowbuf.as_mut_slice();
+                transpose::store_rows::<S, T, BLOCK, O>(&stage.0, rows, buf);
+                transpose::stream_copy::<S, T>(buf, block);
+            } else {
+                transpose::store_rows::<S, T, BLOCK, O>(&stage.0, rows, block);
+            }
+        } else if stream && block.len() == BLOCK * O {
+            let buf = rowbuf.as_mut_slice();
+            for (k, r) in buf.chunks_exact_mut(O).enumerate() {
+                // SAFETY: as above.
+                let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
+                r.copy_from_slice(&v);
+                valid &= ok;
+            }
+            transpose::stream_copy::<S, T>(buf, block);
         } else {
             for (k, r) in block.chunks_exact_mut(O).enumerate() {
                 // SAFETY: as above.
@@ -211,6 +241,9 @@ where
             }
         }
         if !valid {
+            if stream {
+                transpose::stream_fence();
+            }
             for (k, r) in block.chunks_exact_mut(O).enumerate() {
                 // SAFETY: as above.
                 let v = kernel.slow(unsafe { args.row_unchecked(first + k) });
@@ -219,6 +252,9 @@ where
                 }
             }
         }
+    }
+    if stream {
+        transpose::stream_fence();
     }
     None
 }
