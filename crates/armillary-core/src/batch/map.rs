@@ -205,8 +205,17 @@ where
     for (b, block) in out.chunks_mut(BLOCK * O).enumerate() {
         let first = start + b * BLOCK;
         let mut valid = true;
+        // Where the block is computed: straight into `out`, or into `rowbuf` to be streamed.
+        // (One loop for both: a second copy of the kernel's body made LLVM stop inlining
+        // the heavier kernels, which then ran 4x slower.)
+        let streamed = stream && block.len() == BLOCK * O;
+        let dst: &mut [T] = if streamed {
+            rowbuf.as_mut_slice()
+        } else {
+            &mut *block
+        };
         if transpose::pays::<T, O>() {
-            let rows = block.len() / O;
+            let rows = dst.len() / O;
             for k in 0..rows {
                 // SAFETY: `map_rows` checked that every input holds all n rows, and
                 // first + k < start + rows ≤ n.
@@ -216,29 +225,17 @@ where
                 }
                 valid &= ok;
             }
-            if stream && rows == BLOCK {
-                let buf = rowbuf.as_mut_slice();
-                transpose::store_rows::<S, T, BLOCK, O>(&stage.0, rows, buf);
-                transpose::stream_copy::<S, T>(buf, block);
-            } else {
-                transpose::store_rows::<S, T, BLOCK, O>(&stage.0, rows, block);
-            }
-        } else if stream && block.len() == BLOCK * O {
-            let buf = rowbuf.as_mut_slice();
-            for (k, r) in buf.chunks_exact_mut(O).enumerate() {
-                // SAFETY: as above.
-                let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
-                r.copy_from_slice(&v);
-                valid &= ok;
-            }
-            transpose::stream_copy::<S, T>(buf, block);
+            transpose::store_rows::<S, T, BLOCK, O>(&stage.0, rows, dst);
         } else {
-            for (k, r) in block.chunks_exact_mut(O).enumerate() {
+            for (k, r) in dst.chunks_exact_mut(O).enumerate() {
                 // SAFETY: as above.
                 let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
                 r.copy_from_slice(&v);
                 valid &= ok;
             }
+        }
+        if streamed {
+            transpose::stream_copy::<S, T>(&rowbuf, block);
         }
         if !valid {
             if stream {
