@@ -325,7 +325,7 @@ mod x86 {
 
 #[cfg(test)]
 mod tests {
-    use super::super::simd::{with_simd, Isa, Kernel};
+    use super::super::simd::{with_simd, Avx2, Baseline, Isa, Kernel};
     use super::*;
 
     /// Runs `store_rows` for every instruction set `with_simd` may pick here.
@@ -346,15 +346,26 @@ mod tests {
             }
         }
         for rows in [0, 1, 7, 8, 9, 15, 16, 63, 64] {
-            let mut out = vec![T::nan(); rows * O];
-            with_simd(Store(&stage, rows, &mut out));
-            for r in 0..rows {
-                for c in 0..O {
-                    assert_eq!(
-                        out[r * O + c],
-                        stage[c][r],
-                        "O = {O}, rows = {rows}, r {r} c {c}"
-                    );
+            let mut outs = vec![vec![T::nan(); rows * O]; 3];
+            with_simd(Store(&stage, rows, &mut outs[0]));
+            // The other instruction sets' forms too, called directly (not inlined into a
+            // wrapper, but they run: this CPU has what each needs, checked first).
+            store_rows::<Baseline, T, 64, O>(&stage, rows, &mut outs[1]);
+            #[cfg(target_arch = "x86_64")]
+            if std::is_x86_feature_detected!("avx2") {
+                store_rows::<Avx2, T, 64, O>(&stage, rows, &mut outs[2]);
+            } else {
+                outs[2] = outs[1].clone();
+            }
+            for (isa, out) in outs.iter().enumerate() {
+                for r in 0..rows {
+                    for c in 0..O {
+                        assert_eq!(
+                            out[r * O + c],
+                            stage[c][r],
+                            "isa {isa}, O = {O}, rows = {rows}, r {r} c {c}"
+                        );
+                    }
                 }
             }
         }
