@@ -172,26 +172,39 @@ pub fn sin<T: Real>(x: T) -> T {
 /// ```
 #[inline(always)]
 pub fn atan2_pos<T: Real>(y: T, x: T) -> T {
-    let (hi, lo) = atan2_pos_parts(y, x);
+    let (hi, lo) = atan2_pos_parts::<T, true>(y, x);
     hi + lo
 }
 
-/// [`atan2_pos`] as an unevaluated sum `hi + lo` (so that [`atan2`] can subtract it from π
-/// without a second rounding of the angle).
+/// [`atan2_pos`] without carrying the rounding of `y/x`: within 2 ulps of the C library
+/// (the half ulp of the ratio is up to 1.6 ulps of a result just below 0.5), and about a
+/// third cheaper. For interpolation, where the angle only enters the weights
+/// `sin(tθ)/sin θ` and an ulp of it is lost in their own rounding.
+///
+/// # Examples
+/// ```
+/// use armillary_core::trig::{atan2_pos, atan2_pos_coarse};
+/// let (a, b) = (atan2_pos(0.3_f64, 0.7), atan2_pos_coarse(0.3_f64, 0.7));
+/// assert!((a - b).abs() <= 2.0 * f64::EPSILON * a);
+/// ```
 #[inline(always)]
-fn atan2_pos_parts<T: Real>(y: T, x: T) -> (T, T) {
+pub fn atan2_pos_coarse<T: Real>(y: T, x: T) -> T {
+    atan2_pos_parts::<T, false>(y, x).0
+}
+
+/// [`atan2_pos`] as an unevaluated sum `hi + lo` (so that [`atan2`] can subtract it from π
+/// without a second rounding of the angle); with `CARRY` false, [`atan2_pos_coarse`] (and
+/// `lo = 0`).
+#[inline(always)]
+fn atan2_pos_parts<T: Real, const CARRY: bool>(y: T, x: T) -> (T, T) {
     let swap = y > x;
     let (a, b) = if swap { (x, y) } else { (y, x) };
     let z = a / b;
-    let (zh, zl) = split(z);
-    let (bh, bl) = split(b);
-    let p0 = z * b;
-    let e = ((zh * bh - p0) + zh * bl + zl * bh) + zl * bl;
-    // δ/(1 + z²) with δ = r/b, r = (a − p0) − e (a − p0 is exact: p0 is a to an ulp), as
-    // one division (the correction needs only a few correct bits)
-    let corr = ((a - p0) - e) / (b + b * (z * z));
-    // (a product too large to split gives a NaN or ∞ correction: left out)
-    let corr = if corr.is_finite() { corr } else { T::zero() };
+    let corr = if CARRY {
+        ratio_rounding(a, b, z)
+    } else {
+        T::zero()
+    };
     // The centre c = k π/16 below atan z (k = how many of tan(π/16), tan(π/8), tan(3π/16)
     // z exceeds): the reduced u is in [0, tan(π/16)] and adds to c without cancellation.
     let (t1, t2, t3) = (
@@ -232,6 +245,10 @@ fn atan2_pos_parts<T: Real>(y: T, x: T) -> (T, T) {
     } else {
         horner(w, &ATAN_COEFFS)
     };
+    if !CARRY {
+        let r = c + (u + (u * (w * p) + c_lo));
+        return (if swap { (pi2 - r) + pi2_lo } else { r }, T::zero());
+    }
     let (s1, e1) = two_sum(u, u * (w * p) + (c_lo + corr));
     let (hi, e2) = two_sum(c, s1);
     let lo = e1 + e2;
@@ -240,6 +257,24 @@ fn atan2_pos_parts<T: Real>(y: T, x: T) -> (T, T) {
         two_sum(h, e3 + (pi2_lo - lo))
     } else {
         (hi, lo)
+    }
+}
+
+/// The rounding of `z = a/b` as it enters `atan z`: `δ/(1 + z²)` with `a/b = z + δ`.
+#[inline(always)]
+fn ratio_rounding<T: Real>(a: T, b: T, z: T) -> T {
+    let (zh, zl) = split(z);
+    let (bh, bl) = split(b);
+    let p0 = z * b;
+    let e = ((zh * bh - p0) + zh * bl + zl * bh) + zl * bl;
+    // δ/(1 + z²) with δ = r/b, r = (a − p0) − e (a − p0 is exact: p0 is a to an ulp), as
+    // one division (the correction needs only a few correct bits)
+    let corr = ((a - p0) - e) / (b + b * (z * z));
+    // (a product too large to split gives a NaN or ∞ correction: left out)
+    if corr.is_finite() {
+        corr
+    } else {
+        T::zero()
     }
 }
 
@@ -271,7 +306,7 @@ fn two_sum<T: Real>(a: T, b: T) -> (T, T) {
 pub fn atan2<T: Real>(y: T, x: T) -> T {
     let (ay, ax) = (y.abs(), x.abs());
     let both_zero = ay == T::zero() && ax == T::zero();
-    let (a_hi, a_lo) = atan2_pos_parts(ay, if both_zero { T::one() } else { ax });
+    let (a_hi, a_lo) = atan2_pos_parts::<T, true>(ay, if both_zero { T::one() } else { ax });
     let (pi, pi_lo) = (
         T::lit(core::f64::consts::PI),
         lo::<T>(1.224_646_799_147_353_2e-16, -8.742_278_000_372_485e-8),
@@ -482,6 +517,19 @@ mod tests {
         }
         assert!(worst <= 1 && worst32 <= 1, "worst {worst} / {worst32} ulps");
         assert!(atan2_pos(0.0_f64, 0.0).is_nan());
+        // the coarse form: within 2 ulps, and sometimes not within 1 (the carry matters)
+        let (mut coarse, mut coarse32) = (0, 0);
+        for w in xs.windows(2) {
+            let (y, x) = (w[0].abs(), w[1].abs());
+            coarse = coarse.max(ulps64(atan2_pos_coarse(y, x), y.atan2(x)));
+            let (y32, x32) = (y as f32, x as f32);
+            let e = (y32 as f64).atan2(x32 as f64) as f32;
+            coarse32 = coarse32.max(ulps32(atan2_pos_coarse(y32, x32), e));
+        }
+        assert!(
+            coarse == 2 && coarse32 <= 2,
+            "coarse {coarse} / {coarse32} ulps"
+        );
     }
 
     #[test]

@@ -36,7 +36,7 @@ pub fn slerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Quat<T> {
     };
     let sum = (p + q).norm();
     let diff = (p - q).norm();
-    let theta = T::lit(2.0) * trig::atan2_pos(diff, sum);
+    let theta = T::lit(2.0) * trig::atan2_pos_coarse(diff, sum);
     if theta < T::lit(1e-6) {
         return (p * (T::one() - t) + q * t).try_normalize().unwrap_or(p);
     }
@@ -52,7 +52,7 @@ pub fn slerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Quat<T> {
 }
 
 /// [`slerp`] without branches, for the batch kernels: the main formula with
-/// [`trig::atan2_pos`] and [`trig::sin_cos_reduced`], and whether it is [`slerp`]'s answer
+/// [`trig::atan2_pos_coarse`] and [`trig::sin_cos_reduced`], and whether it is [`slerp`]'s answer
 /// (θ ≥ 1e-6, not antipodal on the long way, `tθ` and `(1 − t)θ` within
 /// [`trig::reduced_limit`], finite input).
 ///
@@ -73,7 +73,7 @@ pub fn slerp_reduced<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> (
     };
     let sum = (p + q).norm();
     let diff = (p - q).norm();
-    let theta = T::lit(2.0) * trig::atan2_pos(diff, sum);
+    let theta = T::lit(2.0) * trig::atan2_pos_coarse(diff, sum);
     let (a, b) = ((T::one() - t) * theta, t * theta);
     let limit = trig::reduced_limit::<T>();
     let valid =
