@@ -12,6 +12,7 @@
 //! row, and the argument's name), alone or in tuples of up to five.
 
 use super::simd::{self, Isa, Kernel};
+use super::stream::{can_stream, stream_copy, stream_fence, STREAM_BYTES};
 use super::transpose;
 use super::{check_rows, out_rows, put, row, run_chunks, BatchResult, OutPtr};
 use crate::{Error, Real};
@@ -139,7 +140,7 @@ where
         return super::for_each_row::<T, O, _>(out, |i| kernel.slow(args.row(i)));
     }
     let ptr = OutPtr(out.as_mut_ptr());
-    let stream = core::mem::size_of_val(out) >= transpose::STREAM_BYTES;
+    let stream = core::mem::size_of_val(out) >= STREAM_BYTES;
     run_chunks(n, |start, rows| {
         // SAFETY: `run_chunks` hands out disjoint in-range row ranges.
         let out = unsafe { ptr.rows(start, rows, O) };
@@ -178,9 +179,9 @@ where
 ///
 /// Rows for which [`transpose::pays`] (3x3 matrices, f32 4x4 matrices) are computed into a
 /// block held column by column and stored by [`transpose::store_rows`]; other rows are
-/// stored as they are computed. With `stream` (an output of [`transpose::STREAM_BYTES`] or
+/// stored as they are computed. With `stream` (an output of [`STREAM_BYTES`] or
 /// more) whole blocks are put together in `rowbuf` and written by
-/// [`transpose::stream_copy`], with a fence before any plain store to the same rows and at
+/// [`stream_copy`], with a fence before any plain store to the same rows and at
 /// the end.
 #[inline(always)]
 fn rows_loop<S: Isa, T: Real, X: Args<T>, K, const O: usize>(
@@ -194,7 +195,7 @@ where
     K: RowKernel<X::Row, T, O>,
 {
     let mut stage = Aligned([[T::zero(); BLOCK]; O]); // unused (and removed) unless staged
-    let stream = stream && transpose::can_stream::<S>();
+    let stream = stream && can_stream::<S>();
     // one block of rows, put together before it is streamed (on the heap: only big outputs
     // stream, and a small call should not pay for clearing it)
     let mut rowbuf = if stream {
@@ -235,11 +236,11 @@ where
             }
         }
         if streamed {
-            transpose::stream_copy::<S, T>(&rowbuf, block);
+            stream_copy::<S, T>(&rowbuf, block);
         }
         if !valid {
             if stream {
-                transpose::stream_fence();
+                stream_fence();
             }
             for (k, r) in block.chunks_exact_mut(O).enumerate() {
                 // SAFETY: as above.
@@ -251,7 +252,7 @@ where
         }
     }
     if stream {
-        transpose::stream_fence();
+        stream_fence();
     }
     None
 }

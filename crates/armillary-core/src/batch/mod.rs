@@ -30,6 +30,7 @@ mod map;
 pub mod mean;
 pub mod rotation;
 pub mod simd;
+mod stream;
 pub mod transform;
 mod transpose;
 
