@@ -226,11 +226,18 @@ def test_interpolation_lab(page, demo):
         "/ancestor::div[contains(@class,'mantine-Flex-root')][1]//input"
     ).first.click()
     _poll(lambda: not demo.labs["Interpolation"].playing)
-    _set_number(page, "t", 0.5)
     from armillary.viewer.interpolation_lab import KEYS, PITFALL
 
     a, b = (am.Quaternion.euler(*k) for k in KEYS[:2])
-    _until_reads(page, "Slerp (x, y, z, w)", fmt_vec(am.slerp(a, b, 0.5), 6))
+    expected = fmt_vec(am.slerp(a, b, 0.5), 6)
+
+    def t_set_and_read() -> bool:
+        # set t again on every try: a last animation frame, or an Enter lost while the
+        # machine is busy (a CI run once timed out here), must not leave t elsewhere
+        _set_number(page, "t", 0.5)
+        return _read(page, "Slerp (x, y, z, w)") == expected
+
+    _poll(t_set_and_read, 15.0, every=0.5)
     assert _read(page, "Lerp (x, y, z, w)") == fmt_vec(am.Quaternion.lerp(a, b, 0.5), 6)
     p = am.interpolation.euler_interpolation_pitfall(*PITFALL, t=0.25)
     assert _read(page, "Pitfall disagreement (deg)") == fmt(p.disagreement, 4)

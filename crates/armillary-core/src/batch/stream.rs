@@ -16,9 +16,10 @@ use crate::Real;
 /// for the next operation. A plain store first reads the line it writes (read for
 /// ownership), so it moves three bytes for every two a copy moves; non-temporal stores do
 /// not. Measured out= / copy floor (bench/bench_batch.py's floor), plain → streamed: 10⁶
-/// rows quat → matrix f64 1.33 → 0.97, f32 1.72 → 1.00, TRS f32 1.17 → 0.76; 10⁷ rows
-/// quat → matrix f64 2.40 → 1.47, TRS f64 1.88 → 1.68, multiply f64 1.92 → 1.62, TRS f32
-/// 2.09 → 1.37 (this machine's bandwidth varies by up to 2× from run to run).
+/// rows quat → matrix f64 1.33 → 0.97, TRS f32 1.17 → 0.76, quat → matrix f32 1.72 → 1.00
+/// in one hour but 1.44 → 1.51 in another; 10⁷ rows quat → matrix f64 2.40 → 1.47, TRS f64
+/// 1.88 → 1.68, multiply f64 1.92 → 1.62, TRS f32 2.09 → 1.37. Below 32 MiB the results
+/// were mixed. (This machine's bandwidth varies by up to 2× from hour to hour.)
 pub(crate) const STREAM_BYTES: usize = 32 << 20;
 
 /// Whether [`stream_copy`] streams with this instruction set (AVX-512 only, so far).
