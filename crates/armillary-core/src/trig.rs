@@ -366,7 +366,7 @@ const ATAN_COEFFS: [f64; 11] = [
 
 /// Whether `T` is `f32` (a constant after monomorphisation).
 #[inline(always)]
-fn is_single<T: Real>() -> bool {
+pub(crate) fn is_single<T: Real>() -> bool {
     T::EPS > T::lit(1e-10)
 }
 
@@ -493,18 +493,31 @@ mod tests {
         assert!(sin_cos(f64::INFINITY).1.is_nan());
     }
 
-    #[test]
-    fn atan2_pos_within_one_ulp_of_the_c_library() {
-        let mut worst = 0;
-        let mut worst32 = 0;
-        let xs = samples(1e3, 100_000);
-        for w in xs.windows(2) {
-            let (y, x) = (w[0].abs(), w[1].abs());
-            worst = worst.max(ulps64(atan2_pos(y, x), y.atan2(x)));
+    /// Worst ulps of an atan2 (f64 and f32 forms) against the C library's (f32: the f64
+    /// result rounded) over consecutive pairs of `samples`, made non-negative when `abs`.
+    fn worst_atan2_ulps(
+        abs: bool,
+        f64_form: impl Fn(f64, f64) -> f64,
+        f32_form: impl Fn(f32, f32) -> f32,
+    ) -> (u64, u32) {
+        let (mut worst, mut worst32) = (0, 0);
+        for w in samples(1e3, 100_000).windows(2) {
+            let (y, x) = if abs {
+                (w[0].abs(), w[1].abs())
+            } else {
+                (w[0], w[1])
+            };
+            worst = worst.max(ulps64(f64_form(y, x), y.atan2(x)));
             let (y32, x32) = (y as f32, x as f32);
             let e = (y32 as f64).atan2(x32 as f64) as f32;
-            worst32 = worst32.max(ulps32(atan2_pos(y32, x32), e));
+            worst32 = worst32.max(ulps32(f32_form(y32, x32), e));
         }
+        (worst, worst32)
+    }
+
+    #[test]
+    fn atan2_pos_within_one_ulp_of_the_c_library() {
+        let (mut worst, worst32) = worst_atan2_ulps(true, atan2_pos, atan2_pos);
         for (y, x) in [
             (0.0, 1.0),
             (1.0, 0.0),
@@ -518,14 +531,7 @@ mod tests {
         assert!(worst <= 1 && worst32 <= 1, "worst {worst} / {worst32} ulps");
         assert!(atan2_pos(0.0_f64, 0.0).is_nan());
         // the coarse form: within 2 ulps, and sometimes not within 1 (the carry matters)
-        let (mut coarse, mut coarse32) = (0, 0);
-        for w in xs.windows(2) {
-            let (y, x) = (w[0].abs(), w[1].abs());
-            coarse = coarse.max(ulps64(atan2_pos_coarse(y, x), y.atan2(x)));
-            let (y32, x32) = (y as f32, x as f32);
-            let e = (y32 as f64).atan2(x32 as f64) as f32;
-            coarse32 = coarse32.max(ulps32(atan2_pos_coarse(y32, x32), e));
-        }
+        let (coarse, coarse32) = worst_atan2_ulps(true, atan2_pos_coarse, atan2_pos_coarse);
         assert!(
             coarse == 2 && coarse32 <= 2,
             "coarse {coarse} / {coarse32} ulps"
@@ -534,16 +540,7 @@ mod tests {
 
     #[test]
     fn atan2_within_one_ulp_of_the_c_library_in_every_quadrant() {
-        let mut worst = 0;
-        let mut worst32 = 0;
-        let xs = samples(1e3, 100_000);
-        for w in xs.windows(2) {
-            let (y, x) = (w[0], w[1]);
-            worst = worst.max(ulps64(atan2(y, x), y.atan2(x)));
-            let (y32, x32) = (y as f32, x as f32);
-            let e = (y32 as f64).atan2(x32 as f64) as f32;
-            worst32 = worst32.max(ulps32(atan2(y32, x32), e));
-        }
+        let (worst, worst32) = worst_atan2_ulps(false, atan2, atan2);
         assert!(worst <= 1 && worst32 <= 1, "worst {worst} / {worst32} ulps");
         // Signed zeros and the axes, exactly as the C library.
         let specials = [0.0, -0.0, 1.0, -1.0, 1e-300, -1e-300, 2.5, -2.5];

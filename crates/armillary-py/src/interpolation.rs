@@ -36,19 +36,9 @@ where
         require_finite(arg, &[x])?;
         return scalar(py, f(x));
     }
-    let a = f64_array(t, arg)?;
-    let mut shape = a.shape().to_vec();
-    let ts = a.as_slice()?.to_vec();
-    if ts.iter().any(|v| !v.is_finite()) {
-        return Err(PyValueError::new_err(format!(
-            "{arg} must be finite (got NaN or infinity)"
-        )));
-    }
-    let mut out = vec![0.0; ts.len() * K];
-    py.detach(|| for_each_row::<f64, K, _>(&mut out, |i| Ok(f(ts[i]))))
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    shape.push(K);
-    Ok(PyArray1::from_vec(py, out).reshape(shape)?.into_any())
+    sample_array::<K, _>(py, t, arg, |ts, out| {
+        for_each_row::<f64, K, _>(out, |i| Ok(f(ts[i])))
+    })
 }
 
 /// As [`dispatch`] for the rotation splines, whose arrays of times are sampled by their
@@ -66,18 +56,32 @@ where
     if t.extract::<f64>().is_ok() {
         return dispatch(py, t, "t", f, wrap_q);
     }
-    let a = f64_array(t, "t")?;
+    sample_array::<4, _>(py, t, "t", many)
+}
+
+/// The array path of [`dispatch`]: `t` as finite float64 times, `many(times, out)` run
+/// without the GIL into rows of `K`, returned with shape `t.shape + (K,)`.
+fn sample_array<'py, const K: usize, M>(
+    py: Python<'py>,
+    t: &Bound<'py, PyAny>,
+    arg: &str,
+    many: M,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    M: Fn(&[f64], &mut [f64]) -> armillary_core::batch::BatchResult + Sync,
+{
+    let a = f64_array(t, arg)?;
     let mut shape = a.shape().to_vec();
     let ts = a.as_slice()?.to_vec();
     if ts.iter().any(|v| !v.is_finite()) {
-        return Err(PyValueError::new_err(
-            "t must be finite (got NaN or infinity)",
-        ));
+        return Err(PyValueError::new_err(format!(
+            "{arg} must be finite (got NaN or infinity)"
+        )));
     }
-    let mut out = vec![0.0; ts.len() * 4];
+    let mut out = vec![0.0; ts.len() * K];
     py.detach(|| many(&ts, &mut out))
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
-    shape.push(4);
+    shape.push(K);
     Ok(PyArray1::from_vec(py, out).reshape(shape)?.into_any())
 }
 

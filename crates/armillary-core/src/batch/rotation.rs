@@ -67,7 +67,6 @@ pub fn quat_to_euler<T: Real>(
     out: &mut [T],
 ) -> BatchResult {
     let kernel = QuatToEuler {
-        seq,
         plan: euler::EulerPlan::new(seq),
         degrees,
     };
@@ -342,9 +341,8 @@ impl<T: Real> RowKernel<[T; 3], T, 4> for EulerToQuat {
 }
 
 /// The row function of [`quat_to_euler`]: [`euler::EulerPlan::decompose_scaled`] for the
-/// rows [`euler::EulerPlan::scaled`] accepts, [`euler::quat_to_euler`] for the others.
+/// rows [`euler::EulerPlan::scaled`] accepts, [`euler::EulerPlan::decompose`] for the others.
 struct QuatToEuler {
-    seq: EulerSequence,
     plan: euler::EulerPlan,
     degrees: bool,
 }
@@ -360,10 +358,7 @@ impl<T: Real> RowKernel<[T; 4], T, 3> for QuatToEuler {
     }
     #[inline(always)]
     fn slow(&self, a: [T; 4]) -> crate::Result<[T; 3]> {
-        Ok(degrees_if(
-            euler::quat_to_euler(q4(a), self.seq)?,
-            self.degrees,
-        ))
+        Ok(degrees_if(self.plan.decompose(q4(a))?.angles, self.degrees))
     }
 }
 

@@ -39,37 +39,39 @@ pub(crate) fn store_rows<S: Isa, T: Real, const B: usize, const O: usize>(
 ) {
     debug_assert!(rows <= B && out.len() == rows * O);
     let tiled = if pays::<T, O>() { rows / 8 * 8 } else { 0 };
+    // Rows 0 .. done go through the tiles (when this instruction set and type have them),
+    // the rest one number at a time.
     #[cfg(target_arch = "x86_64")]
-    if tiled > 0 {
-        if S::AVX512 && TypeId::of::<T>() == TypeId::of::<f64>() {
-            // SAFETY: T is f64 (same type, so the casts are identities); S::AVX512 means
-            // this code is compiled inside `simd`'s AVX-512 wrapper, run only on CPUs that
-            // have it; the tiles read and write inside `stage` and `out` (rows ≤ B,
-            // out.len() = rows · O).
-            unsafe {
-                x86::tiles_f64::<B, O>(
-                    &*(stage as *const [[T; B]; O]).cast::<[[f64; B]; O]>(),
-                    tiled,
-                    out.as_mut_ptr().cast::<f64>(),
-                )
-            };
-        } else if S::AVX && TypeId::of::<T>() == TypeId::of::<f32>() {
-            // SAFETY: as above, for f32 and AVX.
-            unsafe {
-                x86::tiles_f32::<B, O>(
-                    &*(stage as *const [[T; B]; O]).cast::<[[f32; B]; O]>(),
-                    tiled,
-                    out.as_mut_ptr().cast::<f32>(),
-                )
-            };
-        } else {
-            plain(stage, 0, rows, out);
-            return;
-        }
-        plain(stage, tiled, rows, out);
-        return;
-    }
-    plain(stage, 0, rows, out);
+    let done = if tiled == 0 {
+        0
+    } else if S::AVX512 && TypeId::of::<T>() == TypeId::of::<f64>() {
+        // SAFETY: T is f64 (same type, so the casts are identities); S::AVX512 means this
+        // code is compiled inside `simd`'s AVX-512 wrapper, run only on CPUs that have it;
+        // the tiles read and write inside `stage` and `out` (rows ≤ B, out.len() = rows · O).
+        unsafe {
+            x86::tiles_f64::<B, O>(
+                &*(stage as *const [[T; B]; O]).cast::<[[f64; B]; O]>(),
+                tiled,
+                out.as_mut_ptr().cast::<f64>(),
+            )
+        };
+        tiled
+    } else if S::AVX && TypeId::of::<T>() == TypeId::of::<f32>() {
+        // SAFETY: as above, for f32 and AVX.
+        unsafe {
+            x86::tiles_f32::<B, O>(
+                &*(stage as *const [[T; B]; O]).cast::<[[f32; B]; O]>(),
+                tiled,
+                out.as_mut_ptr().cast::<f32>(),
+            )
+        };
+        tiled
+    } else {
+        0
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let done = 0;
+    plain(stage, done, rows, out);
 }
 
 /// Rows `r0 .. r1` one number at a time.

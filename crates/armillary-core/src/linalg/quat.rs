@@ -187,8 +187,9 @@ impl<T: Real> Quat<T> {
         )
     }
     /// The lecture's full ("homogeneous") rotation matrix of `q` divided by `n2`, unchecked:
-    /// with `n2 = |q|²` (finite, non-zero) this is [`Quat::to_rotation_mat3`]. The division is one reciprocal and nine products (one rounding
-    /// more than nine divisions; see `docs/accuracy.md`).
+    /// with `n2 = |q|²` (finite, non-zero) this is [`Quat::to_rotation_mat3`]. The division
+    /// is one reciprocal and nine products (one rounding more than nine divisions; see
+    /// `docs/accuracy.md`).
     #[inline(always)]
     pub fn homogeneous_mat3_over(self, n2: T) -> Mat3<T> {
         let (x, y, z, w) = (self.x, self.y, self.z, self.w);

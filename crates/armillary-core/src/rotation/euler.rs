@@ -271,22 +271,13 @@ pub fn lock_threshold<T: Real>() -> T {
 /// `|a,b|` is `√(a² + b²)` (inputs outside [`EulerPlan::SCALED`] are first divided by their
 /// largest component, so neither under- nor overflows).
 pub fn decompose<T: Real>(q: Quat<T>, seq: EulerSequence) -> Result<EulerDecomposition<T>> {
-    if !q.is_finite() {
-        return Err(Error::NonFinite { arg: "q" });
-    }
-    if q.x == T::zero() && q.y == T::zero() && q.z == T::zero() && q.w == T::zero() {
-        return Err(Error::ZeroLength { arg: "q" });
-    }
-    // Every formula is scale-invariant; rescale only extreme inputs (unit-scale inputs are
-    // left untouched, bit for bit).
-    let plan = EulerPlan::new(seq);
-    let q = if EulerPlan::scaled(q) {
-        q
-    } else {
-        let big = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
-        Quat::new(q.x / big, q.y / big, q.z / big, q.w / big)
-    };
-    Ok(plan.decompose_scaled(q))
+    EulerPlan::new(seq).decompose(q)
+}
+
+/// The largest magnitude among the components of `q`.
+#[inline(always)]
+fn largest_component<T: Real>(q: Quat<T>) -> T {
+    q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs())
 }
 
 /// A sequence resolved for [`decompose`]: the extrinsic axis order `(i, j, k)` and the
@@ -339,13 +330,37 @@ impl EulerPlan {
     /// [`EulerPlan::decompose_scaled`] takes as it is (see [`EulerPlan::SCALED`]).
     #[inline(always)]
     pub fn scaled<T: Real>(q: Quat<T>) -> bool {
-        let big = q.x.abs().max(q.y.abs()).max(q.z.abs()).max(q.w.abs());
-        let [lo, hi] = if T::EPS > T::lit(1e-10) {
+        Self::in_scale(largest_component(q)) && q.is_finite()
+    }
+
+    /// Whether a largest component `big` lies in [`EulerPlan::SCALED`] (for `T`).
+    #[inline(always)]
+    fn in_scale<T: Real>(big: T) -> bool {
+        let [lo, hi] = if crate::trig::is_single::<T>() {
             Self::SCALED.1
         } else {
             Self::SCALED.0
         };
-        big >= T::lit(lo) && big <= T::lit(hi) && q.is_finite()
+        big >= T::lit(lo) && big <= T::lit(hi)
+    }
+
+    /// [`decompose`] with this plan: the zero or a non-finite quaternion is an error; one
+    /// whose largest component is outside [`EulerPlan::SCALED`] is first divided by it
+    /// (every formula is scale-invariant; other inputs are left untouched, bit for bit).
+    pub fn decompose<T: Real>(&self, q: Quat<T>) -> Result<EulerDecomposition<T>> {
+        if !q.is_finite() {
+            return Err(Error::NonFinite { arg: "q" });
+        }
+        let big = largest_component(q);
+        if big == T::zero() {
+            return Err(Error::ZeroLength { arg: "q" });
+        }
+        let q = if Self::in_scale(big) {
+            q
+        } else {
+            Quat::new(q.x / big, q.y / big, q.z / big, q.w / big)
+        };
+        Ok(self.decompose_scaled(q))
     }
 
     /// [`decompose`] of a quaternion for which [`EulerPlan::scaled`] holds, without checks
