@@ -225,31 +225,25 @@ def test_quat_to_euler_fast_rows_equal_checked_rows_and_errors(dtype, seq):
         f(q)
 
 
+def _in_pieces(f, step: int, *arrays):
+    """f over consecutive slices of ``step`` rows (each output below the streaming size)."""
+    n = len(arrays[0])
+    return np.concatenate([f(*(a[i : i + step] for a in arrays)) for i in range(0, n, step)])
+
+
 def test_streamed_outputs_equal_the_same_rows_computed_in_small_pieces():
-    # Outputs of 32 MiB or more are written with non-temporal stores (batch/transpose.rs);
-    # smaller calls are not. The big call must give the same bits, NaN rows included.
-    n = 600_000  # quat->matrix f64: 43 MB out; multiply f64: 19 MB (not streamed) at 2^20 rows
+    # Outputs of 32 MiB or more are written with non-temporal stores (batch/stream.rs);
+    # smaller ones are not. The big call must give the same bits, NaN rows included.
+    n = 600_000  # quat->matrix f64: 43 MB out (a staged kernel), in pieces of 3.6 MB
     rng = np.random.default_rng(13)
     q = rng.normal(size=(n, 4))
     q[[5, 64 * 1000 + 3, n - 1]] = np.nan  # NaN rows inside streamed blocks and at the end
     big = B.quat_to_matrix(q)
-    pieces = np.concatenate([B.quat_to_matrix(q[i : i + 50_000]) for i in range(0, n, 50_000)])
-    _same_bits(big, pieces)
+    _same_bits(big, _in_pieces(B.quat_to_matrix, 50_000, q))
     assert np.isnan(big[5]).all() and np.isnan(big[n - 1]).all()
-    m = 1_200_000  # multiply f64: 38 MB out, a direct (unstaged) kernel streamed
+    m = 1_200_000  # multiply f64: 38 MB out, a direct (unstaged) kernel
     a = rng.normal(size=(m, 4))
     b = rng.normal(size=(m, 4))
-    big = B.quat_multiply(a, b)
-    step = 100_000
-    _same_bits(
-        big,
-        np.concatenate(
-            [B.quat_multiply(a[i : i + step], b[i : i + step]) for i in range(0, m, step)]
-        ),
-    )
-    q32 = q.astype(np.float32)[:250_000]  # f32 TRS: 16 MB; quat->matrix: 9 MB, 4x -> streamed
-    q32 = np.tile(q32, (4, 1))
-    big = B.quat_to_matrix(q32)
-    _same_bits(
-        big, np.concatenate([B.quat_to_matrix(q32[i : i + step]) for i in range(0, len(q32), step)])
-    )
+    _same_bits(B.quat_multiply(a, b), _in_pieces(B.quat_multiply, 100_000, a, b))
+    q32 = np.tile(q.astype(np.float32)[:250_000], (4, 1))  # quat->matrix f32: 36 MB out
+    _same_bits(B.quat_to_matrix(q32), _in_pieces(B.quat_to_matrix, 100_000, q32))

@@ -104,6 +104,19 @@ def _set_number(page, label: str, value: float) -> None:
     f.press("Enter")
 
 
+def _set_until(page, values: dict[str, float], done, timeout: float = 15.0) -> None:
+    """Set the number fields ``values`` and wait until ``done()``. They are set again on
+    every try: an Enter lost while the machine is busy, or a last animation frame, must
+    not leave a field elsewhere (CI runs once timed out waiting for a readout)."""
+
+    def attempt():
+        for label, value in values.items():
+            _set_number(page, label, value)
+        return done()
+
+    _poll(attempt, timeout, every=0.5)
+
+
 def _until_reads(page, label: str, expected: str, timeout: float = 15.0) -> None:
     _poll(lambda: _read(page, label) == expected, timeout)
 
@@ -190,10 +203,12 @@ def test_selecting_a_node_shows_its_matrices(page, demo):
 
 def test_orientation_sliders_drive_the_readouts(page, demo):
     _lab(page, "Orientation")
-    for i, a in enumerate((30.0, 60.0, 45.0)):
-        _set_number(page, f"Angle {i + 1}", a)
     q = am.Quaternion.euler(30, 60, 45)
-    _until_reads(page, "Quaternion (x, y, z, w)", fmt_vec(q, 6))
+    _set_until(
+        page,
+        {"Angle 1": 30.0, "Angle 2": 60.0, "Angle 3": 45.0},
+        lambda: _read(page, "Quaternion (x, y, z, w)") == fmt_vec(q, 6),
+    )
     m = am.quat_to_matrix(q)
     for i in range(3):
         assert _read(page, f"Matrix row {i + 1}") == fmt_vec(m[i], 6)
@@ -203,8 +218,7 @@ def test_orientation_sliders_drive_the_readouts(page, demo):
     assert _read(page, "Gimbal lock").startswith("free")
     _shot(page, "orientation")
     # x = 90 is Unity's gimbal lock (intrinsic YXZ, middle angle 90)
-    _set_number(page, "Angle 1", 90)
-    _poll(lambda: _read(page, "Gimbal lock").startswith("LOCKED"))
+    _set_until(page, {"Angle 1": 90}, lambda: _read(page, "Gimbal lock").startswith("LOCKED"), 20.0)
     assert "Gimbal lock" in page.inner_text("body")
     assert am.gimbal_lock(am.Quaternion.euler(90, 60, 45), "YXZ").locked
     _shot(page, "orientation_gimbal_lock")
@@ -230,14 +244,7 @@ def test_interpolation_lab(page, demo):
 
     a, b = (am.Quaternion.euler(*k) for k in KEYS[:2])
     expected = fmt_vec(am.slerp(a, b, 0.5), 6)
-
-    def t_set_and_read() -> bool:
-        # set t again on every try: a last animation frame, or an Enter lost while the
-        # machine is busy (a CI run once timed out here), must not leave t elsewhere
-        _set_number(page, "t", 0.5)
-        return _read(page, "Slerp (x, y, z, w)") == expected
-
-    _poll(t_set_and_read, 15.0, every=0.5)
+    _set_until(page, {"t": 0.5}, lambda: _read(page, "Slerp (x, y, z, w)") == expected)
     assert _read(page, "Lerp (x, y, z, w)") == fmt_vec(am.Quaternion.lerp(a, b, 0.5), 6)
     p = am.interpolation.euler_interpolation_pitfall(*PITFALL, t=0.25)
     assert _read(page, "Pitfall disagreement (deg)") == fmt(p.disagreement, 4)
