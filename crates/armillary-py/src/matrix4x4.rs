@@ -605,6 +605,6 @@ impl PyDecomposition {
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<PyMatrix4x4>()?;
+    crate::value::add_value_class::<PyMatrix4x4>(m)?;
     m.add_class::<PyDecomposition>()
 }

@@ -322,5 +322,5 @@ impl PyQuaternion {
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<PyQuaternion>()
+    crate::value::add_value_class::<PyQuaternion>(m)
 }

@@ -1,10 +1,51 @@
 //! The Python value-type protocol shared by every pyclass (`==`/`!=`, iteration, NumPy
-//! conversion), written once.
+//! conversion, registration outside the cycle collector), written once.
 
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::basic::CompareOp;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyTuple};
+use pyo3::{ffi, PyClass};
+
+/// Adds the value class `T` (Vector3, Quaternion, …) to `m`, with instances the cycle
+/// collector does not track.
+///
+/// PyO3 gives every pyclass `Py_TPFLAGS_HAVE_GC`, so each new object is linked into
+/// generation 0 and scanned by its collections. A value type holds numbers only, no
+/// Python reference, so it can never be part of a cycle: scanning it is pure cost. In
+/// `[q * q for _ in range(1000)]` that cost was 18 ns of 85 per product (measured
+/// in-process against the tracked build, docs/performance.md, scalar calls). Untracking
+/// at allocation is what NumPy does for its arrays; the object keeps its GC header, and
+/// PyO3's dealloc (which untracks, a no-op here) and `tp_free` stay as they are.
+///
+/// `T` must hold no `Py<…>` (it could then be in a cycle) and must not be subclassable
+/// (a Python subclass instance has a `__dict__`): the classes given here are frozen
+/// value types without `subclass`.
+pub fn add_value_class<T: PyClass>(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<T>()?;
+    let ty = m.py().get_type::<T>();
+    // SAFETY: the type object is alive (held by `ty`), its instances are not created
+    // yet from Python code, and `alloc_untracked` has the `tp_alloc` signature and returns
+    // what `PyType_GenericAlloc` returns.
+    unsafe { (*ty.as_type_ptr()).tp_alloc = Some(alloc_untracked) };
+    Ok(())
+}
+
+/// `tp_alloc` of the value classes: `PyType_GenericAlloc`, then out of the cycle collector.
+unsafe extern "C" fn alloc_untracked(
+    ty: *mut ffi::PyTypeObject,
+    nitems: ffi::Py_ssize_t,
+) -> *mut ffi::PyObject {
+    // SAFETY: called by CPython (attached thread) with a valid type; a null result is
+    // passed on for the caller to raise MemoryError.
+    unsafe {
+        let obj = ffi::PyType_GenericAlloc(ty, nitems);
+        if !obj.is_null() {
+            ffi::PyObject_GC_UnTrack(obj.cast());
+        }
+        obj
+    }
+}
 
 /// The result of `__richcmp__` for types that define only `==` and `!=` (given whether
 /// the two are equal); other comparisons return `NotImplemented`.

@@ -306,5 +306,5 @@ impl PyVector3 {
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<PyVector3>()
+    crate::value::add_value_class::<PyVector3>(m)
 }

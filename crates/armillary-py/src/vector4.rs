@@ -227,5 +227,5 @@ impl PyVector4 {
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_class::<PyVector4>()
+    crate::value::add_value_class::<PyVector4>(m)
 }
