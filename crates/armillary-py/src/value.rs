@@ -36,12 +36,18 @@ unsafe extern "C" fn alloc_untracked(
     ty: *mut ffi::PyTypeObject,
     nitems: ffi::Py_ssize_t,
 ) -> *mut ffi::PyObject {
-    // SAFETY: called by CPython (attached thread) with a valid type; a null result is
-    // passed on for the caller to raise MemoryError.
+    // SAFETY: called by CPython (attached thread) with a valid type of fixed size
+    // (`nitems` is 0: the value classes are not variable-sized); a null result is passed
+    // on for the caller to raise MemoryError. `PyObject_GC_New` sets the type and the
+    // reference count and leaves the object untracked; the rest is zeroed, as
+    // `PyType_GenericAlloc` would.
     unsafe {
-        let obj = ffi::PyType_GenericAlloc(ty, nitems);
+        debug_assert_eq!(nitems, 0);
+        let obj = ffi::PyObject_GC_New::<ffi::PyObject>(ty);
         if !obj.is_null() {
-            ffi::PyObject_GC_UnTrack(obj.cast());
+            let head = core::mem::size_of::<ffi::PyObject>();
+            let size = (*ty).tp_basicsize as usize;
+            core::ptr::write_bytes(obj.cast::<u8>().add(head), 0, size - head);
         }
         obj
     }
