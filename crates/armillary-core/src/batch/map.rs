@@ -216,7 +216,10 @@ where
             &mut *block
         };
         if transpose::pays::<T, O>() {
-            let rows = dst.len() / O;
+            // (`min`: tells the compiler that k < BLOCK, so that the stores to `stage` need
+            // no bounds check; with one, LLVM ran the last 16 rows of every block, a quarter
+            // of them in f32, through a scalar copy of the loop.)
+            let rows = (dst.len() / O).min(BLOCK);
             for k in 0..rows {
                 // SAFETY: `map_rows` checked that every input holds all n rows, and
                 // first + k < start + rows ≤ n.
