@@ -35,13 +35,16 @@ def parse(
                 old = scalar.get(cells[0], [a, g])
                 scalar[cells[0]] = [min(old[0], a), min(old[1], g)]
                 continue
-            if len(cells) != 9 or not re.match(r"\d\.?\d*e\+\d\d", cells[0]):
+            # 9 cells in the logs of sessions 1-3, 10 since the same-streams floor
+            if len(cells) not in (9, 10) or not re.match(r"\d\.?\d*e\+\d\d", cells[0]):
                 continue
             key = (cells[0], cells[1], cells[2])
             row = best[key]
             _keep_min(row, "armillary", cells[3])
             _keep_min(row, "armillary out=", cells[4])
             _keep_min(row, "floor", cells[8])
+            if len(cells) == 10:
+                _keep_min(row, "streams floor", cells[9])
             for item in cells[5].split():
                 name, value = item.split("=", 1)
                 if value.startswith("skipped"):
@@ -66,16 +69,17 @@ def table(
     f64 = dtype == "float64"
     head = "| op | armillary | armillary out= | peers | fastest peer | speed-up (fresh; out=) |"
     head += (
-        " vs scipy | copy floor | out= / floor |"
+        " vs scipy | copy floor | out= / floor | out= / same-streams floor |"
         if f64
-        else " copy floor | out= / floor | f32 / f64 (out=) |"
+        else " copy floor | out= / floor | out= / same-streams floor | f32 / f64 (out=) |"
     )
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for (kn, kd, op), row in best.items():
         if (kn, kd) != (n, dtype):
             continue
         a, ao = row["armillary"], row.get("armillary out=", float("nan"))
-        peers = {k: v for k, v in row.items() if k not in ("armillary", "armillary out=", "floor")}
+        own = ("armillary", "armillary out=", "floor", "streams floor")
+        peers = {k: v for k, v in row.items() if k not in own}
         # a peer skipped in one run but measured in another is shown measured
         gone = sorted(set(skipped.get((kn, kd, op), ())) - set(peers))
         peer_text = ", ".join(
@@ -88,6 +92,8 @@ def table(
             fast, speed = "–", "–"
         floor = row.get("floor")
         fl = (fmt(floor), f"{ao / floor:.2f}") if floor else ("", "")
+        sfloor = row.get("streams floor")
+        fl += (f"{ao / sfloor:.2f} ({fmt(sfloor)})" if sfloor else "",)
         cells = [op, fmt(a), fmt(ao), peer_text or "–", fast, speed]
         if f64:
             cells.append(f"{peers['scipy'] / a:.1f}x" if "scipy" in peers else "")
