@@ -298,6 +298,15 @@ def test_out_noncontiguous_inplace_byteswapped() -> None:
     assert B.quat_to_matrix(q, out=view) is view and np.array_equal(view, want)
     sw = q.astype(">f8")  # non-native byte order
     assert np.array_equal(B.quat_to_matrix(sw), want)
+    # byte-swapped float32 is float32: computed and returned in float32, also into a
+    # byte-swapped out=
+    sw32 = q.astype(">f4")
+    got32 = B.quat_to_matrix(sw32)
+    assert got32.dtype == np.float32
+    assert np.array_equal(got32, B.quat_to_matrix(q.astype(np.float32)))
+    out_sw = np.empty((50, 3, 3), ">f4")
+    assert B.quat_to_matrix(sw32, out=out_sw) is out_sw and np.array_equal(out_sw, got32)
+    assert B.quat_multiply(sw32, sw32).dtype == np.float32
     nc = np.asfortranarray(q)
     assert np.array_equal(B.quat_to_matrix(nc), want)
     inplace = q.copy()
@@ -326,6 +335,30 @@ def test_nan_propagates_degenerate_raises() -> None:
     assert B.matrix_to_quat(np.diag([2.0, 2.0, 2.0]), tol=None).shape == (4,)
     with pytest.raises(ValueError, match="singular"):
         B.affine_inverse(np.diag([1.0, 0.0, 1.0, 1.0]))
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_look_and_from_to_rotation_give_nan_rows_for_non_finite_input(bad: float) -> None:
+    # The Unity functions read a non-finite vector as a zero one (identity, or the
+    # from-to fallback); the batch rule is NaN in, NaN out, row by row.
+    f = np.array([[0.0, 0.0, 1.0], [0.0, bad, 1.0], [1.0, 0.0, 0.0]])
+    up = np.array([[0.0, 1.0, 0.0], [0.0, 1.0, 0.0], [bad, 1.0, 0.0]])
+    r = B.look_rotation(f, up)
+    assert np.isnan(r[1:]).all() and np.array_equal(r[0], [0.0, 0.0, 0.0, 1.0])
+    r = B.from_to_rotation(f, up)
+    assert np.isnan(r[1:]).all() and not np.isnan(r[0]).any()
+    # the degenerate finite cases keep Unity's answers
+    assert np.array_equal(B.look_rotation([0.0, 0.0, 0.0]), [0.0, 0.0, 0.0, 1.0])
+    assert np.array_equal(B.from_to_rotation([0.0, 0.0, 0.0], [0.0, 1.0, 0.0]), [0, 0, 0, 1])
+    # float32 the same
+    r32 = B.look_rotation(f.astype(np.float32), up.astype(np.float32))
+    assert r32.dtype == np.float32 and np.isnan(r32[1:]).all()
+
+
+def test_unit_quaternion_functions_use_their_input_as_given() -> None:
+    # documented precondition (batch module docstring): not checked, not normalised
+    assert np.array_equal(B.quat_rotate([0.0, 0.0, 0.0, 0.0], [1.0, 2.0, 3.0]), [1, 2, 3])
+    assert np.allclose(B.quat_rotate([0.0, 0.0, 0.0, 2.0], [1.0, 2.0, 3.0]), [1, 2, 3])
 
 
 def test_large_arrays_run_multithreaded_and_equal_small_calls() -> None:

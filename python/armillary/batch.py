@@ -22,12 +22,13 @@ arrays.
 Rules common to every function
 ------------------------------
 - **dtype**: float32 and float64 are both computed in their own precision; the result is
-  float32 when every array argument is float32, else float64. Python ``int``/``float``
+  float32 when every array argument is float32 (in either byte order), else float64.
+  Python ``int``/``float``
   scalars do not take part in that choice (as NumPy 2's weak scalars). Integer arrays are
   converted to float64. Other dtypes (bool, complex, object, str) raise ``TypeError``.
 - **out=**: an optional preallocated array of exactly the result's shape (``ValueError``
-  otherwise) and dtype (``TypeError`` otherwise; no casting). It may be non-contiguous and
-  may be one of the inputs (in-place); it is returned.
+  otherwise) and dtype (``TypeError`` otherwise; no casting; either byte order). It may be
+  non-contiguous and may be one of the inputs (in-place); it is returned.
 - **Layouts**: non-contiguous, non-native-byte-order and broadcast (stride-0) inputs are
   accepted.
 - **Shapes**: a wrong trailing shape, or batch shapes that do not broadcast, raise
@@ -39,6 +40,12 @@ Rules common to every function
   a matrix that is not a rotation in :func:`matrix_to_quat`, a singular matrix in
   :func:`affine_inverse`) raises ``ValueError`` naming the argument and the flat index of
   the first such element.
+- **Unit quaternions** are a precondition, not a check, where a function says "unit
+  quaternions" (:func:`quat_rotate`, :func:`quat_slerp`, :func:`quat_squad`,
+  :func:`quat_magnitude`, :func:`quat_to_mrp`, …): they are used as given, for speed, and
+  a non-unit input gives the formula's value for it (a zero quaternion in
+  :func:`quat_rotate` returns the vector unchanged, as Unity's ``q * v``). Normalise first
+  with :func:`quat_normalize` (which raises on zero) when inputs may not be unit.
 - Angles are radians unless ``degrees=True``; ``degrees`` defaults to False here, as in
   scipy (the scalar :mod:`armillary.rotations` functions default to degrees, as Unity).
 """
@@ -119,6 +126,11 @@ def _as_array(x: Any, name: str) -> tuple[np.ndarray, bool]:
 
 _F64 = np.dtype(np.float64)
 _F32 = np.dtype(np.float32)
+
+
+def _is_f32(dtype: np.dtype) -> bool:
+    """Whether ``dtype`` is float32 in either byte order (``>f4`` is float32 too)."""
+    return dtype.kind == "f" and dtype.itemsize == 4
 
 
 def _fast_path(
@@ -203,7 +215,7 @@ def _run(
             raise ValueError(f"{name} must have shape {_shape_text(trailing)}, got {a.shape}")
         if not weak:
             any_strong = True
-            strong_f32 = strong_f32 and a.dtype == np.float32
+            strong_f32 = strong_f32 and _is_f32(a.dtype)
         arrays.append((a, name, trailing, a.shape[: a.ndim - k]))
     dtype = np.dtype(np.float32 if (any_strong and strong_f32) else np.float64)
     try:
@@ -217,7 +229,7 @@ def _run(
             raise TypeError(f"out must be a numpy.ndarray, got {type(out).__name__}")
         if out.shape != out_shape:
             raise ValueError(f"out must have shape {out_shape}, got {out.shape}")
-        if out.dtype != dtype:
+        if out.dtype.newbyteorder("=") != dtype:
             raise TypeError(f"out must have dtype {dtype} (the result's), got {out.dtype}")
     inputs = []
     for a, _, trailing, b in arrays:
@@ -829,7 +841,8 @@ def look_rotation(
     """Unity's ``Quaternion.LookRotation(forward, up)`` for arrays (+Z along ``forward``).
 
     Degenerate cases as the scalar function: zero ``forward`` gives the identity;
-    ``forward ∥ up`` gives ``from_to_rotation(+Z, forward)``.
+    ``forward ∥ up`` (or a zero ``up``) gives ``from_to_rotation(+Z, forward)``. A row with
+    NaN or ±∞ gives NaN (the scalar function raises ``ValueError``).
 
     Parameters
     ----------
@@ -843,7 +856,7 @@ def look_rotation(
     ndarray, shape (..., 4)
     """
     if up is None:
-        f32 = isinstance(forward, np.ndarray) and forward.dtype == np.float32
+        f32 = isinstance(forward, np.ndarray) and _is_f32(forward.dtype)
         up = np.array([0.0, 1.0, 0.0], dtype=np.float32 if f32 else np.float64)
     return _run(_core.batch_look_rotation, [(forward, "forward", _V), (up, "up", _V)], _Q, out)
 
@@ -851,7 +864,8 @@ def look_rotation(
 def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     """Shortest-arc rotations taking the direction ``a`` onto ``b`` (``FromToRotation``).
 
-    A zero vector gives the identity; opposite vectors 180° about an axis ⟂ ``a``.
+    A zero vector gives the identity; opposite vectors 180° about an axis ⟂ ``a``. A row
+    with NaN or ±∞ gives NaN (the scalar function raises ``ValueError``).
 
     Parameters
     ----------

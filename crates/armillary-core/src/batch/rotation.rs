@@ -171,21 +171,39 @@ pub fn rotvec_to_quat<T: Real>(v: &[T], degrees: bool, out: &mut [T]) -> BatchRe
 }
 
 /// Shortest-arc rotations taking the directions `a` onto `b` (Unity's
-/// `Quaternion.FromToRotation`), by [`unity::quaternion::from_to_rotation`].
+/// `Quaternion.FromToRotation`), by [`unity::quaternion::from_to_rotation`]. A row with NaN
+/// or ±∞ gives the NaN row (the scalar function would take it for a zero vector).
 pub fn from_to_rotation<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> BatchResult {
     map2((a, "a"), (b, "b"), out, move |x: [T; 3], y: [T; 3]| {
-        Ok(unity::quaternion::from_to_rotation(v3(x), v3(y)).to_array())
+        let (x, y) = (finite(x, "a")?, finite(y, "b")?);
+        Ok(unity::quaternion::from_to_rotation(x, y).to_array())
     })
 }
 
 /// Unity's `Quaternion.LookRotation(forward, up)`, by [`unity::quaternion::look_rotation`].
+/// A row with NaN or ±∞ gives the NaN row (as [`from_to_rotation`]).
 pub fn look_rotation<T: Real>(forward: &[T], up: &[T], out: &mut [T]) -> BatchResult {
     map2(
         (forward, "forward"),
         (up, "up"),
         out,
-        |f: [T; 3], u: [T; 3]| Ok(unity::quaternion::look_rotation(v3(f), v3(u)).to_array()),
+        |f: [T; 3], u: [T; 3]| {
+            let (f, u) = (finite(f, "forward")?, finite(u, "up")?);
+            Ok(unity::quaternion::look_rotation(f, u).to_array())
+        },
     )
+}
+
+/// `a` as a vector, or `NonFinite` (the NaN row) if a component is NaN or ±∞: the Unity
+/// functions read such a vector as a zero one, which would answer with a rotation.
+#[inline(always)]
+fn finite<T: Real>(a: [T; 3], arg: &'static str) -> crate::Result<Vec3<T>> {
+    let v = v3(a);
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Error::NonFinite { arg })
+    }
 }
 
 /// Quaternion of the modified Rodrigues parameters `p = â tan(θ/4)`:
