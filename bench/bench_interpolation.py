@@ -82,7 +82,7 @@ def main() -> None:
     )
 
     # C2 rotation spline: armillary vs scipy RotationSpline
-    ours_s = am.RotationSpline(times, quats)
+    ours_s = am.QuatRotationSpline(times, quats)
     theirs_s = RotationSpline(times, rots)
     assert same_rotations(ours_s(t[:10000]), theirs_s(t[:10000]).as_quat(), 1e-9)
     rows.append(

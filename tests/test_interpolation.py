@@ -231,7 +231,7 @@ def test_lerp_and_unwrap_euler():
 def test_rotation_spline_vs_scipy():
     from scipy.spatial.transform import RotationSpline as ScipySpline
 
-    from armillary import RotationSpline
+    from armillary import QuatRotationSpline as RotationSpline
 
     times = [0, 10, 20, 40]
     rot = Rotation.from_euler(
@@ -250,7 +250,7 @@ def test_rotation_spline_vs_scipy():
 def test_rotation_spline_vs_scipy_random_property(seed):
     from scipy.spatial.transform import RotationSpline as ScipySpline
 
-    from armillary import RotationSpline
+    from armillary import QuatRotationSpline as RotationSpline
 
     rng = np.random.default_rng(seed)
     n = int(rng.integers(2, 8))
@@ -276,7 +276,7 @@ def test_rotation_spline_vs_scipy_random_property(seed):
 def test_rotation_spline_iterates_to_convergence_where_scipy_stops_early():
     from scipy.spatial.transform import RotationSpline as ScipySpline
 
-    from armillary import RotationSpline
+    from armillary import QuatRotationSpline as RotationSpline
 
     # 100 random keys about 1 s apart: scipy's 10 iterations stop 1e-5 short of the spline
     k = 100
@@ -296,7 +296,7 @@ def test_rotation_spline_iterates_to_convergence_where_scipy_stops_early():
 
 
 def test_rotation_spline_refuses_a_diverging_system():
-    from armillary import RotationSpline
+    from armillary import QuatRotationSpline as RotationSpline
 
     rng = np.random.default_rng(2520)  # 7 random keys, one step of 0.1 s: scipy diverges
     n = int(rng.integers(2, 8))
@@ -306,7 +306,7 @@ def test_rotation_spline_refuses_a_diverging_system():
 
 
 def test_rotation_spline_is_c2_and_squad_is_not():
-    from armillary import RotationSpline
+    from armillary import QuatRotationSpline as RotationSpline
 
     s = RotationSpline(TIMES, KEYS)
     for t, k in zip(TIMES, KEYS):

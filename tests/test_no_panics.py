@@ -43,7 +43,7 @@ SAMPLES = {
     "Matrix4x4": am.Matrix4x4.trs((1, 2, 3), am.Quaternion.euler(10, 20, 30), (1, 2, 3)),
     "CatmullRom": am.CatmullRom([(0, 0, 0), (1, 1, 0), (2, 0, 0)]),
     "SquadSpline": am.SquadSpline([0, 1], [(0, 0, 0, 1), (0, 1, 0, 0)]),
-    "RotationSpline": am.RotationSpline([0, 1], [(0, 0, 0, 1), (0, 1, 0, 0)]),
+    "QuatRotationSpline": am.QuatRotationSpline([0, 1], [(0, 0, 0, 1), (0, 1, 0, 0)]),
 }
 
 

@@ -60,12 +60,44 @@ def test_rotation_spline_vs_scipy() -> None:
     assert a(2.2).single and not a([2.2]).single
     close(a(2.2).as_quat(), s(2.2).as_quat(), 1e-11)
     close(a.times, s.times, 0)
-    # the module-qualified class is the scipy one; the top-level one is the core's
-    assert armillary.RotationSpline is not ASpline
+    # the top-level class is the scipy one; the core's, over quaternions, has its own name
+    assert armillary.RotationSpline is ASpline
     assert isinstance(
-        armillary.RotationSpline(times, keys / np.linalg.norm(keys, axis=1)[:, None])(2.2),
+        armillary.QuatRotationSpline(times, keys / np.linalg.norm(keys, axis=1)[:, None])(2.2),
         armillary.Quaternion,
     )
+
+
+def test_rotation_spline_stops_where_scipy_stops() -> None:
+    """100 random keys about 1 s apart: scipy's 10 iterations stop about 1e-5 short of the
+    converged spline. The drop-in stops there too (MAX_ITER, TOL as scipy's, also when a
+    subclass changes them); the core's QuatRotationSpline converges."""
+    k = 100
+    times = np.cumsum(np.random.default_rng(0).uniform(0.5, 1.5, k))
+    q = SR.random(k, rng=1).as_quat()
+    t = np.linspace(times[0], times[-1], 2001)
+    assert ASpline.MAX_ITER == SSpline.MAX_ITER == 10 and ASpline.TOL == SSpline.TOL
+    early = SSpline(times, SR.from_quat(q))(t).as_quat()
+    got = ASpline(times, AR.from_quat(q))(t).as_quat()
+    d = lambda a, b: np.minimum(np.abs(a - b).max(1), np.abs(a + b).max(1)).max()  # noqa: E731
+    assert d(got, early) < 1e-11
+    for order in (1, 2):
+        close(
+            ASpline(times, AR.from_quat(q))(t, order),
+            SSpline(times, SR.from_quat(q))(t, order),
+            1e-8,
+        )
+
+    class SLong(SSpline):
+        MAX_ITER = 100
+
+    class ALong(ASpline):
+        MAX_ITER = 100
+
+    converged = SLong(times, SR.from_quat(q))(t).as_quat()
+    assert d(ALong(times, AR.from_quat(q))(t).as_quat(), converged) < 1e-11
+    assert d(armillary.QuatRotationSpline(times, q)(t), converged) < 1e-8
+    assert d(converged, early) > 1e-7  # the case does tell the two apart
 
 
 @pytest.mark.parametrize(

@@ -20,7 +20,7 @@ from armillary._core import (
 )
 from armillary.behaviours import Mover, Orbit, PathFollower, Spin
 from armillary.interpolation import *  # noqa: F403  (names listed in interpolation.__all__)
-from armillary.rotation import Rotation, Slerp
+from armillary.rotation import Rotation, RotationSpline, Slerp
 from armillary.rotations import *  # noqa: F403  (names listed in rotations.__all__)
 from armillary.scene import Behaviour, GameObject, Scene, Space, Transform
 
@@ -35,6 +35,7 @@ __all__ = [
     "PathFollower",
     "Quaternion",
     "Rotation",
+    "RotationSpline",
     "Scene",
     "Slerp",
     "Space",

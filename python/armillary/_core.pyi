@@ -445,8 +445,16 @@ class SquadSpline:
     def keys(self) -> npt.NDArray[np.float64]: ...
 
 @final
-class RotationSpline:
-    def __new__(cls, times: _Rows, rotations: _Rows | Any) -> RotationSpline: ...
+class QuatRotationSpline:
+    def __new__(
+        cls,
+        times: _Rows,
+        rotations: _Rows | Any,
+        *,
+        max_iter: int = 100,
+        tol: float = 1e-9,
+        converge: bool = True,
+    ) -> QuatRotationSpline: ...
     @overload
     def __call__(self, t: float, order: int = 0) -> Any: ...
     @overload

@@ -1,7 +1,8 @@
 """Interpolation: in-between frames for orientations and positions.
 
 Quaternion interpolation (``slerp``, ``nlerp``, ``squad``, ``SquadSpline`` (C¹) and
-``RotationSpline`` (C², scipy's method)), Catmull-Rom
+``QuatRotationSpline`` (C², scipy's method, over quaternion arrays; ``armillary.RotationSpline``
+is scipy's class, over ``Rotation`` objects)), Catmull-Rom
 position curves (``CatmullRom``), keyframe tracks (``Vec3Track``, ``QuatTrack``),
 path-controlled motion (``PathMotion``) and, for teaching, Euler-angle blending
 (``lerp_euler``, ``unwrap_euler``, ``euler_interpolation_pitfall``).
@@ -19,8 +20,8 @@ from armillary._core import (
     CatmullRom,
     PathMotion,
     Quaternion,
+    QuatRotationSpline,
     QuatTrack,
-    RotationSpline,
     SquadSpline,
     Vec3Track,
     Vector3,
@@ -37,8 +38,8 @@ __all__ = [
     "CatmullRom",
     "EulerPitfall",
     "PathMotion",
+    "QuatRotationSpline",
     "QuatTrack",
-    "RotationSpline",
     "SquadSpline",
     "Vec3Track",
     "euler_interpolation_pitfall",

@@ -1,16 +1,17 @@
 """``Rotation``, ``Slerp`` and ``RotationSpline``: drop-ins for ``scipy.spatial.transform``.
 
 Code written for scipy runs unchanged after
-``from armillary.rotation import Rotation, Slerp, RotationSpline`` and gives the same
+``from armillary import Rotation, Slerp, RotationSpline`` (or ``from armillary.rotation
+import …``) and gives the same
 results to rounding: the same constructors, converters, shapes (single rotations and
 N-dimensional stacks), normalisation of non-unit quaternions, canonical signs, warnings,
 error types and messages. The work runs in Rust (``armillary.batch`` and the core's
 kernels, without the GIL, multithreaded for large stacks); this module only checks
 arguments and arranges arrays.
 
-Note: ``armillary.RotationSpline`` (from ``armillary.interpolation``) is the core's spline,
-which takes and returns quaternions; ``armillary.rotation.RotationSpline`` is the
-scipy-compatible wrapper of it, which takes and returns ``Rotation`` objects.
+Note: ``armillary.RotationSpline`` is this module's scipy-compatible class, over
+``Rotation`` objects; ``armillary.interpolation.QuatRotationSpline`` is the core's spline
+under it, over quaternion arrays.
 
 Like scipy, a ``Rotation`` holds float64 unit quaternions ``(..., 4)``, scalar last.
 Differences from scipy (documented, tested):
@@ -866,13 +867,17 @@ class Slerp:
 class RotationSpline:
     """Scipy's ``RotationSpline``: a C² spline through rotations at times.
 
-    ``armillary.rotation.RotationSpline`` takes and returns :class:`Rotation` objects, as
-    scipy's; it wraps the core's spline, ``armillary.RotationSpline`` (from
-    ``armillary.interpolation``), which takes and returns quaternions and is the one
-    exported at the package's top level. Both compute scipy's spline (cubic in the
-    rotation vector of each segment, angular rates solved for C² continuity), to 1e-11.
-    Where scipy's fixed-point iteration for the rates diverges (very large angle steps),
-    the constructor raises ``ValueError`` instead of returning NaN.
+    ``armillary.RotationSpline`` takes and returns :class:`Rotation` objects, as scipy's,
+    and computes scipy's spline (cubic in the rotation vector of each segment, angular rates
+    solved for C² continuity) with scipy's fixed-point iteration: at most ``MAX_ITER`` (10)
+    steps to the relative tolerance ``TOL`` (1e-9), the last iterate kept when they do not
+    converge, so results equal scipy's to rounding (1e-11 measured); a subclass may set
+    both, as scipy's allows. It wraps the core's spline,
+    :class:`armillary.interpolation.QuatRotationSpline`, which takes and returns quaternion
+    arrays and by default iterates to convergence instead. Deviation: where the iteration
+    diverges (very large angle steps) scipy returns non-finite garbage and this raises
+    ``ValueError``. Not provided: scipy's ``interpolator`` (a ``scipy.interpolate.PPoly``;
+    armillary does not depend on scipy).
 
     Parameters
     ----------
@@ -881,6 +886,9 @@ class RotationSpline:
     rotations : Rotation
         N key rotations (a 1-dimensional stack).
     """
+
+    MAX_ITER = 10
+    TOL = 1e-9
 
     def __init__(self, times: npt.ArrayLike, rotations: Rotation) -> None:
         if not isinstance(rotations, Rotation):
@@ -902,7 +910,9 @@ class RotationSpline:
             )
         if np.any(np.diff(t) <= 0):
             raise ValueError("Values in `times` must be in a strictly increasing order.")
-        self._spline = _core.RotationSpline(t, q)
+        self._spline = _core.QuatRotationSpline(
+            t, q, max_iter=self.MAX_ITER, tol=self.TOL, converge=False
+        )
         self.times = t
         self.rotations = rotations
 

@@ -281,9 +281,10 @@ impl PySquadSpline {
 
 /// A C² rotation spline (scipy's `RotationSpline` method): continuous angular rate and
 /// acceleration. Takes quaternions (or rows of them) and returns `Quaternion`s / arrays;
-/// `armillary.rotation.RotationSpline` is the scipy drop-in built on it, which takes and
-/// returns `armillary.rotation.Rotation` objects.
-#[pyclass(module = "armillary", name = "RotationSpline", frozen)]
+/// `armillary.RotationSpline` is the scipy drop-in built on it, which takes and returns
+/// `armillary.Rotation` objects. By default the angular rates are iterated to convergence
+/// (`max_iter=100`, `converge=True`); the drop-in passes scipy's limits.
+#[pyclass(module = "armillary", name = "QuatRotationSpline", frozen)]
 pub struct PyRotationSpline {
     inner: RotationSpline<f64>,
 }
@@ -291,11 +292,24 @@ pub struct PyRotationSpline {
 #[pymethods]
 impl PyRotationSpline {
     #[new]
-    fn new(times: &Bound<'_, PyAny>, rotations: &Bound<'_, PyAny>) -> PyResult<Self> {
+    #[pyo3(signature = (times, rotations, *, max_iter = 100, tol = 1e-9, converge = true))]
+    fn new(
+        times: &Bound<'_, PyAny>,
+        rotations: &Bound<'_, PyAny>,
+        max_iter: usize,
+        tol: f64,
+        converge: bool,
+    ) -> PyResult<Self> {
         let t = floats_1d(times, "times")?;
         let q = quats(rotations, "rotations")?;
+        if !(tol.is_finite() && tol > 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "tol must be a positive finite number, got {tol}"
+            )));
+        }
         Ok(Self {
-            inner: RotationSpline::new(&t, &q).or_value_error()?,
+            inner: RotationSpline::with_iteration(&t, &q, max_iter, tol, converge)
+                .or_value_error()?,
         })
     }
     /// Rotation (`order=0`), angular rate (1, rad per time unit) or angular acceleration (2)

@@ -12,20 +12,26 @@
 //!   solve the block-tridiagonal system that makes angular acceleration continuous; its
 //!   non-linear term is handled by fixed-point iteration (relative tolerance 1e-9, as
 //!   scipy). Outside the key times the end cubics are extrapolated.
-//! - Where scipy's 10 iterations suffice (the usual case) the result equals scipy's to
-//!   rounding. Where more are needed (keys that turn far between them) we iterate up to 100
-//!   and return the converged spline, whereas scipy returns its unconverged 10th iterate;
-//!   a system that diverges (scipy then returns garbage, or overflows if allowed to
-//!   continue) is refused with an error.
+//! - [`RotationSpline::new`] iterates up to 100 times and returns the converged spline.
+//!   Where scipy's 10 iterations suffice (the usual case) that equals scipy's to rounding;
+//!   where more are needed (keys that turn far between them) scipy returns its unconverged
+//!   10th iterate. [`RotationSpline::with_iteration`] takes scipy's limits instead
+//!   (`MAX_ITER = 10`, `TOL = 1e-9`, unconverged accepted), for the scipy drop-in. A system
+//!   whose iterate is no longer finite (it diverges; scipy then returns garbage or NaN) is
+//!   refused with an error either way.
 
 use crate::rotation::axis_angle::skew;
 use crate::rotation::axis_angle::{quat_to_rotvec, rotvec_to_quat};
 use crate::{Error, Mat3, Quat, Real, Result, Vec3};
 
-/// Fixed-point iterations allowed for the angular rates. scipy stops after 10 whether or not
-/// it has converged; we go on to 100 (the result is then the converged spline, which can
-/// differ from scipy's unconverged one) and refuse only a system that does not converge.
+/// Fixed-point iterations allowed for the angular rates by [`RotationSpline::new`]. scipy
+/// stops after 10 whether or not it has converged; `new` goes on to 100 (the result is then
+/// the converged spline, which can differ from scipy's unconverged one) and refuses a system
+/// that does not converge.
 const MAX_ITER: usize = 100;
+
+/// The relative tolerance of the angular-rate iteration (scipy's `RotationSpline.TOL`).
+const TOL: f64 = 1e-9;
 
 /// `A(r)`: angular rate → rotation-vector derivative, `I + ½ [r]× + k [r]×²` with
 /// `k = (1 − (θ/2) cot(θ/2)) / θ²` (series `1/12 + θ²/720` below θ = 1e-4).
@@ -126,8 +132,46 @@ pub struct RotationSpline<T> {
 }
 
 impl<T: Real> RotationSpline<T> {
-    /// Builds the spline through `keys` at strictly increasing `times` (at least 2).
+    /// Builds the spline through `keys` at strictly increasing `times` (at least 2), with the
+    /// angular rates iterated to convergence (at most 100 steps, relative tolerance 1e-9).
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::interp::rotation_spline::RotationSpline;
+    /// use armillary_core::Quat;
+    /// let keys = [Quat::identity(), Quat::new(0.0, 0.0, 0.5_f64.sin(), 0.5_f64.cos())];
+    /// let s = RotationSpline::new(&[0.0, 1.0], &keys).unwrap();
+    /// assert!((s.sample(1.0).dot(keys[1]).abs() - 1.0).abs() < 1e-12);
+    /// ```
     pub fn new(times: &[T], keys: &[Quat<T>]) -> Result<Self> {
+        Self::with_iteration(times, keys, MAX_ITER, T::lit(TOL), true)
+    }
+
+    /// [`RotationSpline::new`] with the iteration's limits given: at most `max_iter` steps,
+    /// stopping when every rate component changes by less than `tol · (1 + |new|)` (scipy's
+    /// test). With `require_convergence` false the last iterate is used when `max_iter`
+    /// steps did not converge, as scipy does (`with_iteration(t, k, 10, 1e-9, false)` is
+    /// scipy's `RotationSpline`); an iterate that is not finite is refused either way.
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::interp::rotation_spline::RotationSpline;
+    /// use armillary_core::Quat;
+    /// let keys: Vec<Quat<f64>> = (0..4)
+    ///     .map(|i| Quat::new(0.0, (0.4 * i as f64).sin(), 0.0, (0.4 * i as f64).cos()))
+    ///     .collect();
+    /// let t = [0.0, 1.0, 2.5, 3.0];
+    /// let scipy = RotationSpline::with_iteration(&t, &keys, 10, 1e-9, false).unwrap();
+    /// let ours = RotationSpline::new(&t, &keys).unwrap();
+    /// assert!((scipy.sample(1.7).dot(ours.sample(1.7)).abs() - 1.0).abs() < 1e-12);
+    /// ```
+    pub fn with_iteration(
+        times: &[T],
+        keys: &[Quat<T>],
+        max_iter: usize,
+        tol: T,
+        require_convergence: bool,
+    ) -> Result<Self> {
         let keys = super::unit_keys(times, keys, 2, "rotations")?;
         let m = keys.len() - 1;
         let dt: Vec<T> = times.windows(2).map(|w| w[1] - w[0]).collect();
@@ -157,8 +201,8 @@ impl<T: Real> RotationSpline<T> {
             b0[0] -= a_inv[0].mul_vec(rates[0]) * (two / dt[0]);
             let last = m - 2;
             b0[last] -= a[m - 1].mul_vec(rates[m]) * (two / dt[m - 1]);
-            let mut converged = false;
-            for _ in 0..MAX_ITER {
+            let (mut converged, mut finite) = (false, true);
+            for _ in 0..max_iter {
                 // rotation-vector rate at the end of segment k is A(r_k) ω_{k+1}
                 let b: Vec<Vec3<T>> = (0..m - 1)
                     .map(|k| b0[k] - accel_nonlinear(r[k], a[k].mul_vec(rates[k + 1])))
@@ -166,26 +210,27 @@ impl<T: Real> RotationSpline<T> {
                 let x = solve_block_tridiagonal(&sub, &diag, &sup, &b).ok_or(Error::Singular {
                     arg: "rotation spline system",
                 })?;
-                converged = x.iter().all(|v| v.is_finite());
+                finite = x.iter().all(|v| v.is_finite());
+                converged = finite;
                 for (k, xk) in x.iter().enumerate() {
                     let old = rates[k + 1];
-                    let tol = |n: T, o: T| (n - o).abs() < T::lit(1e-9) * (T::one() + n.abs());
-                    if !(tol(xk.x, old.x) && tol(xk.y, old.y) && tol(xk.z, old.z)) {
+                    let close = |n: T, o: T| (n - o).abs() < tol * (T::one() + n.abs());
+                    if !(close(xk.x, old.x) && close(xk.y, old.y) && close(xk.z, old.z)) {
                         converged = false;
                     }
                     rates[k + 1] = *xk;
                 }
-                if converged {
+                if converged || !finite {
                     break;
                 }
             }
-            if !converged {
+            if !finite || (require_convergence && !converged) {
                 // diverging (or too slow to be meaningful): scipy would return its 10th
                 // iterate, which is neither C² nor near a solution; we refuse instead.
                 return Err(Error::Invalid {
                     arg: "rotations",
                     detail: format!(
-                        "the C² spline's angular-rate iteration did not converge in {MAX_ITER} steps: \
+                        "the C² spline's angular-rate iteration did not converge in {max_iter} steps: \
                          the keys turn too far for their time steps; add keys or use SquadSpline (C¹, always defined)"
                     ),
                 });
