@@ -5,6 +5,7 @@ shapes, NaN, degenerate input, large (multithreaded) arrays and concurrent calle
 from __future__ import annotations
 
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 
 import numpy as np
 import pytest
@@ -402,3 +403,27 @@ def test_axis_angle_batch_matches_the_scalar_functions():
     assert f32.dtype == np.float32
     with pytest.raises(ValueError, match="flat index 1"):
         batch.axis_angle_to_quat([[1, 0, 0, 1], [0, 0, 0, 1]])
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: B.quat_from_euler([1.0, 2.0, 3.0], 123), "seq must be a str"),
+        (lambda: B.quat_to_euler([0.0, 0.0, 0.0, 1.0], ["x", "y", "z"]), "seq must be a str"),
+        (
+            lambda: B.quat_from_euler([1.0, 2.0, 3.0], "xyz", degrees="yes"),
+            "degrees must be a bool",
+        ),
+        (lambda: B.quat_to_rotvec([0.0, 0.0, 0.0, 1.0], degrees=None), "degrees must be a bool"),
+        (lambda: B.rotvec_to_quat([0.0, 0.0, 1.0], degrees=1), "degrees must be a bool"),
+        (
+            lambda: B.quat_to_axis_angle([0.0, 0.0, 0.0, 1.0], degrees="no"),
+            "degrees must be a bool",
+        ),
+        (lambda: B.axis_angle_to_quat([0.0, 0.0, 1.0, 1.0], degrees=[]), "degrees must be a bool"),
+        (lambda: B.matrix_to_quat(np.eye(3), tol="a"), "tol must be a number"),
+    ],
+)
+def test_option_arguments_of_the_wrong_type_are_named(call: Any, message: str) -> None:
+    with pytest.raises(TypeError, match=message):
+        call()

@@ -93,6 +93,8 @@ CALLS: list[tuple[str, Callable[[Any], Any]]] = [
         "approx_equal degrees",
         lambda R: R.from_quat(QUATS).approx_equal(R.from_quat(QUATS[::-1]), atol=90, degrees=True),
     ),
+    ("approx_equal single", lambda R: R.identity().approx_equal(R.identity())),
+    ("approx_equal single vs 1", lambda R: R.identity().approx_equal(R.identity(1))),
     ("identity", lambda R: R.identity().as_quat()),
     ("identity num", lambda R: R.identity(3).as_quat()),
     ("identity shape", lambda R: R.identity(shape=(2, 3)).as_quat()),
@@ -216,6 +218,19 @@ def test_slerp_vs_scipy() -> None:
         SSlerp(times, SR.from_quat(keys_q))(2.2).as_quat(canonical=True),
     )
     assert ASlerp(times, AR.from_quat(keys_q))(2.2).single
+    # scipy's public attributes
+    a_s, s_s = ASlerp(times, AR.from_quat(keys_q)), SSlerp(times, SR.from_quat(keys_q))
+    close(a_s.rotvecs, s_s.rotvecs)
+    close(a_s.rotations.as_quat(), s_s.rotations.as_quat())
+    close(a_s.timedelta, s_s.timedelta, 0)
+    assert isinstance(a_s.rotations, AR)
+
+
+def test_rotations_can_be_weakly_referenced_as_scipys() -> None:
+    import weakref
+
+    r = AR.random(3, rng=0)
+    assert weakref.ref(r)() is r
 
 
 @pytest.mark.parametrize(
@@ -235,3 +250,35 @@ def test_slerp_errors_vs_scipy(call: Callable[[Any, Any], Any]) -> None:
     with pytest.raises(Exception) as es:
         call(SSlerp, SR)
     assert ea.type is es.type
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda R: R.random(5, rng=3),  # through np.random.default_rng
+        lambda R: R.random(5, random_state=3),  # legacy: RandomState(3)
+        lambda R: R.random(5, 3),  # positional: legacy too
+        lambda R: R.random(5, np.random.default_rng(11)),
+        lambda R: R.random(5, np.random.RandomState(11)),
+        lambda R: R.random(shape=(2, 3), random_state=4),
+        lambda R: R.random(random_state=5),
+    ],
+)
+def test_random_seeding_gives_scipys_numbers(call: Callable[[Any], Any]) -> None:
+    # the same Gaussian draws; the normalisation may round differently (1 ulp)
+    np.testing.assert_allclose(call(AR).as_quat(), call(SR).as_quat(), rtol=0, atol=4e-16)
+
+
+def test_random_without_a_seed_uses_numpys_global_state_as_scipy() -> None:
+    saved = np.random.get_state()  # noqa: NPY002  (the legacy global state is the subject)
+    try:
+        np.random.seed(7)  # noqa: NPY002
+        a = AR.random(4).as_quat()
+        np.random.seed(7)  # noqa: NPY002
+        np.testing.assert_allclose(a, SR.random(4).as_quat(), rtol=0, atol=4e-16)
+    finally:
+        np.random.set_state(saved)  # noqa: NPY002
+    with pytest.raises(TypeError, match="multiple values"):
+        AR.random(3, 3, random_state=4)
+    with pytest.raises(TypeError, match="multiple values"):
+        AR.random(3, rng=3, random_state=4)

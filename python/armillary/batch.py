@@ -133,6 +133,14 @@ def _is_f32(dtype: np.dtype) -> bool:
     return dtype.kind == "f" and dtype.itemsize == 4
 
 
+def _options(seq: Any = "xyz", degrees: Any = False) -> None:
+    """TypeError naming ``seq`` or ``degrees`` when it is not a str / a bool."""
+    if not isinstance(seq, str):
+        raise TypeError(f"seq must be a str such as 'xyz' or 'ZXY', got {type(seq).__name__}")
+    if not isinstance(degrees, (bool, np.bool_)):
+        raise TypeError(f"degrees must be a bool, got {type(degrees).__name__}")
+
+
 def _fast_path(
     args: Sequence[tuple[Any, str, tuple[int, ...]]],
     out_trailing: tuple[int, ...],
@@ -276,6 +284,7 @@ def quat_from_euler(
     ndarray, shape (..., 4)
         Unit quaternions ``(x, y, z, w)``; NaN where an angle is not finite.
     """
+    _options(seq, degrees)
     return _run(
         lambda a, o: _core.batch_quat_from_euler(a, seq, degrees, o),
         [(angles, "angles", _V)],
@@ -309,6 +318,7 @@ def quat_to_euler(
     ValueError
         For a bad ``seq`` or a zero quaternion.
     """
+    _options(seq, degrees)
     return _run(
         lambda a, o: _core.batch_quat_to_euler(a, seq, degrees, o),
         [(q, "q", _Q)],
@@ -388,6 +398,8 @@ def matrix_to_quat(
     -------
     ndarray, shape (..., 4)
     """
+    if tol is not None and not isinstance(tol, (int, float, np.floating, np.integer)):
+        raise TypeError(f"tol must be a number or None, got {type(tol).__name__}")
     if tol is not None and not (math.isfinite(tol) and tol >= 0):
         raise ValueError(f"tol must be a finite number >= 0 or None, got {tol}")
     return _run(lambda a, o: _core.batch_matrix_to_quat(a, tol, o), [(m, "m", _M3)], _Q, out)
@@ -555,6 +567,7 @@ def quat_to_rotvec(
     -------
     ndarray, shape (..., 3)
     """
+    _options(degrees=degrees)
     return _run(lambda a, o: _core.batch_quat_to_rotvec(a, degrees, o), [(q, "q", _Q)], _V, out)
 
 
@@ -576,6 +589,7 @@ def quat_to_axis_angle(
     -------
     ndarray, shape (..., 4)
     """
+    _options(degrees=degrees)
     return _run(lambda a, o: _core.batch_quat_to_axis_angle(a, degrees, o), [(q, "q", _Q)], _Q, out)
 
 
@@ -600,6 +614,7 @@ def axis_angle_to_quat(
     ValueError
         A zero axis (the message gives its flat index).
     """
+    _options(degrees=degrees)
     return _run(
         lambda a, o: _core.batch_axis_angle_to_quat(a, degrees, o),
         [(axis_angle, "axis_angle", _Q)],
@@ -623,6 +638,7 @@ def rotvec_to_quat(
     -------
     ndarray, shape (..., 4)
     """
+    _options(degrees=degrees)
     return _run(
         lambda a, o: _core.batch_rotvec_to_quat(a, degrees, o),
         [(rotvec, "rotvec", _V)],

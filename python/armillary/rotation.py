@@ -34,6 +34,7 @@ Differences from scipy (documented, tested):
 
 from __future__ import annotations
 
+import functools
 import itertools
 import re
 import warnings
@@ -172,6 +173,41 @@ def _create_group(group: str, axis: str) -> Rotation:
     return Rotation.from_rotvec(np.concatenate((g1, np.roll(rv, ax, axis=1))))
 
 
+def _scipy_rng(fun: Any) -> Any:
+    """scipy's ``_transition_to_rng("random_state", position_num=2)`` for ``Rotation.random``:
+    the generator as scipy 1.17 makes it from the way it was given (measured against scipy:
+    the same numbers for each of the four ways)."""
+
+    @functools.wraps(fun)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        ways = int("random_state" in kwargs) + int("rng" in kwargs) + int(len(args) >= 2)
+        if ways > 1:
+            raise TypeError(
+                "random() got multiple values for argument now known as `rng`. "
+                "Specify one of `rng` or `random_state`."
+            )
+        if "rng" in kwargs:
+            kwargs["rng"] = np.random.default_rng(kwargs["rng"])
+        elif len(args) >= 2:
+            args = (args[0], _legacy_random_state(args[1]), *args[2:])
+        else:
+            kwargs["rng"] = _legacy_random_state(kwargs.pop("random_state", None))
+        return fun(*args, **kwargs)
+
+    return wrapper
+
+
+def _legacy_random_state(seed: Any) -> Any:
+    """NumPy's legacy seeding (scipy's ``check_random_state``): None or ``np.random`` is
+    the global ``RandomState``, a ``Generator`` or ``RandomState`` is used as given, anything
+    else seeds a new ``RandomState``."""
+    if seed is None or seed is np.random:
+        return np.random.mtrand._rand
+    if isinstance(seed, (np.random.Generator, np.random.RandomState)):
+        return seed
+    return np.random.RandomState(seed)
+
+
 class Rotation:
     """Rotations in 3 dimensions; the same interface as scipy's ``Rotation``.
 
@@ -181,7 +217,7 @@ class Rotation:
     ``p * q`` applies ``q`` first (docs/conventions.md).
     """
 
-    __slots__ = ("_quat", "_single")
+    __slots__ = ("_quat", "_single", "__weakref__")  # weak references, as scipy's
 
     def __init__(
         self,
@@ -358,6 +394,7 @@ class Rotation:
         return Rotation._raw(q)
 
     @staticmethod
+    @_scipy_rng
     def random(
         num: int | None = None,
         rng: np.random.Generator | None = None,
@@ -365,15 +402,15 @@ class Rotation:
         shape: tuple[int, ...] | None = None,
         random_state: Any = None,
     ) -> Rotation:
-        """Uniformly random rotations: normalised Gaussian quaternions, as scipy (the same
-        numbers for the same ``rng`` seed)."""
+        """Uniformly random rotations: normalised Gaussian quaternions, as scipy, with
+        scipy's seeding (the same numbers for the same seed): ``rng=`` goes through
+        ``np.random.default_rng``; the legacy ``random_state=``, a positional second
+        argument, or nothing at all, through ``RandomState`` (an int seeds a new one, None
+        is NumPy's global state)."""
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
-        gen = rng if rng is not None else random_state
-        if isinstance(gen, (np.random.Generator, np.random.RandomState)):
-            g = gen
-        else:
-            g = np.random.default_rng(gen)
+        g = rng
+        assert g is not None  # set by _scipy_rng
         size: tuple[int, ...] = (4,) if num is None else (num, 4)
         if shape is not None:
             size = tuple(shape) + (4,)
@@ -665,7 +702,7 @@ class Rotation:
         elif degrees:
             atol = np.deg2rad(atol)
         d = (other * self.inv()).magnitude()
-        return d < atol
+        return np.atleast_1d(d < atol)  # scipy: an array, also for two single rotations
 
     def mean(
         self, weights: npt.ArrayLike | None = None, axis: int | tuple[int, ...] | None = None
@@ -844,6 +881,9 @@ class Slerp:
         if np.any(self.timedelta <= 0):
             raise ValueError("Times must be in strictly increasing order.")
         self._q = q
+        # scipy's public attributes: the segments' first rotations and rotation vectors
+        self.rotations = rotations[:-1]
+        self.rotvecs = (self.rotations.inv() * rotations[1:]).as_rotvec()
 
     def __call__(self, times: npt.ArrayLike) -> Rotation:
         """The interpolated rotations at ``times`` (a number or shape (M,))."""
