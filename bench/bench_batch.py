@@ -193,15 +193,21 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
             floor_cache[key] = min(one, two)
         return floor_cache[key]
 
-    def streams_floor(ufunc_call: Callable[[slice], Any]) -> float:
-        # A NumPy ufunc reading the op's inputs and writing an output of its size, the same
-        # byte streams as the op (e.g. np.add(q, p, out=o) for multiply): on this VM three
-        # streams move more slowly than the copy's two, so the copy floor alone flatters no
-        # kernel with two inputs. Best of one thread and two (ufuncs release the GIL).
-        halves = [slice(0, n // 2), slice(n // 2, n)]
-        one = best(lambda: ufunc_call(slice(0, n)), n)
-        two = best(lambda: list(_POOL.map(ufunc_call, halves)), n)
-        return min(one, two)
+    def streams_floor(nbytes_per_elem: int) -> float:
+        # Three streams (two read, one written) of as many bytes in all as a two-input op
+        # moves: np.add(a, b, out=c) on three equal float64 arrays. On this VM three streams
+        # move more slowly than the copy's two, so the copy floor alone flatters no kernel
+        # with two inputs. Best of one thread and two (ufuncs release the GIL).
+        key = -nbytes_per_elem * n  # its own entries in the floor cache
+        if key not in floor_cache:
+            a, b = np.ones(nbytes_per_elem * n // 24), np.ones(nbytes_per_elem * n // 24)
+            c = np.empty_like(a)
+            h = len(a) // 2
+            halves = [slice(0, h), slice(h, None)]
+            one = best(lambda: np.add(a, b, out=c), n)
+            two = best(lambda: list(_POOL.map(lambda s: np.add(a[s], b[s], out=c[s]), halves)), n)
+            floor_cache[key] = min(one, two)
+        return floor_cache[key]
 
     qw, pw = (to_wxyz(q), to_wxyz(p)) if nq else (None, None)
     ops: list[tuple[str, Callable[[], Any], Callable[[np.ndarray], None], dict[str, Callable[[], Any]], int | None, np.ndarray | None]] = []  # fmt: skip
@@ -210,11 +216,8 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
     out4 = np.empty((n, 4), dtype)
     out3 = np.empty((n, 3), dtype)
     out9 = np.empty((n, 3, 3), dtype)
-    # the ops whose byte streams one contiguous ufunc call reproduces exactly (see
-    # streams_floor; rotate's np.add(q[:, :3], v) is strided, slower than the kernel itself)
-    same_streams: dict[str, Callable[[slice], Any]] = {
-        "multiply": lambda s: np.add(q[s], p[s], out=out4[s]),
-    }
+    # the two-input streaming ops: bytes moved per element, for streams_floor
+    two_inputs = {"multiply": 12 * item, "rotate vectors": 10 * item}
     a_e = B.quat_from_euler(ang, "xyz")
     peers: dict[str, Callable[[], Any]] = {"numpy": lambda: np_euler_xyz(ang)}
     if f64:
@@ -362,7 +365,7 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
         fastest = min(times, key=times.__getitem__) if times else "-"
         ratio = f"{times[fastest] / ta:.1f}x" if times else "-"
         fl = f"{floor(stream):.2f}" if stream else ""
-        sfl = f"{streams_floor(same_streams[name]):.2f}" if name in same_streams else ""
+        sfl = f"{streams_floor(two_inputs[name]):.2f}" if name in two_inputs else ""
         rows.append(
             [
                 f"{n:.0e}",
@@ -435,7 +438,7 @@ def main() -> None:
     sizes = [10**3, 10**5] if args.quick else [10**3, 10**6] + ([10**7] if args.big else [])
     print(
         "N | dtype | op | armillary ns/el | armillary out= ns/el | peers ns/el | fastest peer |"
-        " speed-up vs fastest | copy floor ns/el | same-streams floor ns/el"
+        " speed-up vs fastest | copy floor ns/el | three-stream floor ns/el"
     )
     for n in sizes:
         for dtype in (np.float64, np.float32):

@@ -35,7 +35,7 @@ def parse(
                 old = scalar.get(cells[0], [a, g])
                 scalar[cells[0]] = [min(old[0], a), min(old[1], g)]
                 continue
-            # 9 cells in the logs of sessions 1-3, 10 since the same-streams floor
+            # 9 cells in the logs of sessions 1-3, 10 since the three-stream floor
             if len(cells) not in (9, 10) or not re.match(r"\d\.?\d*e\+\d\d", cells[0]):
                 continue
             key = (cells[0], cells[1], cells[2])
@@ -69,9 +69,9 @@ def table(
     f64 = dtype == "float64"
     head = "| op | armillary | armillary out= | peers | fastest peer | speed-up (fresh; out=) |"
     head += (
-        " vs scipy | copy floor | out= / floor | out= / same-streams floor |"
+        " vs scipy | copy floor | out= / floor | out= / three-stream floor |"
         if f64
-        else " copy floor | out= / floor | out= / same-streams floor | f32 / f64 (out=) |"
+        else " copy floor | out= / floor | out= / three-stream floor | f32 / f64 (out=) |"
     )
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for (kn, kd, op), row in best.items():
