@@ -427,3 +427,27 @@ def test_axis_angle_batch_matches_the_scalar_functions():
 def test_option_arguments_of_the_wrong_type_are_named(call: Any, message: str) -> None:
     with pytest.raises(TypeError, match=message):
         call()
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (
+            lambda: B.quat_to_matrix([[0, 0, 0, 1], [0, 0, 1]]),
+            r"q must be a numeric array.*inhomogeneous",
+        ),
+        (
+            lambda: B.quat_multiply([[0, 0, 0, 1]], [[0, 0, 0, 1], [1]]),
+            r"b must be a numeric array",
+        ),
+        (
+            lambda: B.quat_to_matrix(np.array([[0, 0, 0, 1]], dtype=object)),
+            r"q must be .* dtype object",
+        ),
+        (lambda: B.quat_rotate([[0, 0, 0, 1]], [["a", "b", "c"]]), r"v must be .* dtype <U1"),
+        (lambda: B.quat_to_matrix(np.zeros((1, 4), complex)), r"q must be .* dtype complex128"),
+    ],
+)
+def test_ragged_and_non_numeric_inputs_name_the_argument(call: Any, message: str) -> None:
+    with pytest.raises(TypeError, match=message):
+        call()
