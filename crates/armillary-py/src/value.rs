@@ -13,36 +13,43 @@ use pyo3::{ffi, PyClass};
 /// PyO3 gives every pyclass `Py_TPFLAGS_HAVE_GC`, so each new object is linked into
 /// generation 0 and scanned by its collections. A value type holds numbers only, no
 /// Python reference, so it can never be part of a cycle: scanning it is pure cost. In
-/// `[q * q for _ in range(1000)]` that cost was 18 ns of 85 per product (measured
-/// in-process against the tracked build, docs/performance.md, scalar calls). Untracking
-/// at allocation is what NumPy does for its arrays; the object keeps its GC header, and
-/// PyO3's dealloc (which untracks, a no-op here) and `tp_free` stay as they are.
+/// `[q * q for _ in range(1000)]` that cost was 18 ns of 85 per product, and allocating
+/// untracked instead of tracking and untracking saved 3 more (measured in-process against
+/// the builds before, docs/performance.md, scalar calls). Untracking at allocation is what
+/// NumPy does for its arrays; the object keeps its GC header, and PyO3's dealloc (which
+/// untracks, a no-op here) and `tp_free` (`PyObject_GC_Del`) stay as they are.
 ///
 /// `T` must hold no `Py<…>` (it could then be in a cycle) and must not be subclassable
 /// (a Python subclass instance has a `__dict__`): the classes given here are frozen
-/// value types without `subclass`.
+/// value types without `subclass`. `tests/test_value_objects.py` checks the result.
 pub fn add_value_class<T: PyClass>(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<T>()?;
     let ty = m.py().get_type::<T>();
-    // SAFETY: the type object is alive (held by `ty`), its instances are not created
-    // yet from Python code, and `alloc_untracked` has the `tp_alloc` signature and returns
-    // what `PyType_GenericAlloc` returns.
+    // SAFETY: the type object is alive (held by `ty`), no instance has been created from
+    // Python code yet, and `alloc_untracked` has the `tp_alloc` signature and returns an
+    // object as `PyType_GenericAlloc` does (zeroed, type and reference count set), only
+    // untracked.
     unsafe { (*ty.as_type_ptr()).tp_alloc = Some(alloc_untracked) };
     Ok(())
 }
 
-/// `tp_alloc` of the value classes: `PyType_GenericAlloc`, then out of the cycle collector.
+/// `tp_alloc` of the value classes: `PyObject_GC_New` (the GC header, the type and the
+/// reference count set, not tracked), the rest zeroed.
 unsafe extern "C" fn alloc_untracked(
     ty: *mut ffi::PyTypeObject,
     nitems: ffi::Py_ssize_t,
 ) -> *mut ffi::PyObject {
-    // SAFETY: called by CPython (attached thread) with a valid type of fixed size
-    // (`nitems` is 0: the value classes are not variable-sized); a null result is passed
-    // on for the caller to raise MemoryError. `PyObject_GC_New` sets the type and the
-    // reference count and leaves the object untracked; the rest is zeroed, as
-    // `PyType_GenericAlloc` would.
+    // SAFETY: called by CPython (attached thread) with a valid type; a null result is
+    // passed on for the caller to raise MemoryError. The value classes have a fixed size
+    // (`nitems` is 0); anything else takes the generic path.
     unsafe {
-        debug_assert_eq!(nitems, 0);
+        if nitems != 0 {
+            let obj = ffi::PyType_GenericAlloc(ty, nitems);
+            if !obj.is_null() {
+                ffi::PyObject_GC_UnTrack(obj.cast());
+            }
+            return obj;
+        }
         let obj = ffi::PyObject_GC_New::<ffi::PyObject>(ty);
         if !obj.is_null() {
             let head = core::mem::size_of::<ffi::PyObject>();
