@@ -447,10 +447,13 @@ impl PyMatrix4x4 {
     // ------------------------------------------------------------ operators
     /// `m * n` (matrix product, n applies first) or `m * v` with a Vector4.
     fn __mul__<'py>(&self, py: Python<'py>, rhs: &Bound<'py, PyAny>) -> PyResult<Py<PyAny>> {
-        if let Ok(o) = rhs.cast::<PyMatrix4x4>() {
+        // exact-type tests first, as Quaternion's `__mul__` (a failed `cast` builds an error)
+        if rhs.is_exact_instance_of::<PyMatrix4x4>() {
+            let o = rhs.cast::<PyMatrix4x4>()?;
             return Ok(Bound::new(py, w(self.m * o.get().m))?.into_any().unbind());
         }
-        if let Ok(v) = rhs.cast::<PyVector4>() {
+        if rhs.is_exact_instance_of::<PyVector4>() {
+            let v = rhs.cast::<PyVector4>()?;
             return Ok(Bound::new(py, PyVector4::wrap(self.m.mul_vec4(v.get().v)))?
                 .into_any()
                 .unbind());

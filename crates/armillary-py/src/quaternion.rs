@@ -245,10 +245,14 @@ impl PyQuaternion {
     }
 
     fn __mul__<'py>(&self, py: Python<'py>, rhs: &Bound<'py, PyAny>) -> PyResult<Py<PyAny>> {
-        if let Ok(o) = rhs.cast::<PyQuaternion>() {
+        // (exact-type tests first: a failed `cast` builds an error object, which cost
+        // `q * v` about 3 ns; the value classes cannot be subclassed)
+        if rhs.is_exact_instance_of::<PyQuaternion>() {
+            let o = rhs.cast::<PyQuaternion>()?;
             return Ok(Bound::new(py, w(self.q * o.get().q))?.into_any().unbind());
         }
-        if let Ok(v) = rhs.cast::<PyVector3>() {
+        if rhs.is_exact_instance_of::<PyVector3>() {
+            let v = rhs.cast::<PyVector3>()?;
             return Ok(Bound::new(py, PyVector3::wrap(self.q.rotate(v.get().v)))?
                 .into_any()
                 .unbind());
