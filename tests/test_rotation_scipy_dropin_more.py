@@ -68,6 +68,19 @@ def test_rotation_spline_vs_scipy() -> None:
     )
 
 
+def test_rotation_spline_interpolator_is_scipys_ppoly() -> None:
+    times = np.array([0.0, 1.0, 2.5, 4.0, 5.0])
+    keys = QUATS[:5]
+    a = ASpline(times, AR.from_quat(keys)).interpolator
+    s = SSpline(times, SR.from_quat(keys)).interpolator
+    assert type(a) is type(s)
+    close(a.x, s.x, 0)
+    close(a.c, s.c, 1e-10)
+    t = np.linspace(-0.5, 5.5, 25)
+    close(a(t), s(t), 1e-10)
+    close(a(t, 1), s(t, 1), 1e-9)
+
+
 def test_rotation_spline_stops_where_scipy_stops() -> None:
     """100 random keys about 1 s apart: scipy's 10 iterations stop about 1e-5 short of the
     converged spline. The drop-in stops there too (MAX_ITER, TOL as scipy's, also when a

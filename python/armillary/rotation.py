@@ -916,8 +916,9 @@ class RotationSpline:
     :class:`armillary.interpolation.QuatRotationSpline`, which takes and returns quaternion
     arrays and by default iterates to convergence instead. Deviation: where the iteration
     diverges (very large angle steps) scipy returns non-finite garbage and this raises
-    ``ValueError``. Not provided: scipy's ``interpolator`` (a ``scipy.interpolate.PPoly``;
-    armillary does not depend on scipy).
+    ``ValueError``. ``interpolator`` is scipy's ``PPoly`` of the rotation vectors, built
+    from the core's coefficients when first read; it needs scipy (armillary does not
+    depend on it otherwise).
 
     Parameters
     ----------
@@ -955,6 +956,19 @@ class RotationSpline:
         )
         self.times = t
         self.rotations = rotations
+
+    @property
+    def interpolator(self) -> Any:
+        """scipy's ``PPoly`` of each segment's rotation vector (the cubic relative to the
+        segment's first key), as scipy's attribute; requires scipy."""
+        try:
+            from scipy.interpolate import PPoly
+        except ImportError as e:  # pragma: no cover - scipy is installed with the tests
+            raise ImportError("RotationSpline.interpolator is a scipy PPoly: install scipy") from e
+        c = self._spline.coefficients  # (segments, 3 powers, 3 components)
+        coeff = np.zeros((4, c.shape[0], 3))
+        coeff[:3] = c.transpose(1, 0, 2)
+        return PPoly(coeff, self.times)
 
     def __call__(self, times: npt.ArrayLike, order: int = 0) -> Any:
         """The rotations (order 0), angular rates (1, rad/s) or accelerations (2) at ``times``.

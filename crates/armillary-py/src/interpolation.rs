@@ -346,6 +346,19 @@ impl PyRotationSpline {
     fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, self.inner.times())
     }
+    /// The cubic coefficients of each segment's rotation vector, shape (segments, 3, 3):
+    /// `[i, 0]` of τ³, `[i, 1]` of τ², `[i, 2]` of τ (τ from the segment's first key).
+    #[getter]
+    fn coefficients<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let flat: Vec<f64> = self
+            .inner
+            .coefficients()
+            .iter()
+            .flat_map(|c| c.iter().flat_map(|v| v.to_array()))
+            .collect();
+        let m = self.inner.coefficients().len();
+        Ok(PyArray1::from_vec(py, flat).reshape([m, 3, 3])?.into_any())
+    }
 }
 
 fn alpha_of(p: &Bound<'_, PyAny>) -> PyResult<f64> {

@@ -261,6 +261,13 @@ impl<T: Real> RotationSpline<T> {
         &self.times
     }
 
+    /// Per segment `i`, the coefficients `[c3, c2, c1]` of its rotation vector
+    /// `θ_i(τ) = c3 τ³ + c2 τ² + c1 τ` (`τ = t − t_i`), the rotation being `keys[i] · exp(θ_i)`:
+    /// scipy's `RotationSpline.interpolator` holds the same numbers as a `PPoly`.
+    pub fn coefficients(&self) -> &[[Vec3<T>; 3]] {
+        &self.coeff
+    }
+
     fn segment(&self, t: T) -> (usize, T) {
         let m = self.coeff.len();
         let k = self.times.partition_point(|x| *x <= t);
