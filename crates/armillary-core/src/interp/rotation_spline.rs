@@ -264,6 +264,18 @@ impl<T: Real> RotationSpline<T> {
     /// Per segment `i`, the coefficients `[c3, c2, c1]` of its rotation vector
     /// `θ_i(τ) = c3 τ³ + c2 τ² + c1 τ` (`τ = t − t_i`), the rotation being `keys[i] · exp(θ_i)`:
     /// scipy's `RotationSpline.interpolator` holds the same numbers as a `PPoly`.
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::interp::rotation_spline::RotationSpline;
+    /// use armillary_core::Quat;
+    /// // two keys 1 rad apart about z, 2 s apart: a constant rate of 0.5 rad/s
+    /// let keys = [Quat::identity(), Quat::new(0.0, 0.0, 0.5_f64.sin(), 0.5_f64.cos())];
+    /// let s = RotationSpline::new(&[0.0, 2.0], &keys).unwrap();
+    /// let [c3, c2, c1] = s.coefficients()[0];
+    /// assert!(c3.length() < 1e-15 && c2.length() < 1e-15);
+    /// assert!((c1.z - 0.5).abs() < 1e-15 && c1.x.abs() < 1e-15);
+    /// ```
     pub fn coefficients(&self) -> &[[Vec3<T>; 3]] {
         &self.coeff
     }
