@@ -4,6 +4,7 @@ the same results to rounding, the same shapes and the same exception types."""
 from __future__ import annotations
 
 import pickle
+import warnings
 from collections.abc import Callable
 from typing import Any
 
@@ -14,6 +15,7 @@ from scipy.spatial.transform import Slerp as SSlerp
 
 from armillary import Rotation as AR
 from armillary import Slerp as ASlerp
+from armillary import batch as B
 
 QUATS = np.random.default_rng(0).normal(size=(20, 4)) * 3  # non-unit on purpose
 
@@ -148,18 +150,45 @@ def test_same_result_vs_scipy(name: str, call: Callable[[Any], Any]) -> None:
 
 
 def test_euler_gimbal_lock_same_rotation_vs_scipy() -> None:
-    # At the lock scipy sets the third angle to 0 (with a warning); armillary does too,
-    # with the same warning. Near (not at) the lock the angles may differ; the rotation not.
+    # At and near (1e-7 rad) the lock scipy sets the third angle to 0, with a warning;
+    # armillary's Rotation gives the same angles and warning.
     ang = np.array([[0.3, np.pi / 2, 0.2], [0.3, np.pi / 2 - 1e-9, 0.2]])
     a = AR.from_euler("xyz", ang)
     with pytest.warns(UserWarning):
         s_ang = SR.from_euler("xyz", ang).as_euler("xyz")
     with pytest.warns(UserWarning, match="Gimbal lock detected"):
         a_ang = a.as_euler("xyz")
-    close(a_ang[0], s_ang[0], atol=1e-9)
-    assert np.allclose(
-        AR.from_euler("xyz", a_ang).as_quat(), SR.from_euler("xyz", s_ang).as_quat(), atol=1e-8
-    )
+    close(a_ang, s_ang, atol=1e-12)
+    # the batch function keeps the accurate decomposition near (not at) the lock (each
+    # angle there is ill-conditioned, ε / 1e-9; scipy's first angle would be 0.5)
+    close(B.quat_to_euler(a.as_quat()[1], "xyz"), ang[1], atol=1e-6)
+
+
+SEQS = [a + b + c for a in "xyz" for b in "xyz" for c in "xyz" if a != b != c]
+
+
+@pytest.mark.parametrize("seq", SEQS + [s.upper() for s in SEQS])
+@pytest.mark.parametrize("degrees", [False, True])
+def test_euler_near_gimbal_lock_equals_scipy(seq: str, degrees: bool) -> None:
+    rng = np.random.default_rng(len(seq) + sum(map(ord, seq)))
+    proper = seq[0].lower() == seq[2].lower()
+    locks = [0.0, np.pi] if proper else [-np.pi / 2, np.pi / 2]
+    lo, hi = (0.0, np.pi) if proper else (-np.pi / 2, np.pi / 2)
+    rows = [
+        [rng.uniform(-3, 3), m, rng.uniform(-3, 3)]
+        for lock in locks
+        for d in (0.0, 1e-12, 1e-9, 3e-8, 9e-8, 2e-7, 1e-6)
+        for m in (lock - d, lock + d)
+        if lo <= m <= hi
+    ]
+    q = SR.from_euler(seq, rows).as_quat()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        want = SR.from_quat(q).as_euler(seq, degrees)
+        got = AR.from_quat(q).as_euler(seq, degrees)
+    full = 360.0 if degrees else 2 * np.pi
+    d = np.abs(got - want)
+    assert np.minimum(d, full - d).max() < (1e-11 if degrees else 1e-13)
 
 
 ERRORS: list[tuple[str, Callable[[Any], Any]]] = [

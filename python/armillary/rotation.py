@@ -14,12 +14,11 @@ Note: ``armillary.RotationSpline`` is this module's scipy-compatible class, over
 under it, over quaternion arrays.
 
 Like scipy, a ``Rotation`` holds float64 unit quaternions ``(..., 4)``, scalar last.
+Within 1e-7 rad of gimbal lock ``as_euler`` gives scipy's angles (third angle 0); the same
+rotation's angles from ``armillary.batch.quat_to_euler``, which takes the lock only within
+64 ulp, are the more accurate decomposition there.
 Differences from scipy (documented, tested):
 
-- ``as_euler`` detects the gimbal lock at 64 ulp instead of 1e-7 rad for its *angles*
-  (within 1e-7 rad of the lock the angles are then more accurate than scipy's, which sets
-  the third one to 0; both describe the same rotation). The ``UserWarning`` is emitted by
-  scipy's rule (middle angle within 1e-7 rad of the lock), with scipy's text.
 - ``mean`` and ``align_vectors`` solve scipy's eigen / SVD problem by a 4x4 Jacobi
   eigen solver (Davenport's q-method for ``align_vectors``, whose four eigenvalues give
   the signed singular values scipy's sensitivity matrix and uniqueness warning use): the
@@ -206,6 +205,44 @@ def _legacy_random_state(seed: Any) -> Any:
     if isinstance(seed, (np.random.Generator, np.random.RandomState)):
         return seed
     return np.random.RandomState(seed)
+
+
+def _near_lock(e: np.ndarray, seq: str, degrees: bool) -> tuple[np.ndarray, np.ndarray]:
+    """scipy's gimbal-lock test on the middle angle of Euler angles ``e``: within 1e-7 rad
+    of its lower singular value (0 for proper sequences, −π/2 for Tait–Bryan) and of its
+    upper one (π, +π/2)."""
+    mid = e[..., 1] * (np.pi / 180.0) if degrees else e[..., 1]
+    eps = 1e-7
+    if seq[0].lower() == seq[2].lower():
+        return mid <= eps, mid >= np.pi - eps
+    return mid <= -np.pi / 2 + eps, mid >= np.pi / 2 - eps
+
+
+def _scipy_lock_angles(
+    e: np.ndarray, seq: str, degrees: bool, low: np.ndarray, lock: np.ndarray
+) -> np.ndarray:
+    """The angles scipy returns for the rows in ``lock`` (within 1e-7 rad of gimbal lock):
+    the third angle 0 and the first ``θ1 + κσ θ3``, the combination the lock leaves
+    determined (κ = +1 at the lower singular value, −1 at the upper; σ = −1 for a
+    Tait–Bryan sequence whose extrinsic axis order is an odd permutation of xyz, else +1;
+    for an intrinsic sequence the extrinsic order is the reverse). The accurate angles of
+    ``armillary.batch.quat_to_euler`` are the same rotation; this matches scipy's numbers
+    (all 24 sequences to 1e-15 near both locks, tests/test_rotation_scipy_dropin.py)."""
+    s = seq.lower()
+    sigma = 1.0
+    if s[0] != s[2]:
+        extrinsic_order = s if seq.islower() else s[::-1]
+        if extrinsic_order not in ("xyz", "yzx", "zxy"):
+            sigma = -1.0
+    kappa = np.where(low, 1.0, -1.0)
+    half = 180.0 if degrees else np.pi
+    first = e[..., 0] + kappa * sigma * e[..., 2]
+    first = np.where(first > half, first - 2 * half, first)
+    first = np.where(first < -half, first + 2 * half, first)
+    out = np.array(e, dtype=np.float64, copy=True)
+    out[..., 0] = np.where(lock, first, e[..., 0])
+    out[..., 2] = np.where(lock, 0.0, e[..., 2])
+    return out
 
 
 class Rotation:
@@ -568,19 +605,17 @@ class Rotation:
 
         Warns (``UserWarning``, scipy's text) when a middle angle is within 1e-7 rad of the
         lock (0 or π for proper Euler sequences, ±π/2 for Tait–Bryan), as scipy, unless
-        ``suppress_warnings``.
+        ``suppress_warnings``; those rows get scipy's angles (third 0, the first carrying
+        the combination the lock leaves determined).
         """
         _check_seq(seq, 3)
         e = batch.quat_to_euler(self._quat, seq, degrees)
-        if not suppress_warnings:
-            mid = e[..., 1] * (np.pi / 180.0) if degrees else e[..., 1]
-            eps = 1e-7
-            if seq[0].lower() == seq[2].lower():
-                lock = (mid <= eps) | (mid >= np.pi - eps)
-            else:
-                lock = np.abs(mid) >= np.pi / 2 - eps
-            if np.any(lock):
+        low, high = _near_lock(e, seq, degrees)
+        lock = low | high
+        if np.any(lock):
+            if not suppress_warnings:
                 warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+            e = _scipy_lock_angles(e, seq, degrees, low, lock)
         return e
 
     def as_davenport(
