@@ -197,6 +197,8 @@ ERRORS: list[tuple[str, Callable[[Any], Any]]] = [
     ("nan quat", lambda R: R.from_quat([np.nan, 0, 0, 1])),
     ("quat shape", lambda R: R.from_quat([1.0, 2, 3])),
     ("string quat", lambda R: R.from_quat(np.array(["a", "b", "c", "d"]))),
+    ("object quat", lambda R: R.from_quat(np.array([0.0, 0, 0, 1], dtype=object))),
+    ("object quat constructor", lambda R: R(np.array([[0.0, 0, 0, 1]], dtype=object))),
     ("reflection", lambda R: R.from_matrix(np.diag([1.0, 1, -1]))),
     ("rotvec shape", lambda R: R.from_rotvec([1.0, 2])),
     ("euler mixed case", lambda R: R.from_euler("xyZ", [1.0, 2, 3])),

@@ -263,6 +263,9 @@ class Rotation:
         copy: bool = True,
         scalar_first: bool = False,
     ) -> None:
+        if isinstance(quat, np.ndarray) and quat.dtype == object:
+            # scipy's type and text (its typed-buffer conversion refuses object arrays here)
+            raise ValueError("Buffer dtype mismatch, expected 'const double' but got Python object")
         q = _f64(quat)
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
