@@ -27,12 +27,20 @@ def both(f: Callable[[Any], Any]) -> tuple[Any, Any]:
 def close(a: Any, s: Any, atol: float = 1e-12) -> None:
     a, s = np.asarray(a), np.asarray(s)
     assert a.shape == s.shape, (a.shape, s.shape)
-    assert np.allclose(a, s, atol=atol, rtol=0), np.abs(a - s).max()
+    assert np.allclose(a, s, atol=atol, rtol=0, equal_nan=True), np.abs(a - s).max()
 
 
 CALLS: list[tuple[str, Callable[[Any], Any]]] = [
     ("from_quat normalises", lambda R: R.from_quat(QUATS).as_quat()),
     ("single quat", lambda R: R.from_quat(QUATS[0]).as_quat()),
+    (
+        "infinite quat",  # q / |q| as IEEE gives it: NaN where ±∞, 0 elsewhere
+        lambda R: R.from_quat([[np.inf, 0, 0, 1], [0, -np.inf, np.inf, 0], [0, 0, 0, 1]]).as_quat(),
+    ),
+    (
+        "infinite quat scalar first",
+        lambda R: R.from_quat([1, np.inf, 0, 0], scalar_first=True).as_quat(),
+    ),
     ("scalar_first", lambda R: R.from_quat(QUATS, scalar_first=True).as_quat(scalar_first=True)),
     ("canonical", lambda R: R.from_quat(QUATS).as_quat(canonical=True)),
     (

@@ -275,7 +275,11 @@ class Rotation:
             norms = np.linalg.norm(q, axis=-1)
             if not np.all(norms > 0):  # zero or NaN, as scipy
                 raise ValueError("Found zero norm quaternions in `quat`.")
-            q = batch.quat_normalize(q)
+            raw, q = q, batch.quat_normalize(q)
+            if norms.max() == np.inf:  # scipy's q / |q| there: NaN for the ±∞ parts, 0 elsewhere
+                infinite = np.isinf(norms)
+                with np.errstate(invalid="ignore"):
+                    q[infinite] = raw[infinite] / norms[infinite][..., None]
         elif copy:
             q = q.copy()
         self._quat: Array = q
