@@ -104,17 +104,23 @@ def _set_number(page, label: str, value: float) -> None:
     f.press("Enter")
 
 
-def _set_until(page, values: dict[str, float], done, timeout: float = 15.0) -> None:
+def _set_until(page, values: dict[str, float], done, timeout: float = 30.0) -> None:
     """Set the number fields ``values`` and wait until ``done()``. They are set again on
     every try: an Enter lost while the machine is busy, or a last animation frame, must
-    not leave a field elsewhere (CI runs once timed out waiting for a readout)."""
+    not leave a field elsewhere (CI runs once timed out waiting for a readout). On a
+    timeout the fields' last values are in the message (a CI run of session 4 timed out
+    after 15 s here with nothing to go on; the timeout is now 30 s)."""
 
     def attempt():
         for label, value in values.items():
             _set_number(page, label, value)
         return done()
 
-    _poll(attempt, timeout, every=0.5)
+    try:
+        _poll(attempt, timeout, every=0.5)
+    except AssertionError as e:
+        fields = {label: _read(page, label) for label in values}
+        raise AssertionError(f"{e}; fields now {fields}") from None
 
 
 def _until_reads(page, label: str, expected: str, timeout: float = 15.0) -> None:
@@ -244,7 +250,11 @@ def test_interpolation_lab(page, demo):
 
     a, b = (am.Quaternion.euler(*k) for k in KEYS[:2])
     expected = fmt_vec(am.slerp(a, b, 0.5), 6)
-    _set_until(page, {"t": 0.5}, lambda: _read(page, "Slerp (x, y, z, w)") == expected)
+    slerp_reads = lambda: _read(page, "Slerp (x, y, z, w)")  # noqa: E731
+    try:
+        _set_until(page, {"t": 0.5}, lambda: slerp_reads() == expected)
+    except AssertionError as e:
+        raise AssertionError(f"{e}; Slerp reads {slerp_reads()!r}, expected {expected!r}") from None
     assert _read(page, "Lerp (x, y, z, w)") == fmt_vec(am.Quaternion.lerp(a, b, 0.5), 6)
     p = am.interpolation.euler_interpolation_pitfall(*PITFALL, t=0.25)
     assert _read(page, "Pitfall disagreement (deg)") == fmt(p.disagreement, 4)

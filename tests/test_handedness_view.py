@@ -120,3 +120,29 @@ def test_demo_scene_objects_sit_at_the_converted_poses():
         assert np.allclose(sv.meshes["Sphere"].position, [6, 1, 0], atol=1e-6)
     finally:
         app.stop()
+
+
+def test_interpolation_lab_pauses_at_the_t_its_field_shows():
+    # The animation writes t to its field rounded to 0.01. Paused at t = 0.497 (shown as
+    # 0.5), the readouts used to stay at 0.497, and typing 0.5 (no change to the field)
+    # did nothing: the browser test's slerp readout then never read slerp(0.5).
+    pytest.importorskip("viser")
+    import armillary as am
+    from armillary.convert import fmt_vec
+    from armillary.viewer.app import DemoApp
+    from armillary.viewer.interpolation_lab import KEYS
+
+    app = DemoApp(port=0, start=False)
+    try:
+        lab = app.labs["Interpolation"]
+        lab.set_t(0.0)
+        lab.tick(0.497 / lab.speed)
+        assert abs(lab.t - 0.497) < 1e-9 and lab.g_t.value == 0.5
+        lab.g_playing.value = False  # pause
+        assert lab.t == 0.5
+        a, b = (am.Quaternion.euler(*k) for k in KEYS[:2])
+        assert lab.g_slerp.value == fmt_vec(am.slerp(a, b, 0.5), 6)
+        lab.g_t.value = 0.503  # while paused, a value near t is the user's, not an echo
+        assert lab.t == 0.503
+    finally:
+        app.stop()

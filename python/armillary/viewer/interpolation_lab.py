@@ -96,12 +96,19 @@ class InterpolationLab:
 
         @self.g_playing.on_update
         def _(_e: Any) -> None:
-            self.playing = bool(self.g_playing.value)
+            with self.lock:
+                self.playing = bool(self.g_playing.value)
+                if not self.playing:
+                    # pause at the t the field shows (the animation writes it rounded to
+                    # 0.01): otherwise the readouts are for a t 0.005 away from the field's,
+                    # and typing the shown value changes nothing
+                    self.set_t(float(self.g_t.value))
 
         @self.g_t.on_update
         def _(_e: Any) -> None:
             with self.lock:
-                if abs(float(self.g_t.value) - self.t) > 0.006:  # not our own echo
+                # while playing, an update within 0.006 of t is the animation's own echo
+                if not self.playing or abs(float(self.g_t.value) - self.t) > 0.006:
                     self.set_t(float(self.g_t.value))
 
         for g in self.g_keys:
