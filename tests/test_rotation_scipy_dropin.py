@@ -33,6 +33,7 @@ def close(a: Any, s: Any, atol: float = 1e-12) -> None:
 CALLS: list[tuple[str, Callable[[Any], Any]]] = [
     ("from_quat normalises", lambda R: R.from_quat(QUATS).as_quat()),
     ("single quat", lambda R: R.from_quat(QUATS[0]).as_quat()),
+    ("empty stack", lambda R: R.from_quat(np.zeros((0, 4))).as_quat()),
     (
         "infinite quat",  # q / |q| as IEEE gives it: NaN where ±∞, 0 elsewhere
         lambda R: R.from_quat([[np.inf, 0, 0, 1], [0, -np.inf, np.inf, 0], [0, 0, 0, 1]]).as_quat(),

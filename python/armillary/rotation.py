@@ -276,8 +276,8 @@ class Rotation:
             if not np.all(norms > 0):  # zero or NaN, as scipy
                 raise ValueError("Found zero norm quaternions in `quat`.")
             raw, q = q, batch.quat_normalize(q)
-            if norms.max() == np.inf:  # scipy's q / |q| there: NaN for the ±∞ parts, 0 elsewhere
-                infinite = np.isinf(norms)
+            infinite = np.isinf(norms)
+            if infinite.any():  # scipy's q / |q| there: NaN for the ±∞ parts, 0 elsewhere
                 with np.errstate(invalid="ignore"):
                     q[infinite] = raw[infinite] / norms[infinite][..., None]
         elif copy:
