@@ -178,35 +178,34 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
     f64 = dtype == np.float64
     item = np.dtype(dtype).itemsize
 
+    def one_or_two_threads(call: Callable[[slice], Any], length: int) -> float:
+        # best of `call` over the whole range and over its two halves in two threads (NumPy
+        # releases the GIL), as armillary's kernels use both cores
+        h = length // 2
+        one = best(lambda: call(slice(0, length)), n)
+        two = best(lambda: list(_POOL.map(call, [slice(0, h), slice(h, length)])), n)
+        return min(one, two)
+
     def floor(nbytes_per_elem: int) -> float:
         # An op that reads r and writes w bytes per element moves r + w bytes; so does a
-        # copy of (r + w) / 2 bytes (it reads and writes that many). Best of one thread and
-        # two threads (np.copyto releases the GIL), as armillary's kernels use both cores.
+        # copy of (r + w) / 2 bytes (it reads and writes that many).
         key = nbytes_per_elem * n
         if key not in floor_cache:
             src = np.ones(key // 16, np.float64)
             dst = np.empty_like(src)
-            h = len(src) // 2
-            halves = [(dst[:h], src[:h]), (dst[h:], src[h:])]
-            one = best(lambda: np.copyto(dst, src), n)
-            two = best(lambda: list(_POOL.map(lambda ab: np.copyto(*ab), halves)), n)
-            floor_cache[key] = min(one, two)
+            floor_cache[key] = one_or_two_threads(lambda s: np.copyto(dst[s], src[s]), len(src))
         return floor_cache[key]
 
     def streams_floor(nbytes_per_elem: int) -> float:
         # Three streams (two read, one written) of as many bytes in all as a two-input op
         # moves: np.add(a, b, out=c) on three equal float64 arrays. On this VM three streams
         # move more slowly than the copy's two, so the copy floor alone flatters no kernel
-        # with two inputs. Best of one thread and two (ufuncs release the GIL).
+        # with two inputs.
         key = -nbytes_per_elem * n  # its own entries in the floor cache
         if key not in floor_cache:
             a, b = np.ones(nbytes_per_elem * n // 24), np.ones(nbytes_per_elem * n // 24)
             c = np.empty_like(a)
-            h = len(a) // 2
-            halves = [slice(0, h), slice(h, None)]
-            one = best(lambda: np.add(a, b, out=c), n)
-            two = best(lambda: list(_POOL.map(lambda s: np.add(a[s], b[s], out=c[s]), halves)), n)
-            floor_cache[key] = min(one, two)
+            floor_cache[key] = one_or_two_threads(lambda s: np.add(a[s], b[s], out=c[s]), len(a))
         return floor_cache[key]
 
     qw, pw = (to_wxyz(q), to_wxyz(p)) if nq else (None, None)

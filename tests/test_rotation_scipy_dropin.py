@@ -16,6 +16,7 @@ from scipy.spatial.transform import Slerp as SSlerp
 from armillary import Rotation as AR
 from armillary import Slerp as ASlerp
 from armillary import batch as B
+from armillary.convert import SEQUENCES
 
 QUATS = np.random.default_rng(0).normal(size=(20, 4)) * 3  # non-unit on purpose
 
@@ -173,10 +174,7 @@ def test_euler_gimbal_lock_same_rotation_vs_scipy() -> None:
     close(B.quat_to_euler(a.as_quat()[1], "xyz"), ang[1], atol=1e-6)
 
 
-SEQS = [a + b + c for a in "xyz" for b in "xyz" for c in "xyz" if a != b != c]
-
-
-@pytest.mark.parametrize("seq", SEQS + [s.upper() for s in SEQS])
+@pytest.mark.parametrize("seq", [s for s in SEQUENCES if s != "unity"])
 @pytest.mark.parametrize("degrees", [False, True])
 def test_euler_near_gimbal_lock_equals_scipy(seq: str, degrees: bool) -> None:
     rng = np.random.default_rng(len(seq) + sum(map(ord, seq)))

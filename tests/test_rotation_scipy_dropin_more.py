@@ -71,9 +71,11 @@ def test_rotation_spline_vs_scipy() -> None:
 def test_rotation_spline_interpolator_is_scipys_ppoly() -> None:
     times = np.array([0.0, 1.0, 2.5, 4.0, 5.0])
     keys = QUATS[:5]
-    a = ASpline(times, AR.from_quat(keys)).interpolator
+    spline = ASpline(times, AR.from_quat(keys))
+    a = spline.interpolator
     s = SSpline(times, SR.from_quat(keys)).interpolator
     assert type(a) is type(s)
+    assert spline.interpolator is a  # an attribute, as scipy's: built once
     close(a.x, s.x, 0)
     close(a.c, s.c, 1e-10)
     t = np.linspace(-0.5, 5.5, 25)

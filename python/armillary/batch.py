@@ -22,10 +22,10 @@ arrays.
 Rules common to every function
 ------------------------------
 - **dtype**: float32 and float64 are both computed in their own precision; the result is
-  float32 when every array argument is float32 (in either byte order), else float64.
-  Python ``int``/``float``
-  scalars do not take part in that choice (as NumPy 2's weak scalars). Integer arrays are
-  converted to float64. Other dtypes (bool, complex, object, str) raise ``TypeError``.
+  float32 when every array argument is float32 (in either byte order), else float64. Python
+  ``int``/``float`` scalars do not take part in that choice (as NumPy 2's weak scalars).
+  Integer arrays are converted to float64. Other dtypes (bool, complex, object, str) raise
+  ``TypeError``.
 - **out=**: an optional preallocated array of exactly the result's shape (``ValueError``
   otherwise) and dtype (``TypeError`` otherwise; no casting; either byte order). It may be
   non-contiguous and may be one of the inputs (in-place); it is returned.

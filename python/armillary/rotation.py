@@ -227,7 +227,8 @@ def _scipy_lock_angles(
     Tait–Bryan sequence whose extrinsic axis order is an odd permutation of xyz, else +1;
     for an intrinsic sequence the extrinsic order is the reverse). The accurate angles of
     ``armillary.batch.quat_to_euler`` are the same rotation; this matches scipy's numbers
-    (all 24 sequences to 1e-15 near both locks, tests/test_rotation_scipy_dropin.py)."""
+    (all 24 sequences: 9e-16 rad measured near both locks; the test,
+    tests/test_rotation_scipy_dropin.py, asserts 1e-13)."""
     s = seq.lower()
     sigma = 1.0
     if s[0] != s[2]:
@@ -999,10 +1000,10 @@ class RotationSpline:
         self.times = t
         self.rotations = rotations
 
-    @property
+    @functools.cached_property
     def interpolator(self) -> Any:
         """scipy's ``PPoly`` of each segment's rotation vector (the cubic relative to the
-        segment's first key), as scipy's attribute; requires scipy."""
+        segment's first key), as scipy's attribute, built on first read; requires scipy."""
         try:
             from scipy.interpolate import PPoly
         except ImportError as e:  # pragma: no cover - scipy is installed with the tests

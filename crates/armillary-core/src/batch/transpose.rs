@@ -41,9 +41,10 @@ pub(crate) fn store_rows<S: Isa, T: Real, const B: usize, const O: usize>(
     out: &mut [T],
 ) {
     debug_assert!(rows <= B && out.len() == rows * O);
-    let tiled = if pays::<T, O>() { rows / 8 * 8 } else { 0 };
     // Rows 0 .. done go through the tiles (when this instruction set and type have them),
     // the rest one number at a time.
+    #[cfg(target_arch = "x86_64")]
+    let tiled = if pays::<T, O>() { rows / 8 * 8 } else { 0 };
     #[cfg(target_arch = "x86_64")]
     let done = if tiled == 0 {
         0
