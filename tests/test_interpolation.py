@@ -295,6 +295,26 @@ def test_rotation_spline_iterates_to_convergence_where_scipy_stops_early():
     assert d(ours, early) > 1e-7  # scipy's default result is not the converged spline
 
 
+@pytest.mark.parametrize(
+    ("kw", "error", "message"),
+    [
+        ({"max_iter": -1}, ValueError, "max_iter must be >= 0"),
+        ({"tol": float("nan")}, ValueError, "tol must be a positive finite number"),
+        ({"tol": 0.0}, ValueError, "tol must be a positive finite number"),
+        ({"max_iter": 1.5}, TypeError, "cannot be interpreted as an integer"),
+        ({"max_iter": 0}, ValueError, "did not converge in 0 steps"),
+    ],
+)
+def test_quat_rotation_spline_iteration_keywords_are_checked(kw, error, message):
+    from armillary import QuatRotationSpline
+
+    with pytest.raises(error, match=message):
+        QuatRotationSpline(TIMES, KEYS, **kw)
+    # unconverged accepted when asked: the first guess of the rates, still through the keys
+    s = QuatRotationSpline(TIMES, KEYS, max_iter=0, converge=False)
+    assert same_rotation(s(TIMES[1]), KEYS[1], atol=1e-12)
+
+
 def test_rotation_spline_refuses_a_diverging_system():
     from armillary import QuatRotationSpline as RotationSpline
 

@@ -296,12 +296,14 @@ impl PyRotationSpline {
     fn new(
         times: &Bound<'_, PyAny>,
         rotations: &Bound<'_, PyAny>,
-        max_iter: usize,
+        max_iter: i64,
         tol: f64,
         converge: bool,
     ) -> PyResult<Self> {
         let t = floats_1d(times, "times")?;
         let q = quats(rotations, "rotations")?;
+        let max_iter = usize::try_from(max_iter)
+            .map_err(|_| PyValueError::new_err(format!("max_iter must be >= 0, got {max_iter}")))?;
         if !(tol.is_finite() && tol > 0.0) {
             return Err(PyValueError::new_err(format!(
                 "tol must be a positive finite number, got {tol}"
