@@ -1,11 +1,25 @@
 """The value classes (Vector3, Vector4, Quaternion, Matrix4x4) are left out of the cycle
-collector: they hold numbers only, so they cannot be in a cycle (crates/armillary-py/src/value.rs).
-These tests pin that, and that objects made by every route stay correct through collections."""
+collector: they hold numbers only, so they cannot be in a cycle; their objects are allocated with
+a GC head of the extension's own making, which never counts toward a collection
+(crates/armillary-py/src/value_alloc.rs). These tests pin that, that objects made by every route
+stay correct through collections, and that their memory and type references are given back.
+
+``Quaternion * Quaternion`` and ``Quaternion * Vector3`` run in a C-API slot that writes the
+result into the object itself (crates/armillary-py/src/raw_slots.rs); the tests below pin that it
+is installed and that it gives the same objects as PyO3's slot, which ``Quaternion.__mul__``
+still calls."""
 
 import gc
+import platform
+import struct
+import sys
+import sysconfig
+import tracemalloc
 
 import numpy as np
+import pytest
 
+import armillary._core as core
 from armillary import Matrix4x4, Quaternion, Vector3, Vector4
 
 
@@ -37,6 +51,65 @@ def test_value_objects_are_untracked() -> None:
     assert tracked == []
 
 
+def test_own_gc_head_on_this_cpython() -> None:
+    """The layout check at import passes on CPython with the GIL (3.8–3.14); elsewhere the
+    objects come from `PyObject_GC_New`. False here means the check failed on a CPython where
+    it should hold, and every value object is about 8 ns slower."""
+    cpython_with_gil = (
+        platform.python_implementation() == "CPython"
+        and not sysconfig.get_config_var("Py_GIL_DISABLED")
+        and sys.version_info < (3, 15)
+    )
+    assert core._own_gc_head is cpython_with_gil
+
+
+def test_value_objects_do_not_count_toward_collections() -> None:
+    """As floats: making 500 value objects moves generation 0's count by the list only."""
+    q, v = Quaternion.euler(10.0, 20.0, 30.0), Vector3(1.0, 2.0, 3.0)
+    m = Matrix4x4.trs(v, q, v)
+    gc.disable()
+    try:
+        gc.collect()
+        before = gc.get_count()[0]
+        w = Vector4(1.0, 2.0, 3.0, 4.0)
+        kept = [(q * q, q * v, m * m, w * 2.0, q.euler_angles) for _ in range(500)]
+        grown = gc.get_count()[0] - before
+    finally:
+        gc.enable()
+    assert len(kept) == 500
+    if core._own_gc_head:
+        assert grown <= 501 + 5  # the list and its 500 tuples, not the 2500 value objects
+    else:
+        assert grown >= 2500
+
+
+def test_value_objects_give_their_memory_back() -> None:
+    """10⁵ objects of each class made and dropped leave no memory behind (tracemalloc traces
+    `PyObject_Malloc`, which `value_alloc` allocates with)."""
+    q, v = Quaternion.euler(10.0, 20.0, 30.0), Vector3(1.0, 2.0, 3.0)
+    m = Matrix4x4.trs(v, q, v)
+    w = Vector4(1.0, 2.0, 3.0, 4.0)
+
+    def churn() -> None:
+        for _ in range(100_000):
+            q * q  # noqa: B018
+            q * v  # noqa: B018
+            m * m  # noqa: B018
+            w * 2.0  # noqa: B018
+        kept = [q * q for _ in range(10_000)]
+        del kept
+
+    churn()
+    tracemalloc.start()
+    try:
+        start, _ = tracemalloc.get_traced_memory()
+        churn()
+        end, _ = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert end - start < 64 * 1024  # a leak would be 4·10⁵ objects of 48–160 bytes
+
+
 def test_value_objects_survive_collections() -> None:
     """Many untracked objects, alive and dying across full collections, keep their values
     (their type stays alive through the reference each holds, which the collector no longer
@@ -55,3 +128,64 @@ def test_value_objects_survive_collections() -> None:
         np.stack([np.zeros(360), np.cos(angles), np.sin(angles)], axis=1),
         atol=1e-12,
     )
+
+
+def test_raw_multiply_is_installed() -> None:
+    """Installed only when the object layout measured at import is the expected one: False
+    here means a PyO3 upgrade changed it, and `q * q` is back on PyO3's slower slot."""
+    assert core._raw_multiply is True
+
+
+def _bits(obj: object) -> bytes:
+    return struct.pack(f"<{len(obj)}d", *obj)  # type: ignore[arg-type]
+
+
+def test_raw_multiply_equals_pyo3_slot() -> None:
+    """Bit for bit: the fast slot (`a * b`) and PyO3's (`type(a).__mul__`, the descriptor made
+    when the type was built) on random quaternions, vectors and extreme values."""
+    rng = np.random.default_rng(7)
+    values = list(rng.normal(size=(200, 4)) * 10.0 ** rng.integers(-3, 4, size=(200, 1)))
+    values += [np.array([1e308, -1e308, 0.0, 1.0]), np.array([0.0, 0.0, 0.0, 0.0])]
+    quats = [Quaternion(*map(float, q)) for q in values]
+    vectors = [Vector3(*map(float, q[:3])) for q in values]
+    for a, b, v in zip(quats, quats[1:] + quats[:1], vectors[::-1]):
+        fast_q, slot_q = a * b, Quaternion.__mul__(a, b)
+        assert type(fast_q) is Quaternion and _bits(fast_q) == _bits(slot_q)
+        fast_v, slot_v = a * v, Quaternion.__mul__(a, v)
+        assert type(fast_v) is Vector3 and _bits(fast_v) == _bits(slot_v)
+
+
+def test_raw_multiply_passes_other_operands_on() -> None:
+    q = Quaternion(1.0, 2.0, 3.0, 4.0)
+    assert tuple(q * 2.0) == (2.0, 4.0, 6.0, 8.0)
+    assert tuple(2.0 * q) == (2.0, 4.0, 6.0, 8.0)
+    assert tuple(q * 2) == (2.0, 4.0, 6.0, 8.0)
+    assert tuple(q * np.float64(0.5)) == (0.5, 1.0, 1.5, 2.0)
+    for bad in ("x", None, Vector4(1.0, 2.0, 3.0, 4.0), (1.0, 2.0, 3.0)):
+        with pytest.raises(TypeError):
+            q * bad  # noqa: B018
+    with pytest.raises(TypeError):
+        Vector3(1.0, 2.0, 3.0) * q  # noqa: B018
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: Quaternion(0.0, 0.0, 0.0, 1.0) * Quaternion(0.0, 0.0, 0.0, 1.0),
+        lambda: Quaternion(0.0, 0.0, 0.0, 1.0) * Vector3(1.0, 2.0, 3.0),
+        lambda: Vector4(1.0, 2.0, 3.0, 4.0) * 2.0,
+        lambda: Matrix4x4.identity * Matrix4x4.identity,
+    ],
+    ids=["q*q", "q*v", "Vector4", "Matrix4x4"],
+)
+def test_objects_release_their_type(make) -> None:  # type: ignore[no-untyped-def]
+    """Each object holds one reference to its (heap) type and gives it back when freed
+    (`value::dealloc_value`): making and dropping 10⁴ objects leaves the type's count."""
+    cls = type(make())
+    before = sys.getrefcount(cls)
+    for _ in range(10_000):
+        make()
+    kept = [make() for _ in range(100)]
+    assert sys.getrefcount(cls) == before + 100
+    del kept
+    assert sys.getrefcount(cls) == before

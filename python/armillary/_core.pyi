@@ -17,6 +17,13 @@ _Vec3Like = Union["Vector3", Sequence[float], npt.NDArray[Any]]
 _Vec4Like = Union["Vector4", Sequence[float], npt.NDArray[Any]]
 _QuatLike = Union["Quaternion", Sequence[float], npt.NDArray[Any]]
 
+# Whether ``Quaternion * Quaternion`` / ``* Vector3`` run in the C-API slot
+# (crates/armillary-py/src/raw_slots.rs); False only if the object layout check failed.
+_raw_multiply: bool
+# Whether value objects get their GC head from the extension (value_alloc.rs); False where the
+# import-time layout check fails (free-threaded CPython, PyPy).
+_own_gc_head: bool
+
 @final
 class Vector3:
     """A 3D vector (x, y, z) with Unity's ``Vector3`` semantics; immutable."""

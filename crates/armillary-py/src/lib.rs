@@ -15,9 +15,11 @@ mod interop;
 mod interpolation;
 mod matrix4x4;
 mod quaternion;
+mod raw_slots;
 mod rotations;
 mod scene;
 mod value;
+mod value_alloc;
 mod vector3;
 mod vector4;
 

@@ -1,63 +1,26 @@
 //! The Python value-type protocol shared by every pyclass (`==`/`!=`, iteration, NumPy
-//! conversion, registration outside the cycle collector), written once.
+//! conversion, registration with the allocation of `value_alloc`), written once.
 
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::basic::CompareOp;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyTuple};
-use pyo3::{ffi, PyClass};
+use pyo3::PyClass;
 
-/// Adds the value class `T` (Vector3, Quaternion, …) to `m`, with instances the cycle
-/// collector does not track.
+/// Adds the value class `T` (Vector3, Quaternion, …) to `m`, its objects allocated and
+/// freed outside the cycle collector (`value_alloc`).
 ///
-/// PyO3 gives every pyclass `Py_TPFLAGS_HAVE_GC`, so each new object is linked into
-/// generation 0 and scanned by its collections. A value type holds numbers only, no
-/// Python reference, so it can never be part of a cycle: scanning it is pure cost. In
-/// `[q * q for _ in range(1000)]` that cost was 18 ns of 85 per product, and allocating
-/// untracked instead of tracking and untracking saved 3 more (measured in-process against
-/// the builds before, docs/performance.md, scalar calls). Untracking at allocation is what
-/// NumPy does for its arrays; the object keeps its GC header, and PyO3's dealloc (which
-/// untracks, a no-op here) and `tp_free` (`PyObject_GC_Del`) stay as they are.
-///
-/// `T` must hold no `Py<…>` (it could then be in a cycle) and must not be subclassable
-/// (a Python subclass instance has a `__dict__`): the classes given here are frozen
-/// value types without `subclass`. `tests/test_value_objects.py` checks the result.
+/// `T` must hold no `Py<…>` (it could then be in a cycle), nothing to drop (checked at
+/// compile time) and must not be subclassable (a Python subclass instance has a
+/// `__dict__`): the classes given here are frozen value types without `subclass`, `dict`
+/// or `weakref`. `tests/test_value_objects.py` checks the result.
 pub fn add_value_class<T: PyClass>(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    const { assert!(!core::mem::needs_drop::<T>()) };
     m.add_class::<T>()?;
     let ty = m.py().get_type::<T>();
-    // SAFETY: the type object is alive (held by `ty`), no instance has been created from
-    // Python code yet, and `alloc_untracked` has the `tp_alloc` signature and returns an
-    // object as `PyType_GenericAlloc` does (zeroed, type and reference count set), only
-    // untracked.
-    unsafe { (*ty.as_type_ptr()).tp_alloc = Some(alloc_untracked) };
-    Ok(())
-}
-
-/// `tp_alloc` of the value classes: `PyObject_GC_New` (the GC header, the type and the
-/// reference count set, not tracked), the rest zeroed.
-unsafe extern "C" fn alloc_untracked(
-    ty: *mut ffi::PyTypeObject,
-    nitems: ffi::Py_ssize_t,
-) -> *mut ffi::PyObject {
-    // SAFETY: called by CPython (attached thread) with a valid type; a null result is
-    // passed on for the caller to raise MemoryError. The value classes have a fixed size
-    // (`nitems` is 0); anything else takes the generic path.
-    unsafe {
-        if nitems != 0 {
-            let obj = ffi::PyType_GenericAlloc(ty, nitems);
-            if !obj.is_null() {
-                ffi::PyObject_GC_UnTrack(obj.cast());
-            }
-            return obj;
-        }
-        let obj = ffi::PyObject_GC_New::<ffi::PyObject>(ty);
-        if !obj.is_null() {
-            let head = core::mem::size_of::<ffi::PyObject>();
-            let size = (*ty).tp_basicsize as usize;
-            core::ptr::write_bytes(obj.cast::<u8>().add(head), 0, size - head);
-        }
-        obj
-    }
+    // SAFETY: `T`'s contract above; the type was just added, so no instance has been made
+    // by its `tp_alloc` yet.
+    unsafe { crate::value_alloc::install(m.py(), ty.as_type_ptr()) }
 }
 
 /// The result of `__richcmp__` for types that define only `==` and `!=` (given whether
