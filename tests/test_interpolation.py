@@ -301,7 +301,10 @@ def test_rotation_spline_iterates_to_convergence_where_scipy_stops_early():
         ({"max_iter": -1}, ValueError, "max_iter must be >= 0"),
         ({"tol": float("nan")}, ValueError, "tol must be a positive finite number"),
         ({"tol": 0.0}, ValueError, "tol must be a positive finite number"),
-        ({"max_iter": 1.5}, TypeError, "cannot be interpreted as an integer"),
+        ({"max_iter": 1.5}, TypeError, "max_iter must be an int, got float"),
+        ({"max_iter": True}, TypeError, "max_iter must be an int, got bool"),
+        ({"tol": "1e-9"}, TypeError, "tol must be a number, got str"),
+        ({"converge": "yes"}, TypeError, "converge must be a bool, got str"),
         ({"max_iter": 0}, ValueError, "did not converge in 0 steps"),
     ],
 )

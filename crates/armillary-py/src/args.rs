@@ -2,7 +2,7 @@
 //! `TypeError`/`ValueError` messages that name the argument; core errors to `ValueError`.
 
 use armillary_core::{Error, Mat3, Mat4, Quat, Vec3, Vec4};
-use numpy::PyUntypedArrayMethods;
+use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -199,6 +199,19 @@ pub fn rows<const K: usize>(obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Vec<[
             r
         })
         .collect())
+}
+
+/// An (n, K) float64 array of `rows` (core vectors and quaternions as `to_array()`): the
+/// way back of [`rows`], for results holding many of them.
+pub fn rows_array<'py, const K: usize>(
+    py: Python<'py>,
+    rows: impl IntoIterator<Item = [f64; K]>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let flat: Vec<f64> = rows.into_iter().flatten().collect();
+    let n = flat.len() / K;
+    Ok(numpy::PyArray1::from_vec(py, flat)
+        .reshape([n, K])?
+        .into_any())
 }
 
 /// A 1-D list of finite floats from an array-like; `ValueError` naming `arg` otherwise.

@@ -15,7 +15,9 @@ use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::args::{f64_array, floats_1d, quat, require_finite, rows, vec3, OrValueError};
+use crate::args::{
+    f64_array, floats_1d, quat, require_finite, rows, rows_array, type_name, vec3, OrValueError,
+};
 use crate::quaternion::PyQuaternion;
 use crate::vector3::PyVector3;
 
@@ -196,10 +198,7 @@ fn squad_control_point(
 fn unflip<'py>(py: Python<'py>, quaternions: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let mut q = quats(quaternions, "quaternions")?;
     iq::unflip(&mut q);
-    let flat: Vec<f64> = q.iter().flat_map(|q| q.to_array()).collect();
-    Ok(PyArray1::from_vec(py, flat)
-        .reshape([q.len(), 4])?
-        .into_any())
+    rows_array(py, q.iter().map(|q| q.to_array()))
 }
 
 /// Component-wise blend `a + (b − a) t` of two Euler triples.
@@ -230,10 +229,7 @@ fn unwrap_euler<'py>(
             std::f64::consts::TAU
         },
     );
-    let flat: Vec<f64> = v.iter().flat_map(|q| q.to_array()).collect();
-    Ok(PyArray1::from_vec(py, flat)
-        .reshape([v.len(), 3])?
-        .into_any())
+    rows_array(py, v.iter().map(|v| v.to_array()))
 }
 
 /// A C¹ squad spline through timed key orientations.
@@ -267,16 +263,27 @@ impl PySquadSpline {
     }
     #[getter]
     fn keys<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let flat: Vec<f64> = self
-            .inner
-            .keys()
-            .iter()
-            .flat_map(|q| q.to_array())
-            .collect();
-        Ok(PyArray1::from_vec(py, flat)
-            .reshape([self.inner.keys().len(), 4])?
-            .into_any())
+        rows_array(py, self.inner.keys().iter().map(|q| q.to_array()))
     }
+}
+
+/// The iteration keywords of `QuatRotationSpline`, with TypeErrors that name them.
+fn max_iter_arg(obj: &Bound<'_, PyAny>) -> PyResult<i64> {
+    if obj.is_instance_of::<pyo3::types::PyBool>() {
+        return Err(PyTypeError::new_err("max_iter must be an int, got bool"));
+    }
+    obj.extract().map_err(|_| {
+        PyTypeError::new_err(format!("max_iter must be an int, got {}", type_name(obj)))
+    })
+}
+fn tol_arg(obj: &Bound<'_, PyAny>) -> PyResult<f64> {
+    obj.extract()
+        .map_err(|_| PyTypeError::new_err(format!("tol must be a number, got {}", type_name(obj))))
+}
+fn converge_arg(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
+    obj.extract().map_err(|_| {
+        PyTypeError::new_err(format!("converge must be a bool, got {}", type_name(obj)))
+    })
 }
 
 /// A C² rotation spline (scipy's `RotationSpline` method): continuous angular rate and
@@ -296,9 +303,9 @@ impl PyRotationSpline {
     fn new(
         times: &Bound<'_, PyAny>,
         rotations: &Bound<'_, PyAny>,
-        max_iter: i64,
-        tol: f64,
-        converge: bool,
+        #[pyo3(from_py_with = max_iter_arg)] max_iter: i64,
+        #[pyo3(from_py_with = tol_arg)] tol: f64,
+        #[pyo3(from_py_with = converge_arg)] converge: bool,
     ) -> PyResult<Self> {
         let t = floats_1d(times, "times")?;
         let q = quats(rotations, "rotations")?;
@@ -471,11 +478,7 @@ impl PyCatmullRom {
     }
     #[getter]
     fn points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let p = self.inner.points();
-        let flat: Vec<f64> = p.iter().flat_map(|v| v.to_array()).collect();
-        Ok(PyArray1::from_vec(py, flat)
-            .reshape([p.len(), 3])?
-            .into_any())
+        rows_array(py, self.inner.points().iter().map(|v| v.to_array()))
     }
     /// Parallel-transport frames at non-decreasing parameters, as an (n, 4) array of
     /// quaternions (+Z along the tangent, +Y transported from `up`).
@@ -495,10 +498,7 @@ impl PyCatmullRom {
         let frames = py
             .detach(|| self.inner.transport_frames(&s, up))
             .or_value_error()?;
-        let flat: Vec<f64> = frames.iter().flat_map(|q| q.to_array()).collect();
-        Ok(PyArray1::from_vec(py, flat)
-            .reshape([frames.len(), 4])?
-            .into_any())
+        rows_array(py, frames.iter().map(|q| q.to_array()))
     }
 }
 
@@ -584,11 +584,8 @@ impl PyVec3Track {
     #[getter]
     fn tangents<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let tan = self.inner.tangents();
-        let n = tan.len();
-        let a: Vec<f64> = tan.iter().flat_map(|p| p.0.to_array()).collect();
-        let b: Vec<f64> = tan.iter().flat_map(|p| p.1.to_array()).collect();
-        let a = PyArray1::from_vec(py, a).reshape([n, 3])?;
-        let b = PyArray1::from_vec(py, b).reshape([n, 3])?;
+        let a = rows_array(py, tan.iter().map(|p| p.0.to_array()))?;
+        let b = rows_array(py, tan.iter().map(|p| p.1.to_array()))?;
         (a, b).into_pyobject(py)
     }
 }
