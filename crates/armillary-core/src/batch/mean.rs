@@ -152,10 +152,28 @@ pub fn quat_mean<T: Real>(q: &[T], w: &[T], out: &mut [T]) -> BatchResult {
     check_rows(w, 1, n, "weights")?;
     let k = n / m;
     for_each_row::<T, 4, _>(out, |j| {
+        // The weights' scale is divided out exactly (a power of two): the mean does not
+        // depend on it, and the sum of 1e200-weighted outer products would overflow (of
+        // 1e-200-weighted ones, underflow) and the eigen solver's absolute thresholds would
+        // then answer for another matrix.
+        let mut w_max = T::zero();
+        for i in j * k..(j + 1) * k {
+            let [wi] = row::<T, 1>(w, i);
+            if !wi.is_finite() {
+                return Err(Error::NonFinite { arg: "weights" });
+            }
+            w_max = w_max.max(wi.abs());
+        }
+        let scale = if w_max > T::zero() {
+            crate::linalg::pow2_scale(w_max)
+        } else {
+            T::one()
+        };
         let mut acc = [[T::zero(); 4]; 4];
         for i in j * k..(j + 1) * k {
             let qi = row::<T, 4>(q, i);
             let [wi] = row::<T, 1>(w, i);
+            let wi = wi / scale;
             for r in 0..4 {
                 let wr = wi * qi[r];
                 for c in r..4 {
@@ -291,6 +309,51 @@ pub fn quat_to_davenport<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The mean does not depend on the weights' scale: weights of 1e±200 (f32: 1e±30)
+    /// give the bits of weights in [1, 2) (the scale is divided out exactly), and a lone
+    /// non-zero weight of 1e-300 picks its rotation. NaN or ±∞ weights give the NaN row.
+    #[test]
+    fn mean_is_independent_of_the_weights_scale() {
+        let q = [
+            0.1,
+            -0.2,
+            0.3,
+            0.927_361_849_549_570_3, //
+            0.5,
+            0.5,
+            0.5,
+            0.5, //
+            0.0,
+            0.6,
+            0.0,
+            0.8, //
+        ];
+        let w = [1.0, 1.5, 1.25];
+        let mut want = [0.0; 4];
+        quat_mean(&q, &w, &mut want).unwrap();
+        for k in [-664, 664] {
+            let s = 2f64.powi(k);
+            let mut got = [0.0; 4];
+            quat_mean(&q, &w.map(|x| x * s), &mut got).unwrap();
+            assert_eq!(got, want);
+        }
+        let mut one = [0.0; 4];
+        quat_mean(&q, &[0.0, 0.0, 1e-300], &mut one).unwrap();
+        let d = Quat::from_array(one).dot(Quat::new(0.0, 0.6, 0.0, 0.8));
+        assert!((d.abs() - 1.0).abs() < 1e-15, "{one:?}");
+        let q32 = q.map(|x| x as f32);
+        let (mut a, mut b) = ([0.0_f32; 4], [0.0_f32; 4]);
+        quat_mean(&q32, &[1.0, 1.5, 1.25], &mut a).unwrap();
+        quat_mean(&q32, &[1e30, 1.5e30, 1.25e30], &mut b).unwrap();
+        assert!(Quat::from_array(a).dot(Quat::from_array(b)).abs() > 1.0 - 1e-6);
+        // NaN or ±∞ weights: the NaN row (the batch rule for non-finite input)
+        for bad in [f64::NAN, f64::INFINITY] {
+            let mut out = [0.0; 4];
+            quat_mean(&q, &[1.0, bad, 1.0], &mut out).unwrap();
+            assert!(out.iter().all(|x| x.is_nan()), "{out:?}");
+        }
+    }
 
     #[test]
     fn eigen_of_diagonal_and_rotated_matrices() {

@@ -112,14 +112,7 @@ pub fn quat_multiply<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> BatchResult {
 
 /// Multiplicative inverses `q* / |q|²`, by [`Quat::try_inverse`]; zero is an error.
 pub fn quat_inverse<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, move |a: [T; 4]| {
-        let q = q4(a);
-        match q.try_inverse() {
-            Some(r) => Ok(r.to_array()),
-            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
-            None => Err(Error::ZeroLength { arg: "q" }),
-        }
-    })
+    map_rows(Arg::<T, 4>(q, "q"), out, QuatInverse)
 }
 
 /// Conjugates `(−x, −y, −z, w)`, by [`Quat::conjugate`].
@@ -131,14 +124,7 @@ pub fn quat_conjugate<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 
 /// `q / |q|`, by [`Quat::try_normalize`]; zero is an error.
 pub fn quat_normalize<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, move |a: [T; 4]| {
-        let q = q4(a);
-        match q.try_normalize() {
-            Some(r) => Ok(r.to_array()),
-            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
-            None => Err(Error::ZeroLength { arg: "q" }),
-        }
-    })
+    map_rows(Arg::<T, 4>(q, "q"), out, QuatNormalize)
 }
 
 /// Vectors `v` rotated by (unit) quaternions `q`, by [`Quat::rotate`].
@@ -307,6 +293,52 @@ impl<T: Real> RowKernel<[T; 4], T, 9> for QuatToMatrix {
         let q = q4(a);
         match q.to_rotation_mat3() {
             Some(m) => Ok(mat3_to_row(&m)),
+            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
+            None => Err(Error::ZeroLength { arg: "q" }),
+        }
+    }
+}
+
+/// The row function of [`quat_normalize`]: the in-range formula of [`Quat::try_normalize`]
+/// without its branch; extreme magnitudes (rescaled), zero and non-finite rows take the
+/// checked path.
+struct QuatNormalize;
+
+impl<T: Real> RowKernel<[T; 4], T, 4> for QuatNormalize {
+    #[inline(always)]
+    fn fast(&self, a: [T; 4]) -> ([T; 4], bool) {
+        let q = q4(a);
+        let n2 = q.norm_squared();
+        let r = q * (T::one() / n2.sqrt());
+        (r.to_array(), crate::linalg::squares_in_range(n2))
+    }
+    #[inline(always)]
+    fn slow(&self, a: [T; 4]) -> crate::Result<[T; 4]> {
+        let q = q4(a);
+        match q.try_normalize() {
+            Some(r) => Ok(r.to_array()),
+            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
+            None => Err(Error::ZeroLength { arg: "q" }),
+        }
+    }
+}
+
+/// The row function of [`quat_inverse`], as [`QuatNormalize`] for [`Quat::try_inverse`].
+struct QuatInverse;
+
+impl<T: Real> RowKernel<[T; 4], T, 4> for QuatInverse {
+    #[inline(always)]
+    fn fast(&self, a: [T; 4]) -> ([T; 4], bool) {
+        let q = q4(a);
+        let n2 = q.norm_squared();
+        let r = q.conjugate() * (T::one() / n2);
+        (r.to_array(), crate::linalg::squares_in_range(n2))
+    }
+    #[inline(always)]
+    fn slow(&self, a: [T; 4]) -> crate::Result<[T; 4]> {
+        let q = q4(a);
+        match q.try_inverse() {
+            Some(r) => Ok(r.to_array()),
             None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
             None => Err(Error::ZeroLength { arg: "q" }),
         }

@@ -34,8 +34,8 @@ pub fn slerp<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> Quat<T> {
     } else {
         q
     };
-    let sum = (p + q).norm();
-    let diff = (p - q).norm();
+    let sum = (p + q).norm_plain(); // unit p, q: |p ± q| ≤ 2
+    let diff = (p - q).norm_plain();
     let theta = T::lit(2.0) * trig::atan2_pos_coarse(diff, sum);
     if theta < T::lit(1e-6) {
         return (p * (T::one() - t) + q * t).try_normalize().unwrap_or(p);
@@ -71,8 +71,8 @@ pub fn slerp_reduced<T: Real>(p: Quat<T>, q: Quat<T>, t: T, shortest: bool) -> (
     } else {
         q
     };
-    let sum = (p + q).norm();
-    let diff = (p - q).norm();
+    let sum = (p + q).norm_plain(); // unit p, q: |p ± q| ≤ 2
+    let diff = (p - q).norm_plain();
     let theta = T::lit(2.0) * trig::atan2_pos_coarse(diff, sum);
     let (a, b) = ((T::one() - t) * theta, t * theta);
     let limit = trig::reduced_limit::<T>();

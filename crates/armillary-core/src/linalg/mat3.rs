@@ -95,17 +95,49 @@ impl<T: Real> Mat3<T> {
     pub fn determinant(&self) -> T {
         self.col(0).dot(self.col(1).cross(self.col(2)))
     }
-    /// Inverse by the adjugate; `None` when the determinant is zero or not finite.
+    /// Inverse by the adjugate; `None` when the matrix is singular or not finite, or its
+    /// inverse is not representable. Where the determinant leaves the normal range
+    /// (elements beyond about 1e±100 in float64) the matrix is first scaled by a power of
+    /// two `s` (`linalg/norm.rs`): `M⁻¹ = (M/s)⁻¹ / s`.
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::Mat3;
+    /// let m = Mat3::from_rows([[1e120, 0.0, 0.0], [0.0, 1e120, 0.0], [0.0, 0.0, 1e120_f64]]);
+    /// assert_eq!(m.try_inverse().unwrap().get(1, 1), 1e-120);
+    /// assert!(Mat3::from_rows([[1.0, 2.0, 3.0], [2.0, 4.0, 6.0], [0.0, 0.0, 1.0_f64]])
+    ///     .try_inverse()
+    ///     .is_none());
+    /// ```
     pub fn try_inverse(&self) -> Option<Self> {
+        match self.inverse_in_range() {
+            Some(r) => Some(r),
+            None => self.inverse_scaled(),
+        }
+    }
+    /// The adjugate inverse when the determinant is a normal number, else `None`.
+    #[inline]
+    fn inverse_in_range(&self) -> Option<Self> {
         let (a, b, c) = (self.col(0), self.col(1), self.col(2));
         let det = a.dot(b.cross(c));
-        if det == T::zero() || !det.is_finite() {
+        if !det.is_normal() {
             return None;
         }
         // Rows of the inverse are (b×c, c×a, a×b) / det.
         let inv = T::one() / det;
         let (r0, r1, r2) = (b.cross(c) * inv, c.cross(a) * inv, a.cross(b) * inv);
         Some(Self::from_cols(r0, r1, r2).transpose())
+    }
+    /// [`Mat3::try_inverse`] of a matrix whose determinant left the normal range.
+    #[cold]
+    #[inline(never)]
+    fn inverse_scaled(&self) -> Option<Self> {
+        let (m, s) = super::scaled_down(self.m)?;
+        let r = Self { m }.inverse_in_range()?;
+        let r = Self {
+            m: r.m.map(|e| e / s),
+        };
+        r.is_finite().then_some(r)
     }
     /// Element-wise scaling.
     pub fn scale(&self, s: T) -> Self {

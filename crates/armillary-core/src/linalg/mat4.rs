@@ -179,11 +179,43 @@ impl<T: Real> Mat4<T> {
         let (s, c) = self.minors();
         s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0]
     }
-    /// General inverse via the adjugate; `None` when the determinant is zero or not finite.
+    /// General inverse via the adjugate; `None` when the matrix is singular or not finite,
+    /// or its inverse is not representable. Where the determinant leaves the normal range
+    /// the matrix is first scaled by a power of two, as in [`Mat3::try_inverse`].
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::Mat4;
+    /// let mut m = Mat4::<f64>::identity();
+    /// for i in 0..3 {
+    ///     m.m[i * 5] = 1e120; // diagonal
+    /// }
+    /// let r = m.try_inverse().unwrap();
+    /// assert_eq!((r.get(0, 0), r.get(3, 3)), (1e-120, 1.0));
+    /// ```
     pub fn try_inverse(&self) -> Option<Self> {
+        match self.inverse_in_range() {
+            Some(r) => Some(r),
+            None => self.inverse_scaled(),
+        }
+    }
+    /// [`Mat4::try_inverse`] of a matrix whose determinant left the normal range.
+    #[cold]
+    #[inline(never)]
+    fn inverse_scaled(&self) -> Option<Self> {
+        let (m, s) = super::scaled_down(self.m)?;
+        let r = Self { m }.inverse_in_range()?;
+        let r = Self {
+            m: r.m.map(|e| e / s),
+        };
+        r.is_finite().then_some(r)
+    }
+    /// The adjugate inverse when the determinant is a normal number, else `None`.
+    #[inline]
+    fn inverse_in_range(&self) -> Option<Self> {
         let (s, c) = self.minors();
         let det = s[0] * c[5] - s[1] * c[4] + s[2] * c[3] + s[3] * c[2] - s[4] * c[1] + s[5] * c[0];
-        if det == T::zero() || !det.is_finite() {
+        if !det.is_normal() {
             return None;
         }
         let inv = T::one() / det;

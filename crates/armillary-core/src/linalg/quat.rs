@@ -78,9 +78,22 @@ impl<T: Real> Quat<T> {
     pub fn norm_squared(self) -> T {
         self.dot(self)
     }
-    /// Norm `|q| = sqrt(x² + y² + z² + w²)`.
+    /// Norm `|q| = sqrt(x² + y² + z² + w²)`, without spurious overflow or underflow for
+    /// extreme components (`linalg/norm.rs`).
     #[inline(always)]
     pub fn norm(self) -> T {
+        let n2 = self.norm_squared();
+        if super::squares_in_range(n2) {
+            n2.sqrt()
+        } else {
+            super::scaled_norm(self.to_array())
+        }
+    }
+    /// `sqrt(x² + y² + z² + w²)` as written, without [`Quat::norm`]'s range check: for
+    /// branch-free kernels over quaternions of about unit size (sums and differences of
+    /// unit quaternions), where `|q|²` can neither overflow nor underflow.
+    #[inline(always)]
+    pub fn norm_plain(self) -> T {
         self.norm_squared().sqrt()
     }
     /// Conjugate `q* = (−x, −y, −z, w)`.
@@ -88,25 +101,40 @@ impl<T: Real> Quat<T> {
     pub fn conjugate(self) -> Self {
         Self::new(-self.x, -self.y, -self.z, self.w)
     }
-    /// Multiplicative inverse `q⁻¹ = q* / |q|²`; `None` for the zero quaternion.
+    /// Multiplicative inverse `q⁻¹ = q* / |q|²`; `None` for the zero or a non-finite
+    /// quaternion, or when the inverse is not representable. Extreme components (where
+    /// `|q|²` would overflow or underflow) are scaled first: `q = m q'`, `q⁻¹ = q'⁻¹ / m`.
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::Quat;
+    /// let q = Quat::new(0.0, 0.0, 1e-160, 1e-160_f64);
+    /// let r = q.try_inverse().unwrap();
+    /// assert!(((q * r).w - 1.0).abs() < 1e-15);
+    /// assert!(Quat::new(0.0, 0.0, 0.0, 0.0_f64).try_inverse().is_none());
+    /// ```
     #[inline]
     pub fn try_inverse(self) -> Option<Self> {
         let n2 = self.norm_squared();
-        if n2 > T::zero() && n2.is_finite() {
-            Some(self.conjugate() * (T::one() / n2))
-        } else {
-            None
+        if super::squares_in_range(n2) {
+            return Some(self.conjugate() * (T::one() / n2));
         }
+        let (c, m) = super::scaled_down(self.to_array())?;
+        let q = Self::from_array(c);
+        let r = q.conjugate() * (T::one() / (q.norm_squared() * m));
+        r.is_finite().then_some(r)
     }
-    /// `q / |q|`, or `None` when `|q|` is zero or not finite.
+    /// `q / |q|`, or `None` when `q` is zero or not finite (extreme components are scaled
+    /// first, as in [`Quat::try_inverse`]).
     #[inline]
     pub fn try_normalize(self) -> Option<Self> {
-        let n = self.norm();
-        if n > T::zero() && n.is_finite() {
-            Some(self * (T::one() / n))
-        } else {
-            None
+        let n2 = self.norm_squared();
+        if super::squares_in_range(n2) {
+            return Some(self * (T::one() / n2.sqrt()));
         }
+        let (c, _) = super::scaled_down(self.to_array())?;
+        let q = Self::from_array(c);
+        Some(q * (T::one() / q.norm()))
     }
     /// True when every component is finite.
     #[inline(always)]
@@ -165,11 +193,17 @@ impl<T: Real> Quat<T> {
     pub fn to_rotation_mat3(self) -> Option<Mat3<T>> {
         match self.to_rotation_mat3_reduced() {
             (m, true) => Some(m),
-            _ => None,
+            // extreme components: the same rotation from q / max |qᵢ|
+            _ => {
+                let (c, _) = super::scaled_down(self.to_array())?;
+                let q = Self::from_array(c);
+                Some(q.homogeneous_mat3_over(q.norm_squared()))
+            }
         }
     }
     /// [`Quat::to_rotation_mat3`] without the branch, for the batch kernel: the matrix and
-    /// whether it is valid (`|q|²` finite and non-zero; otherwise the matrix is garbage).
+    /// whether it is valid (`|q|²` finite and not near underflow, `linalg/norm.rs`; otherwise
+    /// the matrix is garbage and [`Quat::to_rotation_mat3`] gives the right one).
     ///
     /// # Examples
     /// ```
@@ -181,10 +215,7 @@ impl<T: Real> Quat<T> {
     #[inline(always)]
     pub fn to_rotation_mat3_reduced(self) -> (Mat3<T>, bool) {
         let n2 = self.norm_squared();
-        (
-            self.homogeneous_mat3_over(n2),
-            n2 > T::zero() && n2.is_finite(),
-        )
+        (self.homogeneous_mat3_over(n2), super::squares_in_range(n2))
     }
     /// The lecture's full ("homogeneous") rotation matrix of `q` divided by `n2`, unchecked:
     /// with `n2 = |q|²` (finite, non-zero) this is [`Quat::to_rotation_mat3`]. The division
@@ -256,7 +287,10 @@ impl<T: Real> Quat<T> {
                 one + tr,
             )
         };
-        let n = q.norm();
+        // The chosen component is at least 1, so no square underflows; plain (branch-free,
+        // it runs in the batch kernel's vectorised loop): entries beyond ~1e153 are no
+        // rotation and overflow.
+        let n = q.norm_plain();
         Self::new(q.x / n, q.y / n, q.z / n, q.w / n)
     }
     /// Quaternion exponential `exp(⟨v, s⟩) = e^s (v̂ sin|v| + cos|v|)`; for a pure unit-axis

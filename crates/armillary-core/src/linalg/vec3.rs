@@ -84,10 +84,24 @@ impl<T: Real> Vec3<T> {
     pub fn length_squared(self) -> T {
         self.dot(self)
     }
-    /// Euclidean length, computed as `sqrt(x² + y² + z²)`.
+    /// Euclidean length `sqrt(x² + y² + z²)`, without spurious overflow or underflow for
+    /// extreme components (`linalg/norm.rs`).
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::Vec3;
+    /// assert_eq!(Vec3::new(3.0, 4.0, 0.0_f64).length(), 5.0);
+    /// assert_eq!(Vec3::new(3.0 * 2f64.powi(700), 4.0 * 2f64.powi(700), 0.0).length(), 5.0 * 2f64.powi(700));
+    /// assert!((Vec3::new(3e-200, 4e-200, 0.0_f64).length() / 5e-200 - 1.0).abs() < 1e-15);
+    /// ```
     #[inline(always)]
     pub fn length(self) -> T {
-        self.length_squared().sqrt()
+        let n2 = self.length_squared();
+        if super::squares_in_range(n2) {
+            n2.sqrt()
+        } else {
+            super::scaled_norm(self.to_array())
+        }
     }
     /// Component-wise product (Unity's `Vector3.Scale`).
     #[inline(always)]

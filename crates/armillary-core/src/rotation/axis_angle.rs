@@ -8,25 +8,12 @@
 
 use crate::{trig, Error, Mat3, Quat, Real, Result, Vec3};
 
-/// Euclidean length without spurious under- or overflow for extreme components.
-fn norm3<T: Real>(v: Vec3<T>) -> T {
-    let n2 = v.length_squared();
-    if n2.is_finite() && n2 > T::min_positive_value() / T::EPS {
-        return n2.sqrt();
-    }
-    let big = v.x.abs().max(v.y.abs()).max(v.z.abs());
-    if big == T::zero() || !big.is_finite() {
-        return big;
-    }
-    big * Vec3::new(v.x / big, v.y / big, v.z / big).length()
-}
-
 /// `arg` normalised, or an error naming `arg` when it is not finite or is zero.
 pub fn unit_axis<T: Real>(axis: Vec3<T>, arg: &'static str) -> Result<Vec3<T>> {
     if !axis.is_finite() {
         return Err(Error::NonFinite { arg });
     }
-    let n = norm3(axis);
+    let n = axis.length();
     if n == T::zero() {
         return Err(Error::ZeroLength { arg });
     }
@@ -147,7 +134,7 @@ fn check_quat<T: Real>(q: Quat<T>, arg: &'static str) -> Result<Quat<T>> {
 pub fn quat_to_axis_angle<T: Real>(q: Quat<T>) -> Result<(Vec3<T>, T)> {
     let q = check_quat(q, "q")?;
     let v = q.vector();
-    let n = norm3(v);
+    let n = v.length();
     if n == T::zero() {
         return Ok((Vec3::unit_x(), T::zero()));
     }
@@ -173,7 +160,7 @@ pub fn rotvec_to_quat<T: Real>(v: Vec3<T>) -> Result<Quat<T>> {
     match rotvec_to_quat_reduced(v) {
         (q, true) => Ok(q),
         // |v|² overflows (|v| > 1e154 in f64) or θ/2 is beyond the reduced range.
-        _ => Ok(rotvec_quat_with::<T, false>(v, norm3(v))),
+        _ => Ok(rotvec_quat_with::<T, false>(v, v.length())),
     }
 }
 
@@ -231,7 +218,7 @@ pub fn quat_to_rotvec<T: Real>(q: Quat<T>) -> Result<Vec3<T>> {
     // Zero, non-finite, or |v|² below the range where sqrt(|v|²) is exact enough.
     let q = check_quat(q, "q")?;
     let v = q.vector();
-    let n = norm3(v);
+    let n = v.length();
     if n == T::zero() {
         return Ok(Vec3::zero());
     }
@@ -241,7 +228,7 @@ pub fn quat_to_rotvec<T: Real>(q: Quat<T>) -> Result<Vec3<T>> {
 /// [`quat_to_rotvec`] without branches, for the batch kernel: `v · 2 atan2(|v|, w) / |v|` on
 /// the representative with `w ≥ 0`, by [`trig::atan2_pos`], and whether that is
 /// [`quat_to_rotvec`]'s answer (finite input, `|v|²` finite and above the range where
-/// `norm3` rescales; the zero vector part is not valid here).
+/// `Vec3::length` rescales; the zero vector part is not valid here).
 ///
 /// # Examples
 /// ```

@@ -221,7 +221,7 @@ pub fn look_rotation<T: Real>(forward: Vec3<T>, upwards: Vec3<T>) -> Quat<T> {
 /// its error there is below 1e-18. Inputs are expected to be unit quaternions.
 pub fn slerp_unclamped<T: Real>(a: Quat<T>, b: Quat<T>, t: T) -> Quat<T> {
     let b = if a.dot(b) < T::zero() { -b } else { b };
-    let theta = T::lit(2.0) * (a - b).norm().atan2((a + b).norm());
+    let theta = T::lit(2.0) * (a - b).norm_plain().atan2((a + b).norm_plain()); // unit a, b
     if theta < T::lit(1e-6) {
         return normalize(a + (b - a) * t);
     }
