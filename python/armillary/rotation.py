@@ -29,6 +29,14 @@ Differences from scipy (documented, tested):
 - ``align_vectors`` and ``from_matrix`` raise ``numpy.linalg.LinAlgError`` (a
   ``ValueError``) for non-finite input everywhere; scipy raises it only where it reaches an
   SVD and otherwise returns NaN (or, for an infinite matrix entry, does not return).
+- Where scipy accepts bad input and returns garbage, this raises: ``Slerp`` with NaN or
+  infinite ``times``; ``as_davenport`` with anti-parallel-leaning consecutive axes (scipy
+  tests their dot product without ``abs``); ``approx_equal`` with a non-``Rotation``
+  ``other`` (``TypeError``; scipy: ``AttributeError``). ``align_vectors`` rescales
+  far-out magnitudes (e.g. 1e200) and returns the right answer where scipy overflows.
+- ``reduce`` breaks ties (common with rotation groups) by scipy's rule and arithmetic, so
+  it picks scipy's elements for the same stored quaternions; ``from_quat``'s accurate
+  normalisation can differ from scipy's by an ulp, which may then decide a tie otherwise.
 """
 
 from __future__ import annotations
@@ -53,6 +61,72 @@ Array = npt.NDArray[np.float64]
 def _f64(x: Any) -> np.ndarray:
     # scipy promotes every NumPy input to float64; strings fail with ValueError as there.
     return np.asarray(x, dtype=np.float64)
+
+
+def _quat_f64(quat: Any) -> np.ndarray:
+    """``quat`` as float64, refusing what scipy's typed-buffer conversion refuses, with its
+    type and text: object arrays (e.g. from a list holding None) and complex arrays
+    (instead of NumPy's silent, ComplexWarning-only cast)."""
+    q = quat if isinstance(quat, np.ndarray) else np.asarray(quat)
+    if q.dtype == object:
+        raise ValueError("Buffer dtype mismatch, expected 'const double' but got Python object")
+    if q.dtype.kind == "c":
+        kind = "complex long double" if q.dtype.itemsize > 16 else "complex double"
+        raise ValueError(f"Buffer dtype mismatch, expected 'const double' but got '{kind}'")
+    return np.asarray(q, dtype=np.float64)
+
+
+def _normalized(q: np.ndarray) -> np.ndarray:
+    """scipy's normalisation of quaternions ``q`` (float64, shape (..., 4)), in Rust.
+
+    As scipy, which divides by ``sqrt(x² + y² + z² + w²)`` computed in plain float64: a
+    sum of squares that is zero (also by underflow) or NaN raises ``ValueError``; where it
+    is infinite (an infinite component, or overflow) the row is scipy's ``q / inf`` (NaN
+    for the ±∞ components, 0 elsewhere). Elsewhere the result is the Rust kernel's
+    accurate ``q / |q|``. The sum of squares is one einsum pass, checked by min and max.
+    """
+    q = np.ascontiguousarray(q)
+    s = np.einsum("...i,...i->...", q, q)
+    if s.size == 0:
+        return q.copy()
+    if not s.min() > 0:  # zero or NaN (min propagates NaN), as scipy
+        raise ValueError("Found zero norm quaternions in `quat`.")
+    out = np.empty(q.shape)
+    _core.batch_quat_normalize(q, out)
+    if s.max() == np.inf:
+        infinite = np.isinf(s)
+        with np.errstate(invalid="ignore"):
+            out[infinite] = q[infinite] / np.sqrt(s[infinite])[..., None]
+    return out
+
+
+def _stack_shape(num: Any, shape: Any) -> tuple[Any, ...]:
+    """scipy's rule for ``identity``/``random``'s ``num`` and ``shape``: ``num`` gives
+    ``(num,)``; ``shape`` is an int or a tuple (``ValueError`` otherwise, scipy's text)."""
+    if num is None and shape is None:
+        return ()
+    if num is not None:
+        return (num,)
+    if isinstance(shape, int):
+        return (shape,)
+    if not isinstance(shape, tuple):
+        raise ValueError("`shape` must be an int or a tuple of ints or None.")
+    return shape
+
+
+_LEVI_CIVITA = np.zeros((3, 3, 3))
+_LEVI_CIVITA[0, 1, 2] = _LEVI_CIVITA[1, 2, 0] = _LEVI_CIVITA[2, 0, 1] = 1
+_LEVI_CIVITA[0, 2, 1] = _LEVI_CIVITA[2, 1, 0] = _LEVI_CIVITA[1, 0, 2] = -1
+
+
+def _pow2_rescale(m: float, even: bool = False) -> int:
+    """The power of two ``e`` to divide by so that a largest magnitude ``m`` far from 1
+    (outside [2⁻¹⁰⁰, 2¹⁰⁰]) comes into [0.25, 1); 0 for ``m`` in that range or 0. ``even``:
+    ``e`` even (so that its square root, for rssd, is exact)."""
+    if m == 0 or 2.0**-100 <= m <= 2.0**100:
+        return 0
+    e = int(np.frexp(m)[1])
+    return e + (e % 2) if even else e
 
 
 def _check_seq(seq: str, n: int | None) -> bool:
@@ -264,23 +338,13 @@ class Rotation:
         copy: bool = True,
         scalar_first: bool = False,
     ) -> None:
-        if isinstance(quat, np.ndarray) and quat.dtype == object:
-            # scipy's type and text (its typed-buffer conversion refuses object arrays here)
-            raise ValueError("Buffer dtype mismatch, expected 'const double' but got Python object")
-        q = _f64(quat)
+        q = _quat_f64(quat)
         if q.ndim == 0 or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (..., 4), got {q.shape}.")
         if scalar_first:
             q = np.roll(q, -1, axis=-1)
         if normalize:
-            norms = np.linalg.norm(q, axis=-1)
-            if not np.all(norms > 0):  # zero or NaN, as scipy
-                raise ValueError("Found zero norm quaternions in `quat`.")
-            raw, q = q, batch.quat_normalize(q)
-            infinite = np.isinf(norms)
-            if infinite.any():  # scipy's q / |q| there: NaN for the ±∞ parts, 0 elsewhere
-                with np.errstate(invalid="ignore"):
-                    q[infinite] = raw[infinite] / norms[infinite][..., None]
+            q = _normalized(q)
         elif copy:
             q = q.copy()
         self._quat: Array = q
@@ -340,7 +404,7 @@ class Rotation:
         v = _f64(rotvec)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {v.shape}")
-        return Rotation._raw(batch.rotvec_to_quat(v, degrees))
+        return Rotation._raw(batch.rotvec_to_quat(v, bool(degrees)))
 
     @staticmethod
     def from_euler(seq: str, angles: npt.ArrayLike, degrees: bool = False) -> Rotation:
@@ -350,6 +414,7 @@ class Rotation:
         single rotation, as in scipy.
         """
         intrinsic = _check_seq(seq, None)
+        degrees = bool(degrees)  # scipy's truthiness: 1, None, np.bool_ …
         a = np.atleast_1d(_f64(angles))
         n = len(seq)
         if a.shape[-1] != n:
@@ -428,13 +493,11 @@ class Rotation:
 
     @staticmethod
     def identity(num: int | None = None, *, shape: int | tuple[int, ...] | None = None) -> Rotation:
-        """The identity rotation: single, ``num`` of them, or a stack of ``shape``."""
+        """The identity rotation: single, ``num`` of them, or a stack of ``shape`` (an int or
+        a tuple, as scipy; anything else raises scipy's ``ValueError``)."""
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
-        if num is not None:
-            shape = (num,)
-        shp = () if shape is None else ((shape,) if isinstance(shape, int) else tuple(shape))
-        q = np.zeros(shp + (4,))
+        q = np.zeros(_stack_shape(num, shape) + (4,))
         q[..., 3] = 1
         return Rotation._raw(q)
 
@@ -444,22 +507,19 @@ class Rotation:
         num: int | None = None,
         rng: np.random.Generator | None = None,
         *,
-        shape: tuple[int, ...] | None = None,
+        shape: int | tuple[int, ...] | None = None,
         random_state: Any = None,
     ) -> Rotation:
         """Uniformly random rotations: normalised Gaussian quaternions, as scipy, with
         scipy's seeding (the same numbers for the same seed): ``rng=`` goes through
         ``np.random.default_rng``; the legacy ``random_state=``, a positional second
         argument, or nothing at all, through ``RandomState`` (an int seeds a new one, None
-        is NumPy's global state)."""
+        is NumPy's global state). ``shape`` is an int or a tuple, as scipy."""
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` or `shape` can be specified.")
         g = rng
         assert g is not None  # set by _scipy_rng
-        size: tuple[int, ...] = (4,) if num is None else (num, 4)
-        if shape is not None:
-            size = tuple(shape) + (4,)
-        return Rotation(g.normal(size=size))
+        return Rotation(g.normal(size=_stack_shape(num, shape) + (4,)))
 
     @staticmethod
     def concatenate(rotations: Rotation | Iterable[Rotation]) -> Rotation:
@@ -488,6 +548,13 @@ class Rotation:
         - one infinite weight: that pair (the primary vectors) is aligned exactly, the
           others are fitted by the rotation about the primary vector ``a`` that best aligns
           them; the primary pair does not count in ``rssd``.
+
+        Far-out magnitudes (largest ``|a|``, ``|b|`` component or finite weight outside
+        [2⁻¹⁰⁰, 2¹⁰⁰]) are rescaled by powers of two before the kernel, so finite input
+        gives the right rotation, ``rssd`` and sensitivity (the latter two overflowing to
+        ``inf`` only where their values do), e.g. vectors of size 1e200 or weights 1e-300.
+        Deviation: there scipy overflows or underflows (``LinAlgError``, NaN, precision
+        loss, or "Cannot align zero length primary vectors" for tiny non-zero ones).
 
         Parameters
         ----------
@@ -570,15 +637,30 @@ class Rotation:
         if np.any(np.isnan(w)):
             raise np.linalg.LinAlgError("`weights` must not contain NaN")
         a2, b2, w = (np.ascontiguousarray(x) for x in (a2, b2, w))
+        # The kernel squares the products w a bᵀ: beyond ~1e±77 in |a|, |b| (or ~1e±150 in
+        # w) they overflow or underflow. The fit is invariant under a common scaling of a
+        # and b and under scaling of w, so far-out magnitudes are brought near 1 by powers
+        # of two (exact); rssd and the sensitivity matrix are scaled back (× 2^(ea + ew/2),
+        # × 2^(-2 ea); the latter does not depend on the scale of w).
+        largest = max(float(np.max(np.abs(x), initial=0.0)) for x in (a2, b2))
+        ea = _pow2_rescale(largest)
+        ew = _pow2_rescale(float(np.max(w, initial=0.0, where=np.isfinite(w))), even=True)
+        if ea:
+            a2, b2 = np.ldexp(a2, -ea), np.ldexp(b2, -ea)
+        if ew:
+            w = np.ldexp(w, -ew)
         if n_inf == 1:
             k = int(np.argmax(is_inf))
             if np.sqrt(a2[k] @ a2[k]) == 0 or np.sqrt(b2[k] @ b2[k]) == 0:
                 raise ValueError("Cannot align zero length primary vectors")
             out = np.empty(5)
             _core.batch_align_vectors_primary(a2, b2, w, k, out)
-            return Rotation._raw(out[:4].copy()), np.float64(out[4])
+            return Rotation._raw(out[:4].copy()), np.float64(np.ldexp(out[4], ea + ew // 2))
         out = np.empty(15)
         _core.batch_align_vectors_with_sensitivity(a2, b2, w, out)
+        if ea or ew:
+            out[4] = np.ldexp(out[4], ea + ew // 2)
+            out[6:] = np.ldexp(out[6:], -2 * ea)
         if out[5] != 0:
             warnings.warn(
                 "Optimal rotation is not uniquely or poorly defined for the given sets of vectors.",
@@ -604,7 +686,7 @@ class Rotation:
 
     def as_rotvec(self, degrees: bool = False) -> Array:
         """Rotation vectors (angle in [0, π]), shape (3,) or (..., 3)."""
-        return batch.quat_to_rotvec(self._quat, degrees)
+        return batch.quat_to_rotvec(self._quat, bool(degrees))
 
     def as_euler(
         self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False
@@ -617,6 +699,7 @@ class Rotation:
         the combination the lock leaves determined).
         """
         _check_seq(seq, 3)
+        degrees = bool(degrees)  # scipy's truthiness
         e = batch.quat_to_euler(self._quat, seq, degrees)
         low, high = _near_lock(e, seq, degrees)
         lock = low | high
@@ -639,6 +722,12 @@ class Rotation:
         Computed in Rust by scipy's algorithm (the same branches and ranges; at gimbal lock,
         within 1e-7 rad, the third angle is 0 and a ``UserWarning`` is emitted unless
         ``suppress_warnings``).
+
+        Deviation: consecutive axes whose dot product is ``≤ -1e-7`` (e.g. ``[1, 0, 0]``
+        then ``[-1, -1e-3, 0]``) raise ``ValueError("Consecutive axes must be
+        orthogonal.")``, as ``from_davenport`` does for them; scipy 1.17's ``as_davenport``
+        tests ``dot >= 1e-7`` without the absolute value, accepts them and returns angles
+        that do not reproduce the rotation.
 
         Parameters
         ----------
@@ -666,7 +755,7 @@ class Rotation:
         ax = ax / np.linalg.norm(ax, axis=-1, keepdims=True)
         d01 = np.sum(ax[..., 0, :] * ax[..., 1, :], axis=-1)
         d12 = np.sum(ax[..., 1, :] * ax[..., 2, :], axis=-1)
-        if np.any((d01 >= 1e-7) | (d12 >= 1e-7)):
+        if np.any((np.abs(d01) >= 1e-7) | (np.abs(d12) >= 1e-7)):  # scipy 1.17: no abs
             raise ValueError("Consecutive axes must be orthogonal.")
         shape = np.broadcast_shapes(ax.shape[:-2], q.shape[:-1])
         qb = np.ascontiguousarray(np.broadcast_to(q, shape + (4,))).reshape(-1, 4)
@@ -739,8 +828,22 @@ class Rotation:
     def approx_equal(
         self, other: Rotation, atol: float | None = None, degrees: bool = False
     ) -> Any:
-        """Whether ``other`` is within ``atol`` (default 1e-8 rad) of these rotations."""
+        """Whether ``other`` is within ``atol`` (default 1e-8 rad) of these rotations.
+
+        ``degrees`` (any truthy value, as scipy) takes ``atol`` in degrees; without
+        ``atol`` it warns and uses 1e-8 rad, as scipy. Deviation: an ``other`` that is not a
+        ``Rotation`` (e.g. a quaternion array) raises ``TypeError`` naming ``other``; scipy
+        raises ``AttributeError``.
+        """
+        if not isinstance(other, Rotation):
+            raise TypeError(f"`other` must be a Rotation, got {type(other).__name__}")
         if atol is None:
+            if degrees:
+                warnings.warn(
+                    "atol must be set to use the degrees flag, defaulting to 1e-8 radians.",
+                    UserWarning,
+                    stacklevel=2,
+                )
             atol = 1e-8
         elif degrees:
             atol = np.deg2rad(atol)
@@ -756,6 +859,11 @@ class Rotation:
         (4x4 Jacobi). ``axis`` (None: all; an int or a tuple of ints) selects the stack
         axes to average over; the others are kept. The sign of the result may differ from
         scipy's (the same rotation).
+
+        ``weights`` must be non-negative and finite, with scipy's exception types: NaN or
+        +∞ raise ``numpy.linalg.LinAlgError`` (a ``ValueError``, "`weights` must be
+        finite"; scipy's eigensolver raises it there), a negative weight or −∞
+        ``ValueError``, None ``TypeError``. All-zero weights give the identity, as scipy.
         """
         q = np.atleast_2d(self._quat)
         if q.shape[0] == 0:
@@ -776,7 +884,11 @@ class Rotation:
         if weights is None:
             w = np.ones(q.shape[:-1])
         else:
-            w = _f64(weights)
+            raw = weights if isinstance(weights, np.ndarray) else np.asarray(weights)
+            if raw.dtype == object and any(x is None for x in raw.flat):
+                # scipy's type (its `weights < 0` fails); float conversion would give NaN
+                raise TypeError("`weights` must be numbers (got None)")
+            w = _f64(raw)
             if np.any(w < 0):
                 raise ValueError("`weights` must be non-negative.")
             if not _broadcastable(q.shape[:-1], w.shape):
@@ -784,6 +896,9 @@ class Rotation:
                     "Expected `weights` to be broadcastable to rotation shape, got shape "
                     f"{w.shape} for {q.shape[:-1]} rotations."
                 )
+            if not np.all(np.isfinite(w)):
+                # scipy's type: its eigensolver raises LinAlgError (a ValueError) here
+                raise np.linalg.LinAlgError("`weights` must be finite (got NaN or infinity)")
             w = np.broadcast_to(w, q.shape[:-1])
         keep = tuple(i for i in all_axes if i not in axis)
         kept_shape = tuple(q.shape[i] for i in keep)
@@ -806,8 +921,15 @@ class Rotation:
 
         As scipy: ``left``/``right`` default to the identity (typically rotation groups,
         :meth:`create_group`); with ``return_indices`` also returns the indices of the
-        chosen ``l`` and ``r`` (None for an omitted side). Ties go to the lowest flat index
-        ``(l, r)``.
+        chosen ``l`` and ``r`` (None for an omitted side). The choice is scipy's: the largest
+        ``|w|`` of ``l * p * r`` computed by scipy's formula (``|ls ps rs − ls pv·rv −
+        ps lv·rv − rs lv·pv − (lv × pv)·rv|`` as its ``np.einsum`` terms, in its order), the
+        first in ``(l, r)`` order among equal values, so that ties — which rotation groups
+        make common (``c l p r c⁻¹`` has the angle of ``l p r``) — go the same way as
+        scipy's for the same stored quaternions (tested: the same indices, and rotations
+        to 1e-15). Quaternions that differ from scipy's in the last bit (``from_quat``
+        normalises more accurately) can tip a tie the other way; both choices are then
+        equally small. Stacks of any shape are reduced (scipy's takes only 1-D stacks).
         """
         if left is None and right is None:
             r = Rotation._raw(self._quat.copy())
@@ -816,9 +938,17 @@ class Rotation:
         ident = np.array([[0.0, 0.0, 0.0, 1.0]])
         lq = ident if left is None else np.atleast_2d(left._quat).reshape(-1, 4)
         rq = ident if right is None else np.atleast_2d(right._quat).reshape(-1, 4)
-        pr = batch.quat_multiply(p[:, None, :], rq[None, :, :])  # (P, R, 4)
-        full_w = np.abs(batch.quat_multiply(lq[None, :, None, :], pr[:, None, :, :])[..., 3])
-        best = np.argmax(full_w.reshape(len(p), -1), axis=1)
+        ps, pv = p[:, 3], p[:, :3]
+        ls, lv = lq[:, 3], lq[:, :3]
+        rs, rv = rq[:, 3], rq[:, :3]
+        qs = np.abs(
+            np.einsum("i,j,k", ls, ps, rs)
+            - np.einsum("i,jx,kx", ls, pv, rv)
+            - np.einsum("ix,j,kx", lv, ps, rv)
+            - np.einsum("ix,jx,k", lv, pv, rs)
+            - np.einsum("xyz,ix,jy,kz", _LEVI_CIVITA, lv, pv, rv)
+        )  # (L, P, R)
+        best = np.argmax(np.moveaxis(qs, 1, 0).reshape(len(p), -1), axis=1)
         lb, rb = best // len(rq), best % len(rq)
         red = batch.quat_multiply(lq[lb], batch.quat_multiply(p, rq[rb]))
         if self._single:
@@ -892,10 +1022,15 @@ class Rotation:
 class Slerp:
     """Spherical linear interpolation of rotations at times, as scipy's ``Slerp``.
 
+    Deviation: NaN or ±∞ in ``times`` (None becomes NaN) raise ``ValueError("times must
+    be finite (got NaN or infinity)")`` here, as ``RotationSpline``; scipy accepts them,
+    and calls then return NaN rotations in the segments they touch (or raise a "zero norm
+    quaternions" error).
+
     Parameters
     ----------
     times : array_like, shape (N,)
-        Strictly increasing key times, N ≥ 2.
+        Strictly increasing, finite key times, N ≥ 2.
     rotations : Rotation
         N key rotations (a 1-dimensional stack).
     """
@@ -919,6 +1054,10 @@ class Slerp:
                 f"given, got {len(rotations)} rotations and {t.shape[0]} "
                 "timestamps."
             )
+        if not np.all(np.isfinite(t)):
+            # RotationSpline's (the core's) wording; scipy accepts them and its rotations
+            # come out NaN (or raise a misleading "zero norm" error)
+            raise ValueError("times must be finite (got NaN or infinity)")
         self.times = t
         self.timedelta = np.diff(t)
         if np.any(self.timedelta <= 0):
@@ -954,8 +1093,13 @@ class RotationSpline:
     and computes scipy's spline (cubic in the rotation vector of each segment, angular rates
     solved for C² continuity) with scipy's fixed-point iteration: at most ``MAX_ITER`` (10)
     steps to the relative tolerance ``TOL`` (1e-9), the last iterate kept when they do not
-    converge, so results equal scipy's to rounding (1e-11 measured); a subclass may set
-    both, as scipy's allows. It wraps the core's spline,
+    converge, so results equal scipy's to rounding; a subclass may set both, as scipy's
+    allows. How close "to rounding" is depends on the conditioning of ``times``: the
+    largest quaternion difference measured is 4e-15 for time steps within a factor of 20
+    of each other (50 random key sets), but it grows with the ratio of adjacent steps
+    (three keys at times [0, δ, 1], 20 random key sets): 4e-13 for δ = 1e-3, 6e-10 for
+    1e-6, 4e-7 for 1e-9 and 4e-4 for 1e-12 (both spline solves are then ill-conditioned;
+    the rates and accelerations differ more). It wraps the core's spline,
     :class:`armillary.interpolation.QuatRotationSpline`, which takes and returns quaternion
     arrays and by default iterates to convergence instead. Deviation: where the iteration
     diverges (very large angle steps) scipy returns non-finite garbage and this raises
@@ -1021,6 +1165,7 @@ class RotationSpline:
         times : float or array_like, shape (M,)
             Times (extrapolated outside the key times, as scipy).
         order : {0, 1, 2}, default 0
+            Anything equal to one of them (``1.0``, ``True``, ``np.int64(2)``), as scipy.
 
         Returns
         -------
@@ -1028,6 +1173,7 @@ class RotationSpline:
         """
         if order not in [0, 1, 2]:
             raise ValueError("`order` must be 0, 1 or 2.")
+        order = [0, 1, 2].index(order)  # scipy's test is equality: 1.0 and True are 1
         t = _f64(times)
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
