@@ -196,9 +196,9 @@ def test_bad_inputs():
         ar.axis_angle_to_quat((0, 0, 1), float("nan"))
     with pytest.raises(ValueError, match="axis must be finite"):
         ar.axis_angle_to_quat((0, float("inf"), 1), 3)
-    with pytest.raises(ValueError, match="v must be finite"):
+    with pytest.raises(ValueError, match="v contains NaN"):
         ar.rotate_axis_angle((float("nan"), 0, 0), (0, 0, 1), 3)
-    with pytest.raises(ValueError, match="rotvec must be finite"):
+    with pytest.raises(ValueError, match="rotvec contains NaN"):
         ar.rotvec_to_quat((float("nan"), 0, 0))
     with pytest.raises(ValueError, match="rotvec must have exactly 3"):
         ar.rotvec_to_matrix((1, 2))

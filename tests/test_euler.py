@@ -346,7 +346,7 @@ def test_bad_sequences(seq):
 
 
 def test_bad_angles_and_quaternions():
-    with pytest.raises(ValueError, match="angles must be finite"):
+    with pytest.raises(ValueError, match="angles contains NaN"):
         ar.euler_to_quat((1, float("nan"), 3), "xyz")
     with pytest.raises(ValueError, match="angles must be finite"):
         ar.euler_to_matrix((1, float("inf"), 3), "xyz")
@@ -358,8 +358,10 @@ def test_bad_angles_and_quaternions():
         ar.euler_to_quat(("a", "b", "c"), "xyz")
     with pytest.raises(TypeError):
         ar.euler_to_quat((1, 2, 3), 3)  # type: ignore[arg-type]
-    with pytest.raises(ValueError, match="q must be finite"):
+    with pytest.raises(ValueError, match="q contains NaN"):
         ar.quat_to_euler((0, float("nan"), 0, 1), "xyz")
+    with pytest.raises(ValueError, match="q must be finite"):
+        ar.quat_to_euler((0, float("inf"), 0, 1), "xyz")
     with pytest.raises(ValueError, match="q has zero length"):
         ar.quat_to_euler((0, 0, 0, 0), "xyz")
     with pytest.raises(ValueError, match="q must have exactly 4"):

@@ -99,7 +99,7 @@ def test_bad_axis_and_shapes():
             ar.mirror_point((1, 2, 3), bad)
     with pytest.raises(ValueError, match="m must be a 3x3 or 4x4"):
         ar.mirror_matrix(np.eye(2))
-    with pytest.raises(ValueError, match="p must be finite"):
+    with pytest.raises(ValueError, match="p contains NaN"):
         ar.mirror_point((float("nan"), 0, 0))
     with pytest.raises(ValueError, match="q must have exactly 4"):
         ar.mirror_quat((1, 2, 3))

@@ -530,7 +530,7 @@ def test_immutable():
 
 
 def test_constructor_rejects_nan_allows_inf():
-    with pytest.raises(ValueError, match=r"^Matrix4x4: c2 contains NaN$"):
+    with pytest.raises(ValueError, match=r"^c2 contains NaN$"):
         Matrix4x4((1, 0, 0, 0), (0, 1, 0, 0), (0, 0, math.nan, 0), (0, 0, 0, 1))
     with pytest.raises(ValueError, match=r"^Matrix4x4: rows contains NaN$"):
         Matrix4x4.from_rows(np.full((4, 4), math.nan))

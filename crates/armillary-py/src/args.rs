@@ -49,8 +49,79 @@ pub fn require_finite(arg: &str, vals: &[f64]) -> PyResult<()> {
     }
 }
 
-/// A fixed number of floats from any sequence (tuple, list, NumPy array, our own types).
+/// A float argument that is not NaN (`t`, a delta, a factor): the value types never hold
+/// NaN (docs/conventions.md), so a NaN number is refused instead of propagated. A NaN
+/// raises `ValueError` ("must not be NaN"), to which PyO3 adds the note "while processing
+/// '<argument>'"; a non-number raises PyO3's `TypeError`, with the same note.
+#[derive(Clone, Copy)]
+pub struct Number(pub f64);
+
+impl<'a, 'py> FromPyObject<'a, 'py> for Number {
+    type Error = PyErr;
+    fn extract(obj: pyo3::Borrowed<'a, 'py, PyAny>) -> PyResult<Self> {
+        let x: f64 = obj.extract()?;
+        if x.is_nan() {
+            return Err(PyValueError::new_err("must not be NaN"));
+        }
+        Ok(Self(x))
+    }
+}
+
+/// `s` for `value * s` / `value / s`: NaN is a `ValueError` naming the operand (a binary
+/// operator cannot take [`Number`]: PyO3 turns its extraction errors into
+/// `NotImplemented`), and with `divide` a zero is `ZeroDivisionError`, as for floats.
+pub fn scalar_operand(type_name: &str, s: f64, divide: bool) -> PyResult<f64> {
+    if s.is_nan() {
+        return Err(PyValueError::new_err(format!(
+            "{type_name}: the scalar operand is NaN"
+        )));
+    }
+    if divide && s == 0.0 {
+        return Err(pyo3::exceptions::PyZeroDivisionError::new_err(format!(
+            "{type_name} division by zero"
+        )));
+    }
+    Ok(s)
+}
+
+/// The component `data[i]` for `value[i]` (negative `i` from the end): `IndexError` out of
+/// range (also for an int too large for an index, as a list), `TypeError` for a
+/// non-integer.
+pub fn component(data: &[f64], i: &Bound<'_, PyAny>, what: &str) -> PyResult<f64> {
+    let n = data.len() as isize;
+    let i = match i.extract::<isize>() {
+        Ok(i) => i,
+        Err(e) if e.is_instance_of::<pyo3::exceptions::PyOverflowError>(i.py()) => n,
+        Err(_) => {
+            return Err(PyTypeError::new_err(format!(
+                "{what} indices must be integers, not {}",
+                type_name(i)
+            )))
+        }
+    };
+    let j = if i < 0 { i + n } else { i };
+    if (0..n).contains(&j) {
+        Ok(data[j as usize])
+    } else {
+        Err(pyo3::exceptions::PyIndexError::new_err(format!(
+            "{what} index out of range (0..{})",
+            n - 1
+        )))
+    }
+}
+
+/// A fixed number of floats from a sequence (tuple, list, NumPy array, our own types);
+/// NaN is refused, as by the value types' constructors (a matrix argument keeps NaN: its
+/// predicates answer False for it, and its functions check what they need).
 fn floats<const N: usize>(obj: &Bound<'_, PyAny>, arg: &str, what: &str) -> PyResult<[f64; N]> {
+    let a = floats_any::<N>(obj, arg, what)?;
+    if a.iter().any(|x| x.is_nan()) {
+        return Err(PyValueError::new_err(format!("{arg} contains NaN")));
+    }
+    Ok(a)
+}
+
+fn floats_any<const N: usize>(obj: &Bound<'_, PyAny>, arg: &str, what: &str) -> PyResult<[f64; N]> {
     if obj.is_instance_of::<pyo3::types::PyString>() {
         return Err(PyTypeError::new_err(format!(
             "{arg} must be {what} (a sequence of {N} numbers), not str"
@@ -59,7 +130,14 @@ fn floats<const N: usize>(obj: &Bound<'_, PyAny>, arg: &str, what: &str) -> PyRe
     let seq: Vec<f64> = match obj.extract::<Vec<f64>>() {
         Ok(v) => v,
         Err(_) => {
-            // NumPy arrays and other iterables of numbers.
+            // NumPy arrays and other sequences of numbers; not sets, dicts or iterators,
+            // whose order is not the components'.
+            if obj.cast::<pyo3::types::PySequence>().is_err() && !obj.hasattr("__array__")? {
+                return Err(PyTypeError::new_err(format!(
+                    "{arg} must be {what} (a sequence of {N} numbers), not {}",
+                    type_name(obj)
+                )));
+            }
             let mut out = Vec::with_capacity(N);
             let iter = obj.try_iter().map_err(|_| {
                 PyTypeError::new_err(format!(
@@ -149,7 +227,7 @@ pub fn mat3(obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Mat3<f64>> {
     }
     let mut r = [[0.0; 3]; 3];
     for (i, row) in rows.iter().enumerate() {
-        r[i] = floats::<3>(row, &format!("{arg}[{i}]"), "a matrix row")?;
+        r[i] = floats_any::<3>(row, &format!("{arg}[{i}]"), "a matrix row")?;
     }
     Ok(Mat3::from_rows(r))
 }
@@ -245,7 +323,7 @@ pub fn mat4(obj: &Bound<'_, PyAny>, arg: &str) -> PyResult<Mat4<f64>> {
     }
     let mut r = [[0.0; 4]; 4];
     for (i, row) in rows.iter().enumerate() {
-        r[i] = floats::<4>(row, &format!("{arg}[{i}]"), "a matrix row")?;
+        r[i] = floats_any::<4>(row, &format!("{arg}[{i}]"), "a matrix row")?;
     }
     Ok(Mat4::from_rows(r))
 }

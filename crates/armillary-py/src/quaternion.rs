@@ -3,11 +3,13 @@
 use armillary_core::unity::quaternion as uq;
 use armillary_core::{Quat, Vec3};
 use pyo3::basic::CompareOp;
-use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::args::{quat, reject_nan, require_finite, type_name, vec3};
+use crate::args::{
+    component, quat, reject_nan, require_finite, scalar_operand, type_name, vec3, Number,
+};
 use crate::vector3::PyVector3;
 
 /// A quaternion (x, y, z, w) with Unity's `Quaternion` semantics; unit quaternions are
@@ -194,36 +196,36 @@ impl PyQuaternion {
         Ok(w(self.q.log()))
     }
     /// Real power `q^t = exp(t log q)`. Raises ValueError for zero.
-    fn pow(&self, t: f64) -> PyResult<Self> {
+    fn pow(&self, t: Number) -> PyResult<Self> {
         if self.q.norm_squared() == 0.0 {
             return Err(PyValueError::new_err(
                 "power of the zero quaternion is undefined",
             ));
         }
-        Ok(w(self.q.powf(t)))
+        Ok(w(self.q.powf(t.0)))
     }
     /// Unity's `Quaternion.Slerp`: great-arc interpolation the short way, `t` clamped to [0, 1] (spec §2.13).
-    fn slerp(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(uq::slerp(self.q, quat(b, "b")?, t)))
+    fn slerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(uq::slerp(self.q, quat(b, "b")?, t.0)))
     }
     /// As `slerp`, extrapolating along the arc outside [0, 1].
-    fn slerp_unclamped(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(uq::slerp_unclamped(self.q, quat(b, "b")?, t)))
+    fn slerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(uq::slerp_unclamped(self.q, quat(b, "b")?, t.0)))
     }
     /// Unity's `Quaternion.Lerp`: normalised linear blend the short way, `t` clamped (spec §2.14); faster than slerp, not constant-speed.
-    fn lerp(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(uq::lerp(self.q, quat(b, "b")?, t)))
+    fn lerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(uq::lerp(self.q, quat(b, "b")?, t.0)))
     }
     /// As `lerp`, without clamping `t`.
-    fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(uq::lerp_unclamped(self.q, quat(b, "b")?, t)))
+    fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(uq::lerp_unclamped(self.q, quat(b, "b")?, t.0)))
     }
     /// `Quaternion.RotateTowards`: turn toward `to` by at most `max_degrees_delta`; a negative delta turns away (spec §2.15).
-    fn rotate_towards(&self, to: &Bound<'_, PyAny>, max_degrees_delta: f64) -> PyResult<Self> {
+    fn rotate_towards(&self, to: &Bound<'_, PyAny>, max_degrees_delta: Number) -> PyResult<Self> {
         Ok(w(uq::rotate_towards(
             self.q,
             quat(to, "to")?,
-            max_degrees_delta,
+            max_degrees_delta.0,
         )))
     }
     /// `ToAngleAxis`: (angle in degrees in [0, 360], unit axis); identity gives (0, right).
@@ -258,15 +260,17 @@ impl PyQuaternion {
                 .unbind());
         }
         if let Ok(s) = rhs.extract::<f64>() {
+            let s = scalar_operand("Quaternion", s, false)?;
             return Ok(Bound::new(py, w(self.q * s))?.into_any().unbind());
         }
         Ok(py.NotImplemented())
     }
-    fn __rmul__(&self, s: f64) -> Self {
-        w(self.q * s)
+    fn __rmul__(&self, s: f64) -> PyResult<Self> {
+        Ok(w(self.q * scalar_operand("Quaternion", s, false)?))
     }
-    fn __truediv__(&self, s: f64) -> Self {
-        w(self.q * (1.0 / s))
+    fn __truediv__(&self, s: f64) -> PyResult<Self> {
+        let s = scalar_operand("Quaternion", s, true)?;
+        Ok(w(self.q * (1.0 / s)))
     }
     fn __add__(&self, o: PyRef<'_, Self>) -> Self {
         w(self.q + o.q)
@@ -290,15 +294,8 @@ impl PyQuaternion {
     fn __len__(&self) -> usize {
         4
     }
-    fn __getitem__(&self, i: isize) -> PyResult<f64> {
-        let i = if i < 0 { i + 4 } else { i };
-        if (0..4).contains(&i) {
-            Ok(self.q.to_array()[i as usize])
-        } else {
-            Err(PyIndexError::new_err(
-                "Quaternion index out of range (0..3)",
-            ))
-        }
+    fn __getitem__(&self, i: &Bound<'_, PyAny>) -> PyResult<f64> {
+        component(&self.q.to_array(), i, "Quaternion")
     }
     fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         crate::value::iter_floats(py, &self.q.to_array())

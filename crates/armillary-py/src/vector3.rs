@@ -3,11 +3,10 @@
 use armillary_core::unity::vector3 as uv;
 use armillary_core::Vec3;
 use pyo3::basic::CompareOp;
-use pyo3::exceptions::PyIndexError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::args::{reject_nan, vec3};
+use crate::args::{component, reject_nan, scalar_operand, vec3, Number};
 
 /// A 3D vector (x, y, z) with Unity's `Vector3` semantics. Immutable: operations return new
 /// vectors. Methods called on the class take the vector as first argument, as Unity's
@@ -144,41 +143,45 @@ impl PyVector3 {
         Ok((self.v - vec3(other, "other")?).length())
     }
     /// `a + (b − a) t` with `t` clamped to [0, 1] (spec §4.7).
-    fn lerp(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(uv::lerp(self.v, vec3(b, "b")?, t)))
+    fn lerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(uv::lerp(self.v, vec3(b, "b")?, t.0)))
     }
     /// `a + (b − a) t`, extrapolating outside [0, 1].
-    fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(self.v.lerp(vec3(b, "b")?, t)))
+    fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(self.v.lerp(vec3(b, "b")?, t.0)))
     }
     /// Unity's `Vector3.Slerp`: direction turned by `t · angle(a, b)`, magnitude interpolated linearly, `t` clamped; zero or parallel inputs fall back to `lerp` (spec §4.9, model).
-    fn slerp(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(uv::slerp(self.v, vec3(b, "b")?, t)))
+    fn slerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(uv::slerp(self.v, vec3(b, "b")?, t.0)))
     }
     /// As `slerp`, without clamping `t`.
-    fn slerp_unclamped(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(uv::slerp_unclamped(self.v, vec3(b, "b")?, t)))
+    fn slerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(uv::slerp_unclamped(self.v, vec3(b, "b")?, t.0)))
     }
     /// `Vector3.MoveTowards`: at most `max_distance_delta` toward `target`, never past it; a negative delta moves away (spec §4.8).
-    fn move_towards(&self, target: &Bound<'_, PyAny>, max_distance_delta: f64) -> PyResult<Self> {
+    fn move_towards(
+        &self,
+        target: &Bound<'_, PyAny>,
+        max_distance_delta: Number,
+    ) -> PyResult<Self> {
         Ok(w(uv::move_towards(
             self.v,
             vec3(target, "target")?,
-            max_distance_delta,
+            max_distance_delta.0,
         )))
     }
     /// `Vector3.RotateTowards`: turn toward `target` by at most `max_radians_delta` (radians, as Unity) and move the length by at most `max_magnitude_delta` (spec §4.10, model).
     fn rotate_towards(
         &self,
         target: &Bound<'_, PyAny>,
-        max_radians_delta: f64,
-        max_magnitude_delta: f64,
+        max_radians_delta: Number,
+        max_magnitude_delta: Number,
     ) -> PyResult<Self> {
         Ok(w(uv::rotate_towards(
             self.v,
             vec3(target, "target")?,
-            max_radians_delta,
-            max_magnitude_delta,
+            max_radians_delta.0,
+            max_magnitude_delta.0,
         )))
     }
     /// Projection onto `on_normal` (need not be unit); zero for a zero normal (spec §4.11).
@@ -209,8 +212,8 @@ impl PyVector3 {
         Ok(w(self.v.max(vec3(other, "other")?)))
     }
     /// This vector shortened to `max_length` if longer.
-    fn clamp_magnitude(&self, max_length: f64) -> Self {
-        w(uv::clamp_magnitude(self.v, max_length))
+    fn clamp_magnitude(&self, max_length: Number) -> Self {
+        w(uv::clamp_magnitude(self.v, max_length.0))
     }
     /// `Vector3.OrthoNormalize`: Gram–Schmidt keeping each input's sign; returns (normal, tangent[, binormal]) as new vectors (spec §4.14, model for degenerate input).
     #[staticmethod]
@@ -255,14 +258,15 @@ impl PyVector3 {
     fn __pos__(&self) -> Self {
         *self
     }
-    fn __mul__(&self, s: f64) -> Self {
-        w(self.v * s)
+    fn __mul__(&self, s: f64) -> PyResult<Self> {
+        Ok(w(self.v * scalar_operand("Vector3", s, false)?))
     }
-    fn __rmul__(&self, s: f64) -> Self {
-        w(self.v * s)
+    fn __rmul__(&self, s: f64) -> PyResult<Self> {
+        Ok(w(self.v * scalar_operand("Vector3", s, false)?))
     }
-    fn __truediv__(&self, s: f64) -> Self {
-        w(self.v / s)
+    fn __truediv__(&self, s: f64) -> PyResult<Self> {
+        let s = scalar_operand("Vector3", s, true)?;
+        Ok(w(self.v / s))
     }
     fn __richcmp__(&self, other: &Bound<'_, PyAny>, op: CompareOp, py: Python<'_>) -> Py<PyAny> {
         let Ok(o) = other.cast::<PyVector3>() else {
@@ -274,14 +278,8 @@ impl PyVector3 {
     fn __len__(&self) -> usize {
         3
     }
-    fn __getitem__(&self, i: isize) -> PyResult<f64> {
-        let i = if i < 0 { i + 3 } else { i };
-        match i {
-            0 => Ok(self.v.x),
-            1 => Ok(self.v.y),
-            2 => Ok(self.v.z),
-            _ => Err(PyIndexError::new_err("Vector3 index out of range (0..2)")),
-        }
+    fn __getitem__(&self, i: &Bound<'_, PyAny>) -> PyResult<f64> {
+        component(&self.v.to_array(), i, "Vector3")
     }
     fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         crate::value::iter_floats(py, &self.v.to_array())

@@ -2,10 +2,10 @@
 
 use armillary_core::{Vec3, Vec4};
 use pyo3::basic::CompareOp;
-use pyo3::exceptions::{PyIndexError, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use crate::args::{reject_nan, vec3, vec4};
+use crate::args::{component, reject_nan, scalar_operand, vec3, vec4, Number};
 use crate::vector3::PyVector3;
 
 /// A 4D vector (x, y, z, w), Unity's `Vector4`, used for homogeneous coordinates: a point
@@ -117,12 +117,12 @@ impl PyVector4 {
         Ok((self.v - vec4(other, "other")?).length())
     }
     /// `a + (b − a) t` with `t` clamped to [0, 1].
-    fn lerp(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(self.v.lerp(vec4(b, "b")?, t.clamp(0.0, 1.0))))
+    fn lerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(self.v.lerp(vec4(b, "b")?, t.0.clamp(0.0, 1.0))))
     }
     /// `a + (b − a) t`.
-    fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Self> {
-        Ok(w(self.v.lerp(vec4(b, "b")?, t)))
+    fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
+        Ok(w(self.v.lerp(vec4(b, "b")?, t.0)))
     }
     /// Component-wise product.
     fn scale(&self, other: &Bound<'_, PyAny>) -> PyResult<Self> {
@@ -162,14 +162,15 @@ impl PyVector4 {
     fn __neg__(&self) -> Self {
         w(-self.v)
     }
-    fn __mul__(&self, s: f64) -> Self {
-        w(self.v * s)
+    fn __mul__(&self, s: f64) -> PyResult<Self> {
+        Ok(w(self.v * scalar_operand("Vector4", s, false)?))
     }
-    fn __rmul__(&self, s: f64) -> Self {
-        w(self.v * s)
+    fn __rmul__(&self, s: f64) -> PyResult<Self> {
+        Ok(w(self.v * scalar_operand("Vector4", s, false)?))
     }
-    fn __truediv__(&self, s: f64) -> Self {
-        w(self.v * (1.0 / s))
+    fn __truediv__(&self, s: f64) -> PyResult<Self> {
+        let s = scalar_operand("Vector4", s, true)?;
+        Ok(w(self.v * (1.0 / s)))
     }
     fn __richcmp__(&self, other: &Bound<'_, PyAny>, op: CompareOp, py: Python<'_>) -> Py<PyAny> {
         let Ok(o) = other.cast::<PyVector4>() else {
@@ -183,13 +184,8 @@ impl PyVector4 {
     fn __len__(&self) -> usize {
         4
     }
-    fn __getitem__(&self, i: isize) -> PyResult<f64> {
-        let i = if i < 0 { i + 4 } else { i };
-        if (0..4).contains(&i) {
-            Ok(self.v.to_array()[i as usize])
-        } else {
-            Err(PyIndexError::new_err("Vector4 index out of range (0..3)"))
-        }
+    fn __getitem__(&self, i: &Bound<'_, PyAny>) -> PyResult<f64> {
+        component(&self.v.to_array(), i, "Vector4")
     }
     fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         crate::value::iter_floats(py, &self.v.to_array())
