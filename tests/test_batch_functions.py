@@ -433,14 +433,6 @@ def test_option_arguments_of_the_wrong_type_are_named(call: Any, message: str) -
     ("call", "message"),
     [
         (
-            lambda: B.quat_to_matrix([[0, 0, 0, 1], [0, 0, 1]]),
-            r"q must be a numeric array.*inhomogeneous",
-        ),
-        (
-            lambda: B.quat_multiply([[0, 0, 0, 1]], [[0, 0, 0, 1], [1]]),
-            r"b must be a numeric array",
-        ),
-        (
             lambda: B.quat_to_matrix(np.array([[0, 0, 0, 1]], dtype=object)),
             r"q must be .* dtype object",
         ),
@@ -448,6 +440,41 @@ def test_option_arguments_of_the_wrong_type_are_named(call: Any, message: str) -
         (lambda: B.quat_to_matrix(np.zeros((1, 4), complex)), r"q must be .* dtype complex128"),
     ],
 )
-def test_ragged_and_non_numeric_inputs_name_the_argument(call: Any, message: str) -> None:
+def test_non_numeric_inputs_name_the_argument(call: Any, message: str) -> None:
     with pytest.raises(TypeError, match=message):
         call()
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (
+            lambda: B.quat_to_matrix([[0, 0, 0, 1], [0, 0, 1]]),
+            r"q must be a numeric array.*inhomogeneous",
+        ),
+        (
+            lambda: B.quat_multiply([[0, 0, 0, 1]], [[0, 0, 0, 1], [1]]),
+            r"b must be a numeric array",
+        ),
+    ],
+)
+def test_ragged_inputs_are_value_errors_naming_the_argument(call: Any, message: str) -> None:
+    """NumPy's and scipy's type for ragged input (``Rotation.from_quat`` raises it too)."""
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_read_only_out_is_refused_before_any_work() -> None:
+    q = np.array([[0.0, 0.0, 0.0, 2.0]])
+    out = np.zeros((1, 4))
+    out.flags.writeable = False
+    with pytest.raises(ValueError, match="out must be writeable"):
+        B.quat_normalize(q, out=out)
+    assert not out.any()
+
+
+def test_huge_python_int_parameter_is_not_an_overflow_error() -> None:
+    p = np.array([[0.0, 0.0, 0.0, 1.0]])
+    with pytest.raises(TypeError, match="t must be"):
+        B.quat_slerp(p, p, 10**400)
+    np.testing.assert_allclose(B.quat_slerp(p, p, 2**60), p)

@@ -25,10 +25,13 @@ Rules common to every function
   float32 when every array argument is float32 (in either byte order), else float64. Python
   ``int``/``float`` scalars do not take part in that choice (as NumPy 2's weak scalars).
   Integer arrays are converted to float64. Other dtypes (bool, complex, object, str) raise
-  ``TypeError``.
-- **out=**: an optional preallocated array of exactly the result's shape (``ValueError``
-  otherwise) and dtype (``TypeError`` otherwise; no casting; either byte order). It may be
-  non-contiguous and may be one of the inputs (in-place); it is returned.
+  ``TypeError``; ragged nested sequences raise ``ValueError`` (as NumPy and scipy).
+- **out=**: an optional preallocated, writeable array of exactly the result's shape
+  (``ValueError`` otherwise, before any work) and dtype (``TypeError`` otherwise; no
+  casting; either byte order). It may be non-contiguous and may be one of the inputs
+  (in-place); it is returned. If the call raises (a zero quaternion, a singular matrix),
+  ``out`` may have been partly written, as with NumPy's ufuncs, and so may an input that is
+  also ``out``.
 - **Layouts**: non-contiguous, non-native-byte-order and broadcast (stride-0) inputs are
   accepted.
 - **Shapes**: a wrong trailing shape, or batch shapes that do not broadcast, raise
@@ -117,7 +120,9 @@ def _as_array(x: Any, name: str) -> tuple[np.ndarray, bool]:
         raise TypeError(f"{name} must be numeric, got bool")
     try:
         a = np.asarray(x)
-    except (ValueError, TypeError) as e:  # ragged sequences and the like
+    except ValueError as e:  # ragged sequences: NumPy's (and scipy's) ValueError
+        raise ValueError(f"{name} must be a numeric array: {e}") from None
+    except TypeError as e:
         raise TypeError(f"{name} must be a numeric array: {e}") from None
     if a.dtype.kind not in "fiu":
         raise TypeError(f"{name} must be a numeric (integer or float) array, got dtype {a.dtype}")
@@ -169,8 +174,11 @@ def _fast_path(
     for x, _, trailing in args:
         tx = type(x)
         if tx is not np.ndarray:
-            if (tx is float or tx is int) and not trailing:
+            if tx is float and not trailing:
                 inputs.append(np.array(x, dt))
+                continue
+            if tx is int and not trailing and -(2**53) <= x <= 2**53:
+                inputs.append(np.array(x, dt))  # (larger ints: the general path's errors)
                 continue
             return None
         if x.dtype is not dt or not x.flags.c_contiguous:
@@ -239,6 +247,8 @@ def _run(
             raise ValueError(f"out must have shape {out_shape}, got {out.shape}")
         if out.dtype.newbyteorder("=") != dtype:
             raise TypeError(f"out must have dtype {dtype} (the result's), got {out.dtype}")
+        if not out.flags.writeable:
+            raise ValueError("out must be writeable (it is a read-only array)")
     inputs = []
     for a, _, trailing, b in arrays:
         if b == full:
@@ -856,8 +866,9 @@ def look_rotation(
 ) -> FloatArray:
     """Unity's ``Quaternion.LookRotation(forward, up)`` for arrays (+Z along ``forward``).
 
-    Degenerate cases as the scalar function: zero ``forward`` gives the identity;
-    ``forward ∥ up`` (or a zero ``up``) gives ``from_to_rotation(+Z, forward)``. A row with
+    Degenerate cases as the scalar function: a (near) zero ``forward``, ``|forward| < 1e-5``,
+    gives the identity; ``forward ∥ up`` (the sine of their angle below 1e-5, or a zero
+    ``up``) gives ``from_to_rotation(+Z, forward)``. A row with
     NaN or ±∞ gives NaN (the scalar function raises ``ValueError``).
 
     Parameters
@@ -880,7 +891,8 @@ def look_rotation(
 def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     """Shortest-arc rotations taking the direction ``a`` onto ``b`` (``FromToRotation``).
 
-    A zero vector gives the identity; opposite vectors 180° about an axis ⟂ ``a``. A row
+    A (near) zero vector, ``|a| ≤ 1e-15`` or ``|b| ≤ 1e-15``, gives the identity; opposite
+    vectors 180° about an axis ⟂ ``a``. A row
     with NaN or ±∞ gives NaN (the scalar function raises ``ValueError``).
 
     Parameters
