@@ -246,6 +246,46 @@ def test_fast_path_equals_general_path() -> None:
         B.quat_to_matrix(q[:, :3].copy())
 
 
+def test_direct_path_boundaries_keep_the_general_rules() -> None:
+    """The compiled direct path (crates/armillary-py/src/batch.rs, `run`) takes only what
+    needs no conversion; everything at its edges gives the general path's dtype and values."""
+    q, p = unit_quats(20, 50), unit_quats(20, 51)
+    q32, p32 = q.astype(np.float32), p.astype(np.float32)
+    # dtype: weak Python numbers keep float32; a NumPy float64 scalar or array makes float64
+    assert B.quat_slerp(q32, p32, 0.5).dtype == np.float32
+    assert B.quat_slerp(q32, p32, 1).dtype == np.float32
+    assert B.quat_slerp(q32, p32, np.float64(0.5)).dtype == np.float64
+    assert B.quat_multiply(q32, p).dtype == np.float64
+    assert B.quat_multiply(q, p32).dtype == np.float64
+    np.testing.assert_array_equal(B.quat_slerp(q, p, 2**53), B.quat_slerp(q, p, float(2**53)))
+    # single objects and equal batches go direct; broadcasting batches take the general path
+    np.testing.assert_array_equal(B.quat_multiply(q[:1], p), B.quat_multiply(q[0], p))
+    np.testing.assert_array_equal(
+        B.quat_multiply(q.reshape(4, 5, 4), p[:5]),
+        B.quat_multiply(q, np.tile(p[:5], (4, 1))).reshape(4, 5, 4),
+    )
+    assert B.quat_multiply(q[0], p[0]).shape == (4,)
+    assert B.quat_magnitude(q[0]).shape == ()
+    assert B.quat_multiply(q[:0], p[0]).shape == (0, 4)
+    # out aliasing an input: computed as if from a copy (in place), also shifted by a row
+    want = B.quat_multiply(q, p)
+    a = q.copy()
+    assert B.quat_multiply(a, p, out=a) is a
+    np.testing.assert_array_equal(a, want)
+    buf = np.concatenate([q, q[:1]])
+    B.quat_multiply(buf[1:], p, out=buf[:20])  # out overlaps the input one row shifted
+    np.testing.assert_array_equal(buf[:20], B.quat_multiply(np.concatenate([q, q[:1]])[1:], p))
+    # subclasses and read-only inputs: the general path, the same numbers
+    ro = q.copy()
+    ro.flags.writeable = False
+    np.testing.assert_array_equal(B.quat_multiply(ro, p), want)
+    np.testing.assert_array_equal(B.quat_multiply(np.ma.masked_array(q), p), want)
+    # a non-contiguous out is filled through a temporary
+    big = np.zeros((20, 8))
+    B.quat_multiply(q, p, out=big[:, ::2])
+    np.testing.assert_array_equal(big[:, ::2], want)
+
+
 def test_integer_input_becomes_float64_bad_dtypes_raise() -> None:
     assert B.quat_to_matrix(np.array([0, 0, 0, 1])).dtype == np.float64
     with pytest.raises(TypeError, match="q"):

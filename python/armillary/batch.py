@@ -146,81 +146,27 @@ def _options(seq: Any = "xyz", degrees: Any = False) -> None:
         raise TypeError(f"degrees must be a bool, got {type(degrees).__name__}")
 
 
-def _fast_path(
-    args: Sequence[tuple[Any, str, tuple[int, ...]]],
-    out_trailing: tuple[int, ...],
-    out: np.ndarray | None,
-) -> tuple[list[np.ndarray], np.ndarray] | None:
-    """The inputs and output to pass straight to the kernel when there is nothing to
-    convert or broadcast, else None (the general path then converts, broadcasts and
-    reports errors).
-
-    That is: every array argument C-contiguous, native float64 or float32 (one dtype for
-    all), with either the common batch shape or none (a single object, which the kernel
-    broadcasts); Python ``float``/``int`` only for per-element parameters (``t``); and
-    ``out``, if given, exactly the result's shape and dtype, C-contiguous, writeable and
-    not overlapping an input.
-    """
-    first = args[0][0]
-    if type(first) is not np.ndarray:
-        return None
-    dt = first.dtype
-    # identity: the native float64/float32 dtypes are singletons (a byte-swapped dtype is
-    # another object and takes the general path)
-    if dt is not _F64 and dt is not _F32:
-        return None
-    batch_shape: tuple[int, ...] = ()
-    inputs = []
-    for x, _, trailing in args:
-        tx = type(x)
-        if tx is not np.ndarray:
-            if tx is float and not trailing:
-                inputs.append(np.array(x, dt))
-                continue
-            if tx is int and not trailing and -(2**53) <= x <= 2**53:
-                inputs.append(np.array(x, dt))  # (larger ints: the general path's errors)
-                continue
-            return None
-        if x.dtype is not dt or not x.flags.c_contiguous:
-            return None
-        shp = x.shape
-        k = len(shp) - len(trailing)
-        if k < 0 or shp[k:] != trailing:
-            return None
-        if k:
-            b = shp[:k]
-            if not batch_shape:
-                batch_shape = b
-            elif b != batch_shape:
-                return None
-        inputs.append(x)
-    if not batch_shape or 0 in batch_shape:
-        return None  # all single, or empty: the general path's shapes
-    if out is None:
-        return inputs, np.empty(batch_shape + out_trailing, dt)
-    if (
-        type(out) is not np.ndarray
-        or out.dtype is not dt
-        or out.shape != batch_shape + out_trailing
-        or not out.flags.c_contiguous
-        or not out.flags.writeable
-        or any(np.may_share_memory(x, out) for x in inputs)
-    ):
-        return None
-    return inputs, out
+def _contiguous(a: np.ndarray, dtype: np.dtype) -> np.ndarray:
+    """``a`` as a C-contiguous native array of ``dtype``, keeping its shape (also 0-d, which
+    ``np.ascontiguousarray`` would make 1-d)."""
+    c = np.asarray(a, dtype=dtype)
+    return c if c.flags.c_contiguous else c.copy(order="C")
 
 
 def _run(
-    kernel: Callable[..., None],
+    kernel: Callable[..., Any],
     args: Sequence[tuple[Any, str, tuple[int, ...]]],
     out_trailing: tuple[int, ...],
     out: np.ndarray | None,
 ) -> FloatArray:
-    """Converts, checks and broadcasts ``args``, then calls ``kernel(*inputs, out)``."""
-    fast = _fast_path(args, out_trailing, out)
-    if fast is not None:
-        kernel(*fast[0], fast[1])
-        return fast[1]
+    """The general path of every function: converts, checks and broadcasts ``args``, then
+    calls ``kernel(*inputs, out)`` with arrays it takes directly.
+
+    Each public function first calls its compiled kernel on the arguments as given
+    (``r = k(q, out)``): for arrays that need no conversion it computes at once and
+    returns ``out`` (allocated when None), else it returns None and the function calls
+    this (crates/armillary-py/src/batch.rs, ``run``, states the direct path's rules).
+    """
     arrays = []
     strong_f32 = True
     any_strong = False
@@ -252,18 +198,19 @@ def _run(
     inputs = []
     for a, _, trailing, b in arrays:
         if b == full:
-            c = np.ascontiguousarray(a, dtype=dtype)
+            c = _contiguous(a, dtype)
         elif math.prod(b) == 1:
-            c = np.ascontiguousarray(a.reshape(trailing), dtype=dtype)
+            c = _contiguous(a.reshape(trailing), dtype)
         else:
-            c = np.ascontiguousarray(np.broadcast_to(a, full + trailing), dtype=dtype)
+            c = _contiguous(np.broadcast_to(a, full + trailing), dtype)
         inputs.append(c)
     direct = (
         out is not None and out.flags.c_contiguous and out.flags.writeable and out.dtype.isnative
     )
     target = out if (direct and out is not None) else np.empty(out_shape, dtype)
     inputs = [c.copy() if np.may_share_memory(c, target) else c for c in inputs]
-    kernel(*inputs, target)
+    if kernel(*inputs, target) is None:  # prepared arrays always take the direct path
+        raise RuntimeError("armillary.batch: the kernel refused prepared arrays (a bug)")
     if out is not None and target is not out:
         out[...] = target
         return out
@@ -295,12 +242,12 @@ def quat_from_euler(
         Unit quaternions ``(x, y, z, w)``; NaN where an angle is not finite.
     """
     _options(seq, degrees)
-    return _run(
-        lambda a, o: _core.batch_quat_from_euler(a, seq, degrees, o),
-        [(angles, "angles", _V)],
-        _Q,
-        out,
-    )
+
+    def k(a, o):
+        return _core.batch_quat_from_euler(a, seq, degrees, o)
+
+    r = k(angles, out)
+    return r if r is not None else _run(k, [(angles, "angles", _V)], _Q, out)
 
 
 def quat_to_euler(
@@ -329,12 +276,12 @@ def quat_to_euler(
         For a bad ``seq`` or a zero quaternion.
     """
     _options(seq, degrees)
-    return _run(
-        lambda a, o: _core.batch_quat_to_euler(a, seq, degrees, o),
-        [(q, "q", _Q)],
-        _V,
-        out,
-    )
+
+    def k(a, o):
+        return _core.batch_quat_to_euler(a, seq, degrees, o)
+
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
 
 
 def unity_euler_to_quat(angles: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -350,7 +297,9 @@ def unity_euler_to_quat(angles: ArrayLike, *, out: np.ndarray | None = None) -> 
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_unity_euler_to_quat, [(angles, "angles", _V)], _Q, out)
+    k = _core.batch_unity_euler_to_quat
+    r = k(angles, out)
+    return r if r is not None else _run(k, [(angles, "angles", _V)], _Q, out)
 
 
 def quat_to_unity_euler(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -365,7 +314,9 @@ def quat_to_unity_euler(q: ArrayLike, *, out: np.ndarray | None = None) -> Float
     -------
     ndarray, shape (..., 3)
     """
-    return _run(_core.batch_quat_to_unity_euler, [(q, "q", _Q)], _V, out)
+    k = _core.batch_quat_to_unity_euler
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
 
 
 # ------------------------------------------------------------------ matrices
@@ -388,7 +339,9 @@ def quat_to_matrix(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     ValueError
         For a zero quaternion.
     """
-    return _run(_core.batch_quat_to_matrix, [(q, "q", _Q)], _M3, out)
+    k = _core.batch_quat_to_matrix
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _M3, out)
 
 
 def matrix_to_quat(
@@ -412,7 +365,12 @@ def matrix_to_quat(
         raise TypeError(f"tol must be a number or None, got {type(tol).__name__}")
     if tol is not None and not (math.isfinite(tol) and tol >= 0):
         raise ValueError(f"tol must be a finite number >= 0 or None, got {tol}")
-    return _run(lambda a, o: _core.batch_matrix_to_quat(a, tol, o), [(m, "m", _M3)], _Q, out)
+
+    def k(a, o):
+        return _core.batch_matrix_to_quat(a, tol, o)
+
+    r = k(m, out)
+    return r if r is not None else _run(k, [(m, "m", _M3)], _Q, out)
 
 
 # ------------------------------------------------------------------ quaternion algebra
@@ -431,7 +389,9 @@ def quat_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) 
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_multiply, [(a, "a", _Q), (b, "b", _Q)], _Q, out)
+    k = _core.batch_quat_multiply
+    r = k(a, b, out)
+    return r if r is not None else _run(k, [(a, "a", _Q), (b, "b", _Q)], _Q, out)
 
 
 def quat_inverse(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -446,7 +406,9 @@ def quat_inverse(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_inverse, [(q, "q", _Q)], _Q, out)
+    k = _core.batch_quat_inverse
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
 
 
 def quat_conjugate(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -461,7 +423,9 @@ def quat_conjugate(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_conjugate, [(q, "q", _Q)], _Q, out)
+    k = _core.batch_quat_conjugate
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
 
 
 def quat_normalize(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -476,7 +440,9 @@ def quat_normalize(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_normalize, [(q, "q", _Q)], _Q, out)
+    k = _core.batch_quat_normalize
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
 
 
 def quat_rotate(q: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -492,7 +458,9 @@ def quat_rotate(q: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = None) ->
     -------
     ndarray, shape (..., 3)
     """
-    return _run(_core.batch_quat_rotate, [(q, "q", _Q), (v, "v", _V)], _V, out)
+    k = _core.batch_quat_rotate
+    r = k(q, v, out)
+    return r if r is not None else _run(k, [(q, "q", _Q), (v, "v", _V)], _V, out)
 
 
 def quat_exp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -507,7 +475,9 @@ def quat_exp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_exp, [(q, "q", _Q)], _Q, out)
+    k = _core.batch_quat_exp
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
 
 
 def quat_log(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -523,7 +493,9 @@ def quat_log(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     ndarray, shape (..., 4)
         ``log(0)`` has real part −∞.
     """
-    return _run(_core.batch_quat_log, [(q, "q", _Q)], _Q, out)
+    k = _core.batch_quat_log
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
 
 
 def quat_canonical(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -541,7 +513,9 @@ def quat_canonical(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_canonical, [(q, "q", _Q)], _Q, out)
+    k = _core.batch_quat_canonical
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
 
 
 def quat_magnitude(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -556,7 +530,9 @@ def quat_magnitude(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     -------
     ndarray, shape (...)
     """
-    return _run(_core.batch_quat_magnitude, [(q, "q", _Q)], _T, out)
+    k = _core.batch_quat_magnitude
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _T, out)
 
 
 # ------------------------------------------------------------------ rotation vectors
@@ -578,7 +554,12 @@ def quat_to_rotvec(
     ndarray, shape (..., 3)
     """
     _options(degrees=degrees)
-    return _run(lambda a, o: _core.batch_quat_to_rotvec(a, degrees, o), [(q, "q", _Q)], _V, out)
+
+    def k(a, o):
+        return _core.batch_quat_to_rotvec(a, degrees, o)
+
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
 
 
 def quat_to_axis_angle(
@@ -600,7 +581,12 @@ def quat_to_axis_angle(
     ndarray, shape (..., 4)
     """
     _options(degrees=degrees)
-    return _run(lambda a, o: _core.batch_quat_to_axis_angle(a, degrees, o), [(q, "q", _Q)], _Q, out)
+
+    def k(a, o):
+        return _core.batch_quat_to_axis_angle(a, degrees, o)
+
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
 
 
 def axis_angle_to_quat(
@@ -625,12 +611,12 @@ def axis_angle_to_quat(
         A zero axis (the message gives its flat index).
     """
     _options(degrees=degrees)
-    return _run(
-        lambda a, o: _core.batch_axis_angle_to_quat(a, degrees, o),
-        [(axis_angle, "axis_angle", _Q)],
-        _Q,
-        out,
-    )
+
+    def k(a, o):
+        return _core.batch_axis_angle_to_quat(a, degrees, o)
+
+    r = k(axis_angle, out)
+    return r if r is not None else _run(k, [(axis_angle, "axis_angle", _Q)], _Q, out)
 
 
 def rotvec_to_quat(
@@ -649,12 +635,12 @@ def rotvec_to_quat(
     ndarray, shape (..., 4)
     """
     _options(degrees=degrees)
-    return _run(
-        lambda a, o: _core.batch_rotvec_to_quat(a, degrees, o),
-        [(rotvec, "rotvec", _V)],
-        _Q,
-        out,
-    )
+
+    def k(a, o):
+        return _core.batch_rotvec_to_quat(a, degrees, o)
+
+    r = k(rotvec, out)
+    return r if r is not None else _run(k, [(rotvec, "rotvec", _V)], _Q, out)
 
 
 def quat_from_mrp(mrp: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -671,7 +657,9 @@ def quat_from_mrp(mrp: ArrayLike, *, out: np.ndarray | None = None) -> FloatArra
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_from_mrp, [(mrp, "mrp", _V)], _Q, out)
+    k = _core.batch_quat_from_mrp
+    r = k(mrp, out)
+    return r if r is not None else _run(k, [(mrp, "mrp", _V)], _Q, out)
 
 
 def quat_to_mrp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -686,7 +674,9 @@ def quat_to_mrp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 3)
     """
-    return _run(_core.batch_quat_as_mrp, [(q, "q", _Q)], _V, out)
+    k = _core.batch_quat_as_mrp
+    r = k(q, out)
+    return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
 
 
 # ------------------------------------------------------------------ interpolation
@@ -707,7 +697,9 @@ def quat_slerp(
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_slerp, [(p, "p", _Q), (q, "q", _Q), (t, "t", _T)], _Q, out)
+    k = _core.batch_quat_slerp
+    r = k(p, q, t, out)
+    return r if r is not None else _run(k, [(p, "p", _Q), (q, "q", _Q), (t, "t", _T)], _Q, out)
 
 
 def quat_nlerp(
@@ -725,7 +717,9 @@ def quat_nlerp(
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_quat_nlerp, [(p, "p", _Q), (q, "q", _Q), (t, "t", _T)], _Q, out)
+    k = _core.batch_quat_nlerp
+    r = k(p, q, t, out)
+    return r if r is not None else _run(k, [(p, "p", _Q), (q, "q", _Q), (t, "t", _T)], _Q, out)
 
 
 def quat_squad(
@@ -755,11 +749,17 @@ def quat_squad(
     -------
     ndarray, shape (..., 4)
     """
-    return _run(
-        _core.batch_quat_squad,
-        [(q0, "q0", _Q), (q1, "q1", _Q), (a0, "a0", _Q), (b0, "b0", _Q), (t, "t", _T)],
-        _Q,
-        out,
+    k = _core.batch_quat_squad
+    r = k(q0, q1, a0, b0, t, out)
+    return (
+        r
+        if r is not None
+        else _run(
+            k,
+            [(q0, "q0", _Q), (q1, "q1", _Q), (a0, "a0", _Q), (b0, "b0", _Q), (t, "t", _T)],
+            _Q,
+            out,
+        )
     )
 
 
@@ -786,7 +786,9 @@ def trs_matrix(
     ndarray, shape (..., 4, 4)
         ``m[..., row, column]``.
     """
-    return _run(_core.batch_trs_matrix, [(t, "t", _V), (q, "q", _Q), (s, "s", _V)], _M4, out)
+    k = _core.batch_trs_matrix
+    r = k(t, q, s, out)
+    return r if r is not None else _run(k, [(t, "t", _V), (q, "q", _Q), (s, "s", _V)], _M4, out)
 
 
 def transform_points(
@@ -811,12 +813,12 @@ def transform_points(
     -------
     ndarray, shape (..., 3)
     """
-    return _run(
-        lambda a, b, o: _core.batch_transform_points(a, b, projective, o),
-        [(m, "m", _M4), (p, "p", _V)],
-        _V,
-        out,
-    )
+
+    def k(a, b, o):
+        return _core.batch_transform_points(a, b, projective, o)
+
+    r = k(m, p, out)
+    return r if r is not None else _run(k, [(m, "m", _M4), (p, "p", _V)], _V, out)
 
 
 def transform_vectors(m: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -832,7 +834,9 @@ def transform_vectors(m: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = No
     -------
     ndarray, shape (..., 3)
     """
-    return _run(_core.batch_transform_vectors, [(m, "m", _M4), (v, "v", _V)], _V, out)
+    k = _core.batch_transform_vectors
+    r = k(m, v, out)
+    return r if r is not None else _run(k, [(m, "m", _M4), (v, "v", _V)], _V, out)
 
 
 def affine_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -852,7 +856,9 @@ def affine_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     ValueError
         When an upper 3x3 block is singular.
     """
-    return _run(_core.batch_affine_inverse, [(m, "m", _M4)], _M4, out)
+    k = _core.batch_affine_inverse
+    r = k(m, out)
+    return r if r is not None else _run(k, [(m, "m", _M4)], _M4, out)
 
 
 # ------------------------------------------------------------------ Unity constructors
@@ -885,7 +891,9 @@ def look_rotation(
     if up is None:
         f32 = isinstance(forward, np.ndarray) and _is_f32(forward.dtype)
         up = np.array([0.0, 1.0, 0.0], dtype=np.float32 if f32 else np.float64)
-    return _run(_core.batch_look_rotation, [(forward, "forward", _V), (up, "up", _V)], _Q, out)
+    k = _core.batch_look_rotation
+    r = k(forward, up, out)
+    return r if r is not None else _run(k, [(forward, "forward", _V), (up, "up", _V)], _Q, out)
 
 
 def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -904,4 +912,6 @@ def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = Non
     -------
     ndarray, shape (..., 4)
     """
-    return _run(_core.batch_from_to_rotation, [(a, "a", _V), (b, "b", _V)], _Q, out)
+    k = _core.batch_from_to_rotation
+    r = k(a, b, out)
+    return r if r is not None else _run(k, [(a, "a", _V), (b, "b", _V)], _Q, out)

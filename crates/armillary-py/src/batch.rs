@@ -1,19 +1,25 @@
-//! `armillary.batch`'s compiled kernels: every function takes C-contiguous, native-order
-//! arrays of one float dtype (float32 or float64, chosen by `out`) and writes into `out`.
+//! `armillary.batch`'s compiled kernels. No math here: each `batch_*` function borrows the
+//! buffers, releases the GIL for large outputs and runs the core kernel
+//! (`armillary_core::batch`), which splits large arrays across threads.
 //!
-//! No math here and no shape logic: `python/armillary/batch.py` converts dtypes, checks and
-//! broadcasts shapes, allocates `out`, and calls these `batch_*` functions. Each call borrows
-//! the buffers, releases the GIL and runs the core kernel (`armillary_core::batch`), which
-//! splits large arrays across threads.
+//! The element-wise ones take the arguments as the user gave them and run at once when
+//! they need no conversion ([`run`]: C-contiguous native float arrays of one dtype whose
+//! batch shapes are equal or absent), allocating `out` when it is not given; otherwise they
+//! return `None`, and `python/armillary/batch.py` converts dtypes, broadcasts, checks and
+//! reports errors, then calls them again with prepared arrays. So a valid call costs one
+//! Python call into Rust (about 0.4 µs for one row) and no per-argument Python checks. The
+//! grouped kernels that `armillary.Rotation` calls (means, vector alignment, Davenport
+//! angles) take prepared arrays only ([`run_into`]).
 
 use armillary_core::batch::{
     interp as bi, mean as bm, rotation as br, transform as bt, BatchError,
 };
 use armillary_core::rotation::euler::EulerSequence;
 use armillary_core::Real;
-use numpy::{Element, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn};
+use numpy::{Element, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::{PyFloat, PyInt};
 
 use crate::args::OrValueError;
 
@@ -25,8 +31,121 @@ fn seq_arg(seq: &str) -> PyResult<EulerSequence> {
     EulerSequence::parse(seq).or_value_error()
 }
 
-/// Borrows the inputs as slices of `T` and `out` mutably, releases the GIL and runs `kernel`.
-fn run<T, F>(
+/// The trailing shapes of the arguments (the shape of one object).
+const Q: &[usize] = &[4];
+const V: &[usize] = &[3];
+const M3: &[usize] = &[3, 3];
+const M4: &[usize] = &[4, 4];
+/// A number per element (`t`, a magnitude).
+const NUM: &[usize] = &[];
+
+/// One argument of a kernel: the object, its name, the trailing shape of one element.
+type Input<'a, 'py> = (&'a Bound<'py, PyAny>, &'static str, &'static [usize]);
+
+/// Runs `kernel` on the buffers of `inputs` and `out` when they need no conversion, and
+/// returns `out` (allocated when `None`); returns `None` when they need any, for
+/// `python/armillary/batch.py` to convert, broadcast, check and call again.
+///
+/// "No conversion" is: every array argument an exact `numpy.ndarray` of the native
+/// float `T`, C-contiguous, with the trailing shape of its kind and either the common
+/// batch shape or none (one object, which the kernel broadcasts); a per-element number
+/// (trailing shape `()`) may also be a Python `float` or an `int` of at most 2⁵³; `out`,
+/// if given, an exact writeable `T` array of the result's shape, C-contiguous, not
+/// overlapping an input (rust-numpy's borrow check). Large outputs are computed without
+/// the GIL, split across threads by the core.
+fn run<'py, T, F>(
+    py: Python<'py>,
+    inputs: &[Input<'_, 'py>],
+    out: Option<&Bound<'py, PyAny>>,
+    out_trailing: &[usize],
+    kernel: F,
+) -> PyResult<Option<Bound<'py, PyArrayDyn<T>>>>
+where
+    T: Element + Real,
+    F: FnOnce(&[&[T]], &mut [T]) -> Result<(), BatchError> + Send,
+{
+    let mut batch: &[usize] = &[];
+    let mut arrays = Vec::with_capacity(inputs.len());
+    let mut numbers: Vec<[T; 1]> = Vec::new();
+    // Which input each slice comes from: an array, or the k-th number.
+    let mut from: Vec<Result<usize, usize>> = Vec::with_capacity(inputs.len());
+    for (obj, _, trailing) in inputs {
+        if let Ok(a) = obj.cast_exact::<PyArrayDyn<T>>() {
+            let shape = a.shape();
+            let Some(k) = shape.len().checked_sub(trailing.len()) else {
+                return Ok(None);
+            };
+            if &shape[k..] != *trailing || !a.is_c_contiguous() {
+                return Ok(None);
+            }
+            if k > 0 {
+                if batch.is_empty() {
+                    batch = &shape[..k];
+                } else if batch != &shape[..k] {
+                    return Ok(None);
+                }
+            }
+            from.push(Ok(arrays.len()));
+            arrays.push(a.try_readonly().ok());
+        } else if trailing.is_empty() && (obj.is_exact_instance_of::<PyFloat>() || small_int(obj)) {
+            from.push(Err(numbers.len()));
+            numbers.push([T::lit(obj.extract::<f64>()?)]);
+        } else {
+            return Ok(None);
+        }
+    }
+    let Some(arrays) = arrays.into_iter().collect::<Option<Vec<_>>>() else {
+        return Ok(None); // an input is being written by another call
+    };
+    let batch = batch.to_vec();
+    let shape: Vec<usize> = batch.iter().chain(out_trailing).copied().collect();
+    let target = match out {
+        // SAFETY: a new array of `shape`; the kernel writes every element before it is
+        // returned (on error it is dropped unread).
+        None => unsafe { PyArrayDyn::<T>::new(py, shape, false) },
+        Some(o) => match o.cast_exact::<PyArrayDyn<T>>() {
+            Ok(o) if o.shape() == shape.as_slice() && o.is_c_contiguous() => o.clone(),
+            _ => return Ok(None),
+        },
+    };
+    let slices = from
+        .iter()
+        .map(|f| match *f {
+            Ok(i) => arrays[i].as_slice().expect("C-contiguous, checked"),
+            Err(k) => &numbers[k][..],
+        })
+        .collect::<Vec<&[T]>>();
+    // fails for a read-only `out` or one overlapping an input (borrowed above)
+    let Ok(mut w) = target.try_readwrite() else {
+        return Ok(None);
+    };
+    let o = w.as_slice_mut().expect("C-contiguous, checked");
+    if o.len() < SMALL {
+        // releasing and re-taking the GIL costs more than a small kernel
+        kernel(&slices, o).map_err(batch_error)?;
+    } else {
+        py.detach(|| kernel(&slices, o)).map_err(batch_error)?;
+    }
+    drop(w);
+    Ok(Some(target))
+}
+
+/// Whether `obj` is a Python `int` that converts to a float exactly (|n| ≤ 2⁵³).
+fn small_int(obj: &Bound<'_, PyAny>) -> bool {
+    obj.is_exact_instance_of::<PyInt>()
+        && obj
+            .extract::<i64>()
+            .is_ok_and(|n| n.unsigned_abs() <= 1 << 53)
+}
+
+/// Output sizes (numbers) below which a kernel runs without releasing the GIL.
+const SMALL: usize = 4096;
+
+/// The strict runner of the kernels whose rows are not one element each (the means and
+/// vector alignments over groups, Davenport angles), which only `armillary.Rotation` calls
+/// with prepared arrays: every input an array of `out`'s dtype, C-contiguous; errors
+/// otherwise.
+fn run_into<T, F>(
     py: Python<'_>,
     inputs: &[(&Bound<'_, PyAny>, &str)],
     out: &Bound<'_, PyArrayDyn<T>>,
@@ -59,43 +178,58 @@ where
         .as_slice_mut()
         .map_err(|_| PyValueError::new_err("out must be C-contiguous"))?;
     if o.len() < SMALL {
-        // releasing and re-taking the GIL costs more than a small kernel
         kernel(&slices, o).map_err(batch_error)
     } else {
         py.detach(|| kernel(&slices, o)).map_err(batch_error)
     }
 }
 
-/// Output sizes (numbers) below which a kernel runs without releasing the GIL.
-const SMALL: usize = 4096;
-
-/// Calls `run` with `T = f64` or `f32`, whichever `out` holds; the same body for both.
-macro_rules! dispatch {
+/// [`run_into`] with `T = f64` or `f32`, whichever `out` holds.
+macro_rules! dispatch_into {
     ($py:expr, [$($inp:expr),*], $out:expr, |$x:ident, $o:ident| $body:expr) => {{
         let inputs = [$(($inp, stringify!($inp))),*];
         if let Ok(o) = $out.cast::<PyArrayDyn<f64>>() {
-            run::<f64, _>($py, &inputs, o, |$x: &[&[f64]], $o: &mut [f64]| $body)
+            run_into::<f64, _>($py, &inputs, o, |$x: &[&[f64]], $o: &mut [f64]| $body)
         } else if let Ok(o) = $out.cast::<PyArrayDyn<f32>>() {
-            run::<f32, _>($py, &inputs, o, |$x: &[&[f32]], $o: &mut [f32]| $body)
+            run_into::<f32, _>($py, &inputs, o, |$x: &[&[f32]], $o: &mut [f32]| $body)
         } else {
             Err(PyTypeError::new_err("out must be a float32 or float64 numpy array"))
         }
     }};
 }
 
+/// Calls `run` with `T = f64` or `f32`, whichever the first argument holds (any other
+/// first argument: `None`, the general path); the same body for both.
+macro_rules! dispatch {
+    ($py:expr, [$($inp:ident : $shape:expr),*], $out:expr, $out_shape:expr, |$x:ident, $o:ident| $body:expr) => {{
+        let inputs: &[Input<'_, '_>] = &[$((&$inp, stringify!($inp), $shape)),*];
+        let first = inputs[0].0;
+        if first.cast_exact::<PyArrayDyn<f64>>().is_ok() {
+            run::<f64, _>($py, inputs, $out, $out_shape, |$x: &[&[f64]], $o: &mut [f64]| $body)
+                .map(|r| r.map(|a| a.into_any()))
+        } else if first.cast_exact::<PyArrayDyn<f32>>().is_ok() {
+            run::<f32, _>($py, inputs, $out, $out_shape, |$x: &[&[f32]], $o: &mut [f32]| $body)
+                .map(|r| r.map(|a| a.into_any()))
+        } else {
+            Ok(None)
+        }
+    }};
+}
+
 /// Declares a `batch_<name>(inputs..., out)` pyfunction over a kernel taking the input
-/// slices in order and then `out`.
+/// slices in order and then `out`, with the inputs' and the output's trailing shapes.
 macro_rules! simple {
-    ($name:ident, $kernel:path, [$($inp:ident),*]) => {
+    ($name:ident, $kernel:path, [$($inp:ident : $shape:expr),*] -> $out_shape:expr) => {
         #[pyfunction]
-        fn $name(
-            py: Python<'_>,
-            $($inp: &Bound<'_, PyAny>,)*
-            out: &Bound<'_, PyAny>,
-        ) -> PyResult<()> {
+        #[pyo3(signature = ($($inp,)* out = None))]
+        fn $name<'py>(
+            py: Python<'py>,
+            $($inp: Bound<'py, PyAny>,)*
+            out: Option<Bound<'py, PyAny>>,
+        ) -> PyResult<Option<Bound<'py, PyAny>>> {
             #[allow(unused_assignments, unused_mut)]
             {
-                dispatch!(py, [$($inp),*], out, |x, o| {
+                dispatch!(py, [$($inp: $shape),*], out.as_ref(), $out_shape, |x, o| {
                     let mut k = 0usize;
                     $(let $inp = x[k]; k += 1;)*
                     let _ = k;
@@ -106,31 +240,53 @@ macro_rules! simple {
     };
 }
 
-simple!(batch_unity_euler_to_quat, br::unity_euler_to_quat, [angles]);
-simple!(batch_quat_to_unity_euler, br::quat_to_unity_euler, [q]);
-simple!(batch_quat_to_matrix, br::quat_to_matrix, [q]);
-simple!(batch_quat_multiply, br::quat_multiply, [a, b]);
-simple!(batch_quat_inverse, br::quat_inverse, [q]);
-simple!(batch_quat_conjugate, br::quat_conjugate, [q]);
-simple!(batch_quat_normalize, br::quat_normalize, [q]);
-simple!(batch_quat_rotate, br::quat_rotate, [q, v]);
-simple!(batch_quat_exp, br::quat_exp, [q]);
-simple!(batch_quat_log, br::quat_log, [q]);
-simple!(batch_from_to_rotation, br::from_to_rotation, [a, b]);
-simple!(batch_look_rotation, br::look_rotation, [forward, up]);
-simple!(batch_quat_slerp, bi::quat_slerp, [p, q, t]);
-simple!(batch_quat_nlerp, bi::quat_nlerp, [p, q, t]);
-simple!(batch_quat_squad, bi::quat_squad, [q0, q1, a0, b0, t]);
-simple!(batch_trs_matrix, bt::trs_matrix, [t, q, s]);
-simple!(batch_transform_vectors, bt::transform_vectors, [m, v]);
-simple!(batch_affine_inverse, bt::affine_inverse, [m]);
-simple!(batch_quat_from_mrp, br::quat_from_mrp, [mrp]);
-simple!(batch_quat_as_mrp, br::quat_as_mrp, [q]);
-simple!(batch_quat_magnitude, br::quat_magnitude, [q]);
-simple!(batch_quat_canonical, br::quat_canonical, [q]);
-simple!(batch_quat_mean, bm::quat_mean, [q, weights]);
-simple!(batch_align_vectors, bm::align_vectors, [a, b, weights]);
+simple!(batch_unity_euler_to_quat, br::unity_euler_to_quat, [angles: V] -> Q);
+simple!(batch_quat_to_unity_euler, br::quat_to_unity_euler, [q: Q] -> V);
+simple!(batch_quat_to_matrix, br::quat_to_matrix, [q: Q] -> M3);
+simple!(batch_quat_multiply, br::quat_multiply, [a: Q, b: Q] -> Q);
+simple!(batch_quat_inverse, br::quat_inverse, [q: Q] -> Q);
+simple!(batch_quat_conjugate, br::quat_conjugate, [q: Q] -> Q);
+simple!(batch_quat_normalize, br::quat_normalize, [q: Q] -> Q);
+simple!(batch_quat_rotate, br::quat_rotate, [q: Q, v: V] -> V);
+simple!(batch_quat_exp, br::quat_exp, [q: Q] -> Q);
+simple!(batch_quat_log, br::quat_log, [q: Q] -> Q);
+simple!(batch_from_to_rotation, br::from_to_rotation, [a: V, b: V] -> Q);
+simple!(batch_look_rotation, br::look_rotation, [forward: V, up: V] -> Q);
+simple!(batch_quat_slerp, bi::quat_slerp, [p: Q, q: Q, t: NUM] -> Q);
+simple!(batch_quat_nlerp, bi::quat_nlerp, [p: Q, q: Q, t: NUM] -> Q);
+simple!(batch_quat_squad, bi::quat_squad, [q0: Q, q1: Q, a0: Q, b0: Q, t: NUM] -> Q);
+simple!(batch_trs_matrix, bt::trs_matrix, [t: V, q: Q, s: V] -> M4);
+simple!(batch_transform_vectors, bt::transform_vectors, [m: M4, v: V] -> V);
+simple!(batch_affine_inverse, bt::affine_inverse, [m: M4] -> M4);
+simple!(batch_quat_from_mrp, br::quat_from_mrp, [mrp: V] -> Q);
+simple!(batch_quat_as_mrp, br::quat_as_mrp, [q: Q] -> V);
+simple!(batch_quat_magnitude, br::quat_magnitude, [q: Q] -> NUM);
+simple!(batch_quat_canonical, br::quat_canonical, [q: Q] -> Q);
+/// `quat_mean` over groups of rows (`armillary.Rotation.mean`).
+#[pyfunction]
+fn batch_quat_mean(
+    py: Python<'_>,
+    q: &Bound<'_, PyAny>,
+    weights: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    dispatch_into!(py, [q, weights], out, |x, o| bm::quat_mean(x[0], x[1], o))
+}
+/// `align_vectors` of one set of vector pairs.
+#[pyfunction]
+fn batch_align_vectors(
+    py: Python<'_>,
+    a: &Bound<'_, PyAny>,
+    b: &Bound<'_, PyAny>,
+    weights: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    dispatch_into!(py, [a, b, weights], out, |x, o| bm::align_vectors(
+        x[0], x[1], x[2], o
+    ))
+}
 
+/// Davenport angles of quaternions about (per-row) axes (`armillary.Rotation.as_davenport`).
 #[pyfunction]
 fn batch_quat_to_davenport(
     py: Python<'_>,
@@ -139,46 +295,54 @@ fn batch_quat_to_davenport(
     extrinsic: bool,
     out: &Bound<'_, PyAny>,
 ) -> PyResult<()> {
-    dispatch!(py, [q, axes], out, |x, o| bm::quat_to_davenport(
+    dispatch_into!(py, [q, axes], out, |x, o| bm::quat_to_davenport(
         x[0], x[1], extrinsic, o
     ))
 }
 
+/// The return type of the element-wise kernels: `out` (allocated if not given), or `None`
+/// for the general path (see [`run`]).
+type Fast<'py> = PyResult<Option<Bound<'py, PyAny>>>;
+
 #[pyfunction]
-fn batch_quat_from_euler(
-    py: Python<'_>,
-    angles: &Bound<'_, PyAny>,
+#[pyo3(signature = (angles, seq, degrees, out = None))]
+fn batch_quat_from_euler<'py>(
+    py: Python<'py>,
+    angles: Bound<'py, PyAny>,
     seq: &str,
     degrees: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
+    out: Option<Bound<'py, PyAny>>,
+) -> Fast<'py> {
     let s = seq_arg(seq)?;
-    dispatch!(py, [angles], out, |x, o| br::quat_from_euler(
+    dispatch!(py, [angles: V], out.as_ref(), Q, |x, o| br::quat_from_euler(
         x[0], s, degrees, o
     ))
 }
 
 #[pyfunction]
-fn batch_quat_to_euler(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
+#[pyo3(signature = (q, seq, degrees, out = None))]
+fn batch_quat_to_euler<'py>(
+    py: Python<'py>,
+    q: Bound<'py, PyAny>,
     seq: &str,
     degrees: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
+    out: Option<Bound<'py, PyAny>>,
+) -> Fast<'py> {
     let s = seq_arg(seq)?;
-    dispatch!(py, [q], out, |x, o| br::quat_to_euler(x[0], s, degrees, o))
+    dispatch!(py, [q: Q], out.as_ref(), V, |x, o| br::quat_to_euler(
+        x[0], s, degrees, o
+    ))
 }
 
 #[pyfunction]
-#[pyo3(signature = (m, tol, out))]
-fn batch_matrix_to_quat(
-    py: Python<'_>,
-    m: &Bound<'_, PyAny>,
+#[pyo3(signature = (m, tol, out = None))]
+fn batch_matrix_to_quat<'py>(
+    py: Python<'py>,
+    m: Bound<'py, PyAny>,
     tol: Option<f64>,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch!(py, [m], out, |x, o| br::matrix_to_quat(
+    out: Option<Bound<'py, PyAny>>,
+) -> Fast<'py> {
+    dispatch!(py, [m: M3], out.as_ref(), Q, |x, o| br::matrix_to_quat(
         x[0],
         tol.map(Real::lit),
         o
@@ -186,60 +350,67 @@ fn batch_matrix_to_quat(
 }
 
 #[pyfunction]
-fn batch_quat_to_rotvec(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
+#[pyo3(signature = (q, degrees, out = None))]
+fn batch_quat_to_rotvec<'py>(
+    py: Python<'py>,
+    q: Bound<'py, PyAny>,
     degrees: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch!(py, [q], out, |x, o| br::quat_to_rotvec(x[0], degrees, o))
-}
-
-#[pyfunction]
-fn batch_rotvec_to_quat(
-    py: Python<'_>,
-    rotvec: &Bound<'_, PyAny>,
-    degrees: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch!(py, [rotvec], out, |x, o| br::rotvec_to_quat(
+    out: Option<Bound<'py, PyAny>>,
+) -> Fast<'py> {
+    dispatch!(py, [q: Q], out.as_ref(), V, |x, o| br::quat_to_rotvec(
         x[0], degrees, o
     ))
 }
 
 #[pyfunction]
-fn batch_transform_points(
-    py: Python<'_>,
-    m: &Bound<'_, PyAny>,
-    p: &Bound<'_, PyAny>,
-    projective: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch!(py, [m, p], out, |x, o| bt::transform_points(
-        x[0], x[1], projective, o
+#[pyo3(signature = (rotvec, degrees, out = None))]
+fn batch_rotvec_to_quat<'py>(
+    py: Python<'py>,
+    rotvec: Bound<'py, PyAny>,
+    degrees: bool,
+    out: Option<Bound<'py, PyAny>>,
+) -> Fast<'py> {
+    dispatch!(py, [rotvec: V], out.as_ref(), Q, |x, o| br::rotvec_to_quat(
+        x[0], degrees, o
     ))
 }
 
 #[pyfunction]
-fn batch_quat_to_axis_angle(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
+#[pyo3(signature = (m, p, projective, out = None))]
+fn batch_transform_points<'py>(
+    py: Python<'py>,
+    m: Bound<'py, PyAny>,
+    p: Bound<'py, PyAny>,
+    projective: bool,
+    out: Option<Bound<'py, PyAny>>,
+) -> Fast<'py> {
+    dispatch!(py, [m: M4, p: V], out.as_ref(), V, |x, o| {
+        bt::transform_points(x[0], x[1], projective, o)
+    })
+}
+
+#[pyfunction]
+#[pyo3(signature = (q, degrees, out = None))]
+fn batch_quat_to_axis_angle<'py>(
+    py: Python<'py>,
+    q: Bound<'py, PyAny>,
     degrees: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch!(py, [q], out, |x, o| {
+    out: Option<Bound<'py, PyAny>>,
+) -> Fast<'py> {
+    dispatch!(py, [q: Q], out.as_ref(), Q, |x, o| {
         armillary_core::batch::axis_angle::quat_to_axis_angle(x[0], degrees, o)
     })
 }
 
 #[pyfunction]
-fn batch_axis_angle_to_quat(
-    py: Python<'_>,
-    axis_angle: &Bound<'_, PyAny>,
+#[pyo3(signature = (axis_angle, degrees, out = None))]
+fn batch_axis_angle_to_quat<'py>(
+    py: Python<'py>,
+    axis_angle: Bound<'py, PyAny>,
     degrees: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch!(py, [axis_angle], out, |x, o| {
+    out: Option<Bound<'py, PyAny>>,
+) -> Fast<'py> {
+    dispatch!(py, [axis_angle: Q], out.as_ref(), Q, |x, o| {
         armillary_core::batch::axis_angle::axis_angle_to_quat(x[0], degrees, o)
     })
 }
@@ -288,11 +459,19 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 // ------------------------------------------------------------------ fitting rotations
 // (armillary_core::batch::align: Wahba's problem and the nearest rotation to a matrix)
 
-simple!(
-    batch_align_vectors_with_sensitivity,
-    armillary_core::batch::align::align_vectors_with_sensitivity,
-    [a, b, weights]
-);
+/// `align_vectors` with the sensitivity matrix (`armillary.Rotation.align_vectors`).
+#[pyfunction]
+fn batch_align_vectors_with_sensitivity(
+    py: Python<'_>,
+    a: &Bound<'_, PyAny>,
+    b: &Bound<'_, PyAny>,
+    weights: &Bound<'_, PyAny>,
+    out: &Bound<'_, PyAny>,
+) -> PyResult<()> {
+    dispatch_into!(py, [a, b, weights], out, |x, o| {
+        armillary_core::batch::align::align_vectors_with_sensitivity(x[0], x[1], x[2], o)
+    })
+}
 
 #[pyfunction]
 fn batch_align_vectors_primary(
@@ -303,7 +482,7 @@ fn batch_align_vectors_primary(
     primary: usize,
     out: &Bound<'_, PyAny>,
 ) -> PyResult<()> {
-    dispatch!(py, [a, b, weights], out, |x, o| {
+    dispatch_into!(py, [a, b, weights], out, |x, o| {
         armillary_core::batch::align::align_vectors_primary(x[0], x[1], x[2], primary, o)
     })
 }
@@ -318,7 +497,7 @@ fn batch_matrix_to_quat_orthogonalized(
     out: &Bound<'_, PyAny>,
 ) -> PyResult<Option<usize>> {
     let mut bad = None;
-    dispatch!(py, [m], out, |x, o| {
+    dispatch_into!(py, [m], out, |x, o| {
         match armillary_core::batch::align::matrix_to_quat_orthogonalized(x[0], o) {
             Err(BatchError {
                 index: Some(i),
