@@ -89,6 +89,9 @@ impl PyQuaternion {
         Ok(w(uq::angle_axis(angle, a)))
     }
     /// `Quaternion.LookRotation(forward, upwards)`: +Z along forward, +Y toward upwards.
+    /// A (near) zero forward, `|forward| < 1e-5`, gives the identity; forward parallel to
+    /// upwards (the sine of their angle below 1e-5) or a zero upwards gives
+    /// `from_to_rotation((0, 0, 1), forward)` (spec §2.11 model).
     #[staticmethod]
     #[pyo3(signature = (forward, upwards = None))]
     fn look_rotation(
@@ -105,6 +108,8 @@ impl PyQuaternion {
         Ok(w(uq::look_rotation(f, u)))
     }
     /// `Quaternion.FromToRotation(from, to)`: the shortest arc from one direction to another.
+    /// A (near) zero vector, `|v| ≤ 1e-15`, gives the identity; opposite directions give
+    /// 180° about an axis perpendicular to `from_direction` (spec §2.12 model).
     #[staticmethod]
     fn from_to_rotation(
         from_direction: &Bound<'_, PyAny>,
