@@ -45,6 +45,26 @@ qn = _opt("quaternionic")
 glm = _opt("glm")
 
 
+def best_interleaved(calls: list[Callable[[], Any]], n: int, budget: float = 0.8) -> list[float]:
+    """Best time per element (ns) of each call, timed in alternating rounds, so that an op
+    and its floor see the same states of this VM's memory bandwidth (which drifts by up to
+    2x within minutes: a floor measured apart from its op made ratios of 0.5 or 3)."""
+    for f in calls:
+        f()
+    times: list[list[float]] = [[] for _ in calls]
+    start = time.perf_counter()
+    while True:
+        for f, ts in zip(calls, times):
+            t0 = time.perf_counter()
+            f()
+            ts.append(time.perf_counter() - t0)
+        if len(times[0]) >= 3 and time.perf_counter() - start > budget:
+            break
+        if len(times[0]) >= 200:
+            break
+    return [min(ts) / n * 1e9 for ts in times]
+
+
 def best(f: Callable[[], Any], n: int, budget: float = 0.4) -> float:
     """Best time per element (ns) of f over repeats within a time budget."""
     f()
@@ -162,7 +182,7 @@ def to_wxyz(q: np.ndarray) -> np.ndarray:
 # ------------------------------------------------------------------ the table
 
 
-def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float]) -> None:
+def run(n: int, dtype: type, rows: list[list[str]]) -> None:
     rng = np.random.default_rng(0)
     q = rng.normal(size=(n, 4))
     q /= np.linalg.norm(q, axis=1, keepdims=True)
@@ -178,35 +198,30 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
     f64 = dtype == np.float64
     item = np.dtype(dtype).itemsize
 
-    def one_or_two_threads(call: Callable[[slice], Any], length: int) -> float:
-        # best of `call` over the whole range and over its two halves in two threads (NumPy
-        # releases the GIL), as armillary's kernels use both cores
+    def halves(call: Callable[[slice], Any], length: int) -> list[Callable[[], Any]]:
+        # `call` over the whole range, and over its two halves in two threads (NumPy
+        # releases the GIL), as armillary's kernels use both cores; the floor is the better
         h = length // 2
-        one = best(lambda: call(slice(0, length)), n)
-        two = best(lambda: list(_POOL.map(call, [slice(0, h), slice(h, length)])), n)
-        return min(one, two)
+        return [
+            lambda: call(slice(0, length)),
+            lambda: list(_POOL.map(call, [slice(0, h), slice(h, length)])),
+        ]
 
-    def floor(nbytes_per_elem: int) -> float:
+    def floor_calls(nbytes_per_elem: int) -> list[Callable[[], Any]]:
         # An op that reads r and writes w bytes per element moves r + w bytes; so does a
         # copy of (r + w) / 2 bytes (it reads and writes that many).
-        key = nbytes_per_elem * n
-        if key not in floor_cache:
-            src = np.ones(key // 16, np.float64)
-            dst = np.empty_like(src)
-            floor_cache[key] = one_or_two_threads(lambda s: np.copyto(dst[s], src[s]), len(src))
-        return floor_cache[key]
+        src = np.ones(nbytes_per_elem * n // 16, np.float64)
+        dst = np.empty_like(src)
+        return halves(lambda s: np.copyto(dst[s], src[s]), len(src))
 
-    def streams_floor(nbytes_per_elem: int) -> float:
+    def streams_floor_calls(nbytes_per_elem: int) -> list[Callable[[], Any]]:
         # Three streams (two read, one written) of as many bytes in all as a two-input op
         # moves: np.add(a, b, out=c) on three equal float64 arrays. On this VM three streams
         # move more slowly than the copy's two, so the copy floor alone flatters no kernel
         # with two inputs.
-        key = -nbytes_per_elem * n  # its own entries in the floor cache
-        if key not in floor_cache:
-            a, b = np.ones(nbytes_per_elem * n // 24), np.ones(nbytes_per_elem * n // 24)
-            c = np.empty_like(a)
-            floor_cache[key] = one_or_two_threads(lambda s: np.add(a[s], b[s], out=c[s]), len(a))
-        return floor_cache[key]
+        a, b = np.ones(nbytes_per_elem * n // 24), np.ones(nbytes_per_elem * n // 24)
+        c = np.empty_like(a)
+        return halves(lambda s: np.add(a[s], b[s], out=c[s]), len(a))
 
     qw, pw = (to_wxyz(q), to_wxyz(p)) if nq else (None, None)
     ops: list[tuple[str, Callable[[], Any], Callable[[np.ndarray], None], dict[str, Callable[[], Any]], int | None, np.ndarray | None]] = []  # fmt: skip
@@ -357,14 +372,28 @@ def run(n: int, dtype: type, rows: list[list[str]], floor_cache: dict[int, float
         for pn, pf in peers.items():
             check(pf())
         ta = best(arm, n)
-        tout = best(lambda: arm_out(name, arm, out), n) if out is not None else float("nan")
+        fl = sfl = ""
+        if out is None:
+            tout = float("nan")
+        elif stream:
+            calls = [lambda: arm_out(name, arm, out)] + floor_calls(stream)
+            if name in two_inputs:
+                calls += streams_floor_calls(two_inputs[name])
+            if n >= 10**6:
+                # streaming from L3 or DRAM: out= and its floors in alternating rounds
+                tout, *floors = best_interleaved(calls, n)
+            else:
+                # cache-resident: each alone (alternating would evict the op's arrays)
+                tout, *floors = [best(c, n) for c in calls]
+            fl = f"{min(floors[:2]):.2f}"
+            sfl = f"{min(floors[2:]):.2f}" if name in two_inputs else ""
+        else:
+            tout = best(lambda: arm_out(name, arm, out), n)
         times = {pn: best(pf, n) for pn, pf in peers.items()}
         for pn, tp in times.items():
             _RATES[(np.dtype(dtype).name, name, pn)] = tp
         fastest = min(times, key=times.__getitem__) if times else "-"
         ratio = f"{times[fastest] / ta:.1f}x" if times else "-"
-        fl = f"{floor(stream):.2f}" if stream else ""
-        sfl = f"{streams_floor(two_inputs[name]):.2f}" if name in two_inputs else ""
         rows.append(
             [
                 f"{n:.0e}",
@@ -442,7 +471,7 @@ def main() -> None:
     for n in sizes:
         for dtype in (np.float64, np.float32):
             rows: list[list[str]] = []
-            run(n, dtype, rows, {})
+            run(n, dtype, rows)
     print("\nscalar call latency (ns/call): op | armillary | PyGLM | PyGLM/armillary")
     for r in scalar_table():
         print(" | ".join(r))

@@ -55,18 +55,20 @@ fn decide(py: Python<'_>, ty: *mut ffi::PyTypeObject) -> PyResult<bool> {
     if with_head.checked_sub(bare) != Some(GC_HEAD) {
         return Ok(false);
     }
-    // SAFETY: `ty` is a live, ready type; the probe is a zeroed block of its size behind
-    // a zeroed head, initialised by `PyObject_Init` (type, reference count, the type's
-    // reference), inspected by the GC's public predicates, and freed as `free_own_head`
-    // frees (after giving the type's reference back) without ever being seen by Python.
+    // SAFETY: `ty` is a live, ready type whose slots are still PyO3's; the probe is a
+    // zeroed block of its size behind a zeroed head, initialised by `PyObject_Init` (type,
+    // reference count, the type's reference), inspected by the GC's public predicates and
+    // released through the ordinary path (`Py_DECREF`: PyO3's dealloc, which gives the
+    // type's reference back, then `PyObject_GC_Del`, which frees the block from its start
+    // two words before the object: the layout just checked). The contents are zero, a
+    // valid value with nothing to drop.
     unsafe {
         let obj = alloc_own_head(ty);
         if obj.is_null() {
             return Err(PyErr::fetch(py));
         }
         let sound = ffi::PyObject_GC_IsTracked(obj) == 0 && ffi::PyObject_GC_IsFinalized(obj) == 0;
-        free_own_head(obj.cast());
-        ffi::Py_DECREF(ty.cast());
+        ffi::Py_DECREF(obj);
         Ok(sound)
     }
 }
