@@ -379,11 +379,14 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
             calls = [lambda: arm_out(name, arm, out)] + floor_calls(stream)
             if name in two_inputs:
                 calls += streams_floor_calls(two_inputs[name])
-            if n >= 10**6:
-                # streaming from L3 or DRAM: out= and its floors in alternating rounds
+            if n >= 10**7:
+                # from DRAM whatever else runs: out= and its floors in alternating rounds
                 tout, *floors = best_interleaved(calls, n)
             else:
-                # cache-resident: each alone (alternating would evict the op's arrays)
+                # Each alone, the floors right after the op: alternating them would evict
+                # the op's arrays from the cache they fit in (at 10^6, L3: interleaved, op
+                # and floor both ran at DRAM speed), and a floor measured once for the run
+                # drifted with this VM's bandwidth (ratios 0.9 to 2.7 for unchanged kernels).
                 tout, *floors = [best(c, n) for c in calls]
             fl = f"{min(floors[:2]):.2f}"
             sfl = f"{min(floors[2:]):.2f}" if name in two_inputs else ""
@@ -451,8 +454,14 @@ def scalar_table() -> list[list[str]]:
         ]
         cases = [(c[0], c[1], gf) for c, gf in zip(cases, g)]
     for name, a, gf in cases:
-        ta = best(lambda: [a() for _ in range(1000)], 1000)
-        tg = best(lambda: [gf() for _ in range(1000)], 1000) if gf else float("nan")
+        # armillary and PyGLM in alternating rounds (best_interleaved): timed one after the
+        # other, a drift of the machine gave either of them a 1.4x advantage in some runs
+        if gf:
+            ta, tg = best_interleaved(
+                [lambda: [a() for _ in range(1000)], lambda: [gf() for _ in range(1000)]], 1000
+            )
+        else:
+            ta, tg = best(lambda: [a() for _ in range(1000)], 1000), float("nan")
         rows.append([name, f"{ta:.0f}", f"{tg:.0f}", f"{tg / ta:.2f}x"])
     return rows
 

@@ -4,8 +4,11 @@
     python bench/tables.py run1.log run2.log run3.log > tables.md
 
 Each number is the best (lowest ns/element) over the logs given, for armillary and for every
-peer separately; speed-ups and floor ratios are computed from those bests. Rows a log does
-not have (e.g. N = 10^7 from a run without ``--big``) come from the logs that have them.
+peer separately; speed-ups are computed from those bests. Ratios to a floor, and the scalar
+ratios to PyGLM, are computed within each run (the op and its floor, armillary and PyGLM,
+were timed together) and given as the range over the runs: a best op time over a floor
+from another run would mix two states of this VM's memory bandwidth. Rows a log does not
+have (e.g. N = 10^7 from a run without ``--big``) come from the logs that have them.
 """
 
 from __future__ import annotations
@@ -23,6 +26,9 @@ def parse(
     best: dict[Key, dict[str, float]] = defaultdict(dict)
     skipped: dict[Key, set[str]] = defaultdict(set)
     scalar: dict[str, list[float]] = {}
+    global RATIOS, SCALAR_RATIOS
+    RATIOS = defaultdict(lambda: defaultdict(list))
+    SCALAR_RATIOS = defaultdict(list)
     for path in paths:
         in_scalar = False
         for line in open(path, encoding="utf-8"):
@@ -32,6 +38,7 @@ def parse(
                 continue
             if in_scalar and len(cells) == 4:
                 a, g = float(cells[1]), float(cells[2])
+                SCALAR_RATIOS[cells[0]].append(g / a)
                 old = scalar.get(cells[0], [a, g])
                 scalar[cells[0]] = [min(old[0], a), min(old[1], g)]
                 continue
@@ -45,6 +52,12 @@ def parse(
             _keep_min(row, "floor", cells[8])
             if len(cells) == 10:
                 _keep_min(row, "streams floor", cells[9])
+            for name, cell in (
+                ("floor", cells[8]),
+                ("streams floor", cells[9] if len(cells) == 10 else ""),
+            ):
+                if cell and cells[4] not in ("", "nan"):
+                    RATIOS[key][name].append(float(cells[4]) / float(cell))
             for item in cells[5].split():
                 name, value = item.split("=", 1)
                 if value.startswith("skipped"):
@@ -52,6 +65,16 @@ def parse(
                 else:
                     _keep_min(row, name, value)
     return best, skipped, scalar
+
+
+RATIOS: dict[Key, dict[str, list[float]]] = {}
+SCALAR_RATIOS: dict[str, list[float]] = {}
+
+
+def span(values: list[float], suffix: str = "") -> str:
+    """``a`` or ``a–b``: the range of per-run ratios."""
+    lo, hi = min(values), max(values)
+    return f"{lo:.2f}{suffix}" if f"{lo:.2f}" == f"{hi:.2f}" else f"{lo:.2f}–{hi:.2f}{suffix}"
 
 
 def _keep_min(row: dict[str, float], name: str, value: str) -> None:
@@ -91,9 +114,10 @@ def table(
         else:
             fast, speed = "–", "–"
         floor = row.get("floor")
-        fl = (fmt(floor), f"{ao / floor:.2f}") if floor else ("", "")
+        ratios = RATIOS.get((kn, kd, op), {})
+        fl = (fmt(floor), span(ratios["floor"])) if floor else ("", "")
         sfloor = row.get("streams floor")
-        fl += (f"{ao / sfloor:.2f} ({fmt(sfloor)})" if sfloor else "",)
+        fl += (f"{span(ratios['streams floor'])} ({fmt(sfloor)})" if sfloor else "",)
         cells = [op, fmt(a), fmt(ao), peer_text or "–", fast, speed]
         if f64:
             cells.append(f"{peers['scipy'] / a:.1f}x" if "scipy" in peers else "")
@@ -114,10 +138,10 @@ def main() -> None:
                 print(f"\nN = {n}, {dtype}:\n")
                 print("\n".join(table(best, skipped, n, dtype)))
     if scalar:
-        print("\nScalar calls, ns per call (best over the logs):\n")
+        print("\nScalar calls, ns per call (best over the logs; the ratio within each run):\n")
         print("| call | armillary | PyGLM | PyGLM / armillary |\n|---|---|---|---|")
         for name, (a, g) in scalar.items():
-            print(f"| `{name}` | {a:.0f} | {g:.0f} | {g / a:.2f}x |")
+            print(f"| `{name}` | {a:.0f} | {g:.0f} | {span(SCALAR_RATIOS[name], 'x')} |")
 
 
 if __name__ == "__main__":
