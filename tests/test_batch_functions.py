@@ -286,6 +286,49 @@ def test_direct_path_boundaries_keep_the_general_rules() -> None:
     np.testing.assert_array_equal(big[:, ::2], want)
 
 
+def _misaligned(rows: int) -> np.ndarray:
+    raw = np.zeros(8 * 4 * rows + 1, np.uint8)
+    a = raw[1:].view(np.float64).reshape(rows, 4)
+    a[:] = [0.0, 0.0, 0.6, 0.8]
+    assert not a.flags.aligned and a.flags.c_contiguous
+    return a
+
+
+def test_misaligned_arrays_are_computed_not_a_panic() -> None:
+    """A C-contiguous view at an odd byte offset is misaligned: rust-numpy refuses it as a
+    slice (it panicked the direct path, review of session 5); it is copied instead."""
+    from armillary import Rotation
+
+    mis = _misaligned(5)
+    want = np.tile([0.0, 0.0, 0.6, 0.8], (5, 1))
+    np.testing.assert_array_equal(B.quat_normalize(mis), want)
+    out = _misaligned(5)
+    assert B.quat_normalize(want, out=out) is out
+    np.testing.assert_array_equal(out, want)
+    np.testing.assert_allclose(Rotation.from_quat(mis).as_quat(), want)
+    np.testing.assert_allclose(Rotation.from_rotvec(mis[:, :3]).magnitude(), 0.6)
+
+
+def test_out_over_the_same_memory_through_another_object() -> None:
+    """Two `np.frombuffer` views of one buffer have different base objects, which
+    rust-numpy's borrow check does not connect: the address ranges are compared."""
+    buf = bytearray(8 * 4 * 7)
+    a = np.frombuffer(buf, np.float64, count=24).reshape(6, 4)
+    a[:] = unit_quats(6, 60)
+    b = unit_quats(6, 61)
+    want = B.quat_multiply(a.copy(), b)
+    o = np.frombuffer(buf, np.float64, count=24, offset=32).reshape(6, 4)
+    B.quat_multiply(a, b, out=o)
+    np.testing.assert_array_equal(o, want)
+
+
+def test_out_may_be_an_ndarray_subclass(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    q, p = unit_quats(5, 62), unit_quats(5, 63)
+    mm = np.memmap(tmp_path / "out.dat", np.float64, "w+", shape=(5, 4))
+    assert B.quat_multiply(q, p, out=mm) is mm
+    np.testing.assert_array_equal(mm, B.quat_multiply(q, p))
+
+
 def test_integer_input_becomes_float64_bad_dtypes_raise() -> None:
     assert B.quat_to_matrix(np.array([0, 0, 0, 1])).dtype == np.float64
     with pytest.raises(TypeError, match="q"):

@@ -83,3 +83,24 @@ def test_mean_does_not_depend_on_the_weights_scale() -> None:
         assert abs(abs(np.dot(got, want)) - 1.0) < 1e-14, s
     lone = r.mean([0.0, 0.0, 0.0, 0.0, 1e-300]).as_quat()
     assert abs(abs(np.dot(lone, r[4].as_quat())) - 1.0) < 1e-14
+
+
+def test_edges_of_the_range() -> None:
+    """The top binade, an inverse near underflow, rows of different scales and vector sets of
+    opposite scales (review of session 5)."""
+    from armillary import Rotation
+
+    big = np.finfo(np.float64).max
+    assert Vector3(big, 0.0, 0.0).magnitude == big
+    np.testing.assert_array_equal(batch.quat_normalize([big, 0, 0, 0]), [1.0, 0, 0, 0])
+    r = Quaternion(1e308, 1e308, 0.0, 0.0).reciprocal()
+    assert r.x < 0 and r.x == pytest.approx(-5e-309, rel=1e-3)
+    inv = np.asarray(Matrix4x4.scale((1e-120, 1e-120, 1e-120)).inverse)
+    np.testing.assert_allclose(inv.diagonal(), [1e120, 1e120, 1e120, 1.0])
+    rng = np.random.default_rng(3)
+    a = rng.normal(size=(5, 3))
+    b = Rotation.random(rng=4).apply(a)
+    r0, _ = Rotation.align_vectors(b, a)
+    for sa, sb in [(1e100, 1e-100), (1e-100, 1e100), (1e150, 1e-150)]:
+        r1, _ = Rotation.align_vectors(b * sa, a * sb)
+        assert abs(abs(r1.as_quat() @ r0.as_quat()) - 1) < 1e-14, (sa, sb)

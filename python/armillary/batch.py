@@ -150,7 +150,7 @@ def _contiguous(a: np.ndarray, dtype: np.dtype) -> np.ndarray:
     """``a`` as a C-contiguous native array of ``dtype``, keeping its shape (also 0-d, which
     ``np.ascontiguousarray`` would make 1-d)."""
     c = np.asarray(a, dtype=dtype)
-    return c if c.flags.c_contiguous else c.copy(order="C")
+    return c if c.flags.c_contiguous and c.flags.aligned else c.copy(order="C")
 
 
 def _run(
@@ -205,12 +205,19 @@ def _run(
             c = _contiguous(np.broadcast_to(a, full + trailing), dtype)
         inputs.append(c)
     direct = (
-        out is not None and out.flags.c_contiguous and out.flags.writeable and out.dtype.isnative
+        type(out) is np.ndarray  # a subclass (memmap, masked) is filled from a temporary
+        and out.flags.c_contiguous
+        and out.flags.aligned
+        and out.flags.writeable
+        and out.dtype.isnative
     )
     target = out if (direct and out is not None) else np.empty(out_shape, dtype)
     inputs = [c.copy() if np.may_share_memory(c, target) else c for c in inputs]
-    if kernel(*inputs, target) is None:  # prepared arrays always take the direct path
-        raise RuntimeError("armillary.batch: the kernel refused prepared arrays (a bug)")
+    if kernel(*inputs, target) is None:  # prepared arrays take the direct path, unless
+        raise RuntimeError(  # another thread's call is writing one of them as its out=
+            "armillary.batch: an input or out is being written by another call at the "
+            "same time (a data race in the caller), or the prepared arrays were refused"
+        )
     if out is not None and target is not out:
         out[...] = target
         return out

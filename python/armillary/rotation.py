@@ -92,7 +92,8 @@ def _normalized(q: np.ndarray) -> np.ndarray:
     if not s.min() > 0:  # zero or NaN (min propagates NaN), as scipy
         raise ValueError("Found zero norm quaternions in `quat`.")
     out = np.empty(q.shape)
-    _core.batch_quat_normalize(q, out)
+    if _core.batch_quat_normalize(q, out) is None:  # e.g. a misaligned view: the general path
+        out = batch.quat_normalize(q)
     if s.max() == np.inf:
         infinite = np.isinf(s)
         with np.errstate(invalid="ignore"):
@@ -642,8 +643,11 @@ class Rotation:
         # and b and under scaling of w, so far-out magnitudes are brought near 1 by powers
         # of two (exact); rssd and the sensitivity matrix are scaled back (× 2^(ea + ew/2),
         # × 2^(-2 ea); the latter does not depend on the scale of w).
-        largest = max(float(np.max(np.abs(x), initial=0.0)) for x in (a2, b2))
-        ea = _pow2_rescale(largest)
+        # one common factor (rssd needs it) chosen for the products a bᵀ: the geometric
+        # mean of the two sides' sizes, so that a = 1e100 against b = 1e-100 is not scaled
+        # (each side alone would underflow the other)
+        ma, mb = (float(np.max(np.abs(x), initial=0.0)) for x in (a2, b2))
+        ea = _pow2_rescale(np.sqrt(ma) * np.sqrt(mb))
         ew = _pow2_rescale(float(np.max(w, initial=0.0, where=np.isfinite(w))), even=True)
         if ea:
             a2, b2 = np.ldexp(a2, -ea), np.ldexp(b2, -ea)
@@ -660,7 +664,8 @@ class Rotation:
         _core.batch_align_vectors_with_sensitivity(a2, b2, w, out)
         if ea or ew:
             out[4] = np.ldexp(out[4], ea + ew // 2)
-            out[6:] = np.ldexp(out[6:], -2 * ea)
+            with np.errstate(over="ignore"):  # inf where the sensitivity itself is beyond range
+                out[6:] = np.ldexp(out[6:], -2 * ea)
         if out[5] != 0:
             warnings.warn(
                 "Optimal rotation is not uniquely or poorly defined for the given sets of vectors.",

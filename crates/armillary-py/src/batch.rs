@@ -108,18 +108,38 @@ where
             _ => return Ok(None),
         },
     };
-    let slices = from
-        .iter()
-        .map(|f| match *f {
-            Ok(i) => arrays[i].as_slice().expect("C-contiguous, checked"),
+    // (`as_slice` also refuses a misaligned buffer, e.g. a view at an odd byte offset)
+    let mut slices = Vec::with_capacity(from.len());
+    for f in &from {
+        slices.push(match *f {
+            Ok(i) => match arrays[i].as_slice() {
+                Ok(x) => x,
+                Err(_) => return Ok(None),
+            },
             Err(k) => &numbers[k][..],
-        })
-        .collect::<Vec<&[T]>>();
-    // fails for a read-only `out` or one overlapping an input (borrowed above)
+        });
+    }
+    // fails for a read-only `out` or one that rust-numpy sees overlap an input (borrowed
+    // above: views of one base array)
     let Ok(mut w) = target.try_readwrite() else {
         return Ok(None);
     };
-    let o = w.as_slice_mut().expect("C-contiguous, checked");
+    let Ok(o) = w.as_slice_mut() else {
+        return Ok(None);
+    };
+    // Arrays over the same memory with different base objects (two `np.frombuffer` of one
+    // buffer) are not seen by the borrow check: compare the address ranges.
+    let span = |x: &[T]| {
+        let p = x.as_ptr() as usize;
+        p..p + core::mem::size_of_val(x)
+    };
+    let out_span = span(o);
+    if slices.iter().any(|x| {
+        let r = span(x);
+        r.start < out_span.end && out_span.start < r.end
+    }) {
+        return Ok(None);
+    }
     if o.len() < SMALL {
         // releasing and re-taking the GIL costs more than a small kernel
         kernel(&slices, o).map_err(batch_error)?;
@@ -163,20 +183,28 @@ where
             })
         })
         .collect::<PyResult<Vec<_>>>()?;
+    // a misaligned or non-contiguous input is copied (Rotation passes what NumPy made)
+    let copies: Vec<Option<Vec<T>>> = arrays
+        .iter()
+        .map(|a| match a.as_slice() {
+            Ok(_) => None,
+            Err(_) => Some(a.as_array().iter().copied().collect()),
+        })
+        .collect();
     let slices = arrays
         .iter()
-        .zip(inputs)
-        .map(|(a, (_, name))| {
-            a.as_slice()
-                .map_err(|_| PyValueError::new_err(format!("{name} must be C-contiguous")))
+        .zip(&copies)
+        .map(|(a, c)| match c {
+            Some(c) => c.as_slice(),
+            None => a.as_slice().unwrap_or(&[]),
         })
-        .collect::<PyResult<Vec<&[T]>>>()?;
+        .collect::<Vec<&[T]>>();
     let mut w = out
         .try_readwrite()
         .map_err(|_| PyValueError::new_err("out must be writeable and not alias an input"))?;
     let o = w
         .as_slice_mut()
-        .map_err(|_| PyValueError::new_err("out must be C-contiguous"))?;
+        .map_err(|_| PyValueError::new_err("out must be C-contiguous and aligned"))?;
     if o.len() < SMALL {
         kernel(&slices, o).map_err(batch_error)
     } else {

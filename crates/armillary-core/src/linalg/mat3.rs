@@ -132,11 +132,25 @@ impl<T: Real> Mat3<T> {
     #[cold]
     #[inline(never)]
     fn inverse_scaled(&self) -> Option<Self> {
-        let (m, s) = super::scaled_down(self.m)?;
-        let r = Self { m }.inverse_in_range()?;
-        let r = Self {
-            m: r.m.map(|e| e / s),
-        };
+        // Rows equilibrated by powers of two, D M with D = diag(1/sᵢ) (exact):
+        // M⁻¹ = (D M)⁻¹ D, column j of (D M)⁻¹ divided by s_j. This covers a uniform scale
+        // and rows of different scales (a 1e-120 scale beside the homogeneous 1).
+        let mut rows = [[T::zero(); 3]; 3];
+        let mut s = [T::one(); 3];
+        for (i, (row, si)) in rows.iter_mut().zip(s.iter_mut()).enumerate() {
+            let (r, scale) = super::scaled_down(self.row(i).to_array())?;
+            *row = r;
+            *si = scale;
+        }
+        let inv = Self::from_rows(rows).inverse_in_range()?;
+        let mut out = [[T::zero(); 3]; 3];
+        for (i, row) in out.iter_mut().enumerate() {
+            let r = inv.row(i).to_array();
+            for (j, x) in row.iter_mut().enumerate() {
+                *x = r[j] / s[j];
+            }
+        }
+        let r = Self::from_rows(out);
         r.is_finite().then_some(r)
     }
     /// Element-wise scaling.

@@ -35,11 +35,17 @@ pub(crate) fn max_abs<T: Real, const N: usize>(c: [T; N]) -> T {
     big
 }
 
-/// The power of two `2^⌊log₂ big⌋` for a finite `big > 0` (within a factor 2 of `big`:
-/// `big / s` is in [1, 4) even where `log₂` rounds across an integer). Dividing by it is
-/// exact.
+/// The power of two `2^⌊log₂ big⌋` for a finite `big > 0`, within a factor 2 of `big`
+/// either way (`log₂` may round across an integer; in the top binade, where `2^1024` would
+/// overflow, the power below is taken). Dividing by it is exact.
 pub(crate) fn pow2_scale<T: Real>(big: T) -> T {
-    big.log2().floor().exp2()
+    let e = big.log2().floor();
+    let s = e.exp2();
+    if s.is_finite() {
+        s
+    } else {
+        (e - T::one()).exp2()
+    }
 }
 
 /// `sqrt(Σ cᵢ²)` scaled by [`pow2_scale`] of the largest component: for the sums of
@@ -147,6 +153,25 @@ mod tests {
         let singular =
             Mat3::from_rows([[1e200, 2e200, 0.0], [2e200, 4e200, 0.0], [0.0, 0.0, 1e200]]);
         assert!(singular.try_inverse().is_none());
+    }
+
+    /// The top binade (`log₂` rounds to 1024 there), a quaternion whose inverse is
+    /// subnormal, and a matrix whose rows have different scales (review, session 5).
+    #[test]
+    fn edges_of_the_range() {
+        let max = f64::MAX;
+        assert_eq!(Vec3::new(max, 0.0, 0.0).length(), max);
+        assert_eq!(
+            Quat::new(max, 0.0, 0.0, 0.0).try_normalize(),
+            Some(Quat::new(1.0, 0.0, 0.0, 0.0))
+        );
+        assert_eq!(Vec3::new(f32::MAX, 0.0, 0.0).length(), f32::MAX);
+        let q = Quat::new(1e308, 1e308, 0.0, 0.0_f64);
+        let r = q.try_inverse().unwrap();
+        assert!(((r.x / -5e-309) - 1.0).abs() < 1e-3, "{r:?}"); // subnormal: few digits
+        let m = Mat3::from_rows([[1e-120, 0.0, 0.0], [0.0, 1e-120, 0.0], [0.0, 0.0, 1.0_f64]]);
+        let inv = m.try_inverse().unwrap();
+        assert_eq!((inv.get(0, 0), inv.get(2, 2)), (1e120, 1.0));
     }
 
     #[test]

@@ -121,8 +121,12 @@ impl<T: Real> Quat<T> {
         }
         let (c, m) = super::scaled_down(self.to_array())?;
         let q = Self::from_array(c);
-        let r = q.conjugate() * (T::one() / (q.norm_squared() * m));
-        r.is_finite().then_some(r)
+        // (q'* / |q'|²) / m, in this order: |q'|² m overflows for |q| near the largest float
+        let r = (q.conjugate() * (T::one() / q.norm_squared()))
+            .to_array()
+            .map(|x| x / m);
+        let r = Self::from_array(r);
+        (r.is_finite() && super::max_abs(r.to_array()) > T::zero()).then_some(r)
     }
     /// `q / |q|`, or `None` when `q` is zero or not finite (extreme components are scaled
     /// first, as in [`Quat::try_inverse`]).
