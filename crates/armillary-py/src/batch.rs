@@ -244,6 +244,21 @@ macro_rules! dispatch {
     }};
 }
 
+/// `kernel(x[0], x[1], …, o)`: the input slices `x` bound to the names `inp…` in order.
+macro_rules! by_position {
+    ($kernel:path, $x:ident, $o:ident, [$($inp:ident),*]) => {{
+        #[allow(unused_assignments, unused_mut)]
+        let mut k = 0usize;
+        $(let $inp = $x[k]; k += 1;)*
+        let _ = k;
+        $kernel($($inp,)* $o)
+    }};
+}
+
+/// The return type of the element-wise kernels: `out` (allocated if not given), or `None`
+/// for the general path (see [`run`]).
+type Fast<'py> = PyResult<Option<Bound<'py, PyAny>>>;
+
 /// Declares a `batch_<name>(inputs..., out)` pyfunction over a kernel taking the input
 /// slices in order and then `out`, with the inputs' and the output's trailing shapes.
 macro_rules! simple {
@@ -254,16 +269,10 @@ macro_rules! simple {
             py: Python<'py>,
             $($inp: Bound<'py, PyAny>,)*
             out: Option<Bound<'py, PyAny>>,
-        ) -> PyResult<Option<Bound<'py, PyAny>>> {
-            #[allow(unused_assignments, unused_mut)]
-            {
-                dispatch!(py, [$($inp: $shape),*], out.as_ref(), $out_shape, |x, o| {
-                    let mut k = 0usize;
-                    $(let $inp = x[k]; k += 1;)*
-                    let _ = k;
-                    $kernel($($inp,)* o)
-                })
-            }
+        ) -> Fast<'py> {
+            dispatch!(py, [$($inp: $shape),*], out.as_ref(), $out_shape, |x, o| {
+                by_position!($kernel, x, o, [$($inp),*])
+            })
         }
     };
 }
@@ -290,29 +299,24 @@ simple!(batch_quat_from_mrp, br::quat_from_mrp, [mrp: V] -> Q);
 simple!(batch_quat_as_mrp, br::quat_as_mrp, [q: Q] -> V);
 simple!(batch_quat_magnitude, br::quat_magnitude, [q: Q] -> NUM);
 simple!(batch_quat_canonical, br::quat_canonical, [q: Q] -> Q);
-/// `quat_mean` over groups of rows (`armillary.Rotation.mean`).
-#[pyfunction]
-fn batch_quat_mean(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    weights: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch_into!(py, [q, weights], out, |x, o| bm::quat_mean(x[0], x[1], o))
+/// Declares a `batch_<name>(inputs..., out)` pyfunction over a grouped kernel (taking the
+/// input slices in order and then `out`), run by the strict [`run_into`].
+macro_rules! strict {
+    ($name:ident, $kernel:path, [$($inp:ident),*]) => {
+        #[pyfunction]
+        fn $name(
+            py: Python<'_>,
+            $($inp: &Bound<'_, PyAny>,)*
+            out: &Bound<'_, PyAny>,
+        ) -> PyResult<()> {
+            dispatch_into!(py, [$($inp),*], out, |x, o| by_position!($kernel, x, o, [$($inp),*]))
+        }
+    };
 }
-/// `align_vectors` of one set of vector pairs.
-#[pyfunction]
-fn batch_align_vectors(
-    py: Python<'_>,
-    a: &Bound<'_, PyAny>,
-    b: &Bound<'_, PyAny>,
-    weights: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch_into!(py, [a, b, weights], out, |x, o| bm::align_vectors(
-        x[0], x[1], x[2], o
-    ))
-}
+
+// means over groups of rows and the alignment of one set of vector pairs (Rotation)
+strict!(batch_quat_mean, bm::quat_mean, [q, weights]);
+strict!(batch_align_vectors, bm::align_vectors, [a, b, weights]);
 
 /// Davenport angles of quaternions about (per-row) axes (`armillary.Rotation.as_davenport`).
 #[pyfunction]
@@ -327,10 +331,6 @@ fn batch_quat_to_davenport(
         x[0], x[1], extrinsic, o
     ))
 }
-
-/// The return type of the element-wise kernels: `out` (allocated if not given), or `None`
-/// for the general path (see [`run`]).
-type Fast<'py> = PyResult<Option<Bound<'py, PyAny>>>;
 
 #[pyfunction]
 #[pyo3(signature = (angles, seq, degrees, out = None))]
@@ -487,19 +487,11 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
 // ------------------------------------------------------------------ fitting rotations
 // (armillary_core::batch::align: Wahba's problem and the nearest rotation to a matrix)
 
-/// `align_vectors` with the sensitivity matrix (`armillary.Rotation.align_vectors`).
-#[pyfunction]
-fn batch_align_vectors_with_sensitivity(
-    py: Python<'_>,
-    a: &Bound<'_, PyAny>,
-    b: &Bound<'_, PyAny>,
-    weights: &Bound<'_, PyAny>,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch_into!(py, [a, b, weights], out, |x, o| {
-        armillary_core::batch::align::align_vectors_with_sensitivity(x[0], x[1], x[2], o)
-    })
-}
+strict!(
+    batch_align_vectors_with_sensitivity,
+    armillary_core::batch::align::align_vectors_with_sensitivity,
+    [a, b, weights]
+);
 
 #[pyfunction]
 fn batch_align_vectors_primary(
