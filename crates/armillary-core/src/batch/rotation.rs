@@ -291,11 +291,18 @@ impl<T: Real> RowKernel<[T; 4], T, 9> for QuatToMatrix {
     #[inline(always)]
     fn slow(&self, a: [T; 4]) -> crate::Result<[T; 9]> {
         let q = q4(a);
-        match q.to_rotation_mat3() {
-            Some(m) => Ok(mat3_to_row(&m)),
-            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
-            None => Err(Error::ZeroLength { arg: "q" }),
-        }
+        checked_quat(q, q.to_rotation_mat3().map(|m| mat3_to_row(&m)))
+    }
+}
+
+/// The checked result of a function of the quaternion `q` that has none (`None`) for the
+/// zero or a non-finite quaternion: `NonFinite` (the NaN row) or `ZeroLength` for `q`.
+#[inline(always)]
+fn checked_quat<T: Real, const N: usize>(q: Quat<T>, r: Option<[T; N]>) -> crate::Result<[T; N]> {
+    match r {
+        Some(r) => Ok(r),
+        None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
+        None => Err(Error::ZeroLength { arg: "q" }),
     }
 }
 
@@ -315,11 +322,7 @@ impl<T: Real> RowKernel<[T; 4], T, 4> for QuatNormalize {
     #[inline(always)]
     fn slow(&self, a: [T; 4]) -> crate::Result<[T; 4]> {
         let q = q4(a);
-        match q.try_normalize() {
-            Some(r) => Ok(r.to_array()),
-            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
-            None => Err(Error::ZeroLength { arg: "q" }),
-        }
+        checked_quat(q, q.try_normalize().map(Quat::to_array))
     }
 }
 
@@ -337,11 +340,7 @@ impl<T: Real> RowKernel<[T; 4], T, 4> for QuatInverse {
     #[inline(always)]
     fn slow(&self, a: [T; 4]) -> crate::Result<[T; 4]> {
         let q = q4(a);
-        match q.try_inverse() {
-            Some(r) => Ok(r.to_array()),
-            None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
-            None => Err(Error::ZeroLength { arg: "q" }),
-        }
+        checked_quat(q, q.try_inverse().map(Quat::to_array))
     }
 }
 

@@ -109,6 +109,7 @@ impl<T: Real> Mat3<T> {
     ///     .try_inverse()
     ///     .is_none());
     /// ```
+    #[inline]
     pub fn try_inverse(&self) -> Option<Self> {
         match self.inverse_in_range() {
             Some(r) => Some(r),
@@ -132,26 +133,17 @@ impl<T: Real> Mat3<T> {
     #[cold]
     #[inline(never)]
     fn inverse_scaled(&self) -> Option<Self> {
-        // Rows equilibrated by powers of two, D M with D = diag(1/sᵢ) (exact):
-        // M⁻¹ = (D M)⁻¹ D, column j of (D M)⁻¹ divided by s_j. This covers a uniform scale
-        // and rows of different scales (a 1e-120 scale beside the homogeneous 1).
-        let mut rows = [[T::zero(); 3]; 3];
-        let mut s = [T::one(); 3];
-        for (i, (row, si)) in rows.iter_mut().zip(s.iter_mut()).enumerate() {
-            let (r, scale) = super::scaled_down(self.row(i).to_array())?;
-            *row = r;
-            *si = scale;
-        }
-        let inv = Self::from_rows(rows).inverse_in_range()?;
-        let mut out = [[T::zero(); 3]; 3];
-        for (i, row) in out.iter_mut().enumerate() {
-            let r = inv.row(i).to_array();
-            for (j, x) in row.iter_mut().enumerate() {
-                *x = r[j] / s[j];
-            }
-        }
-        let r = Self::from_rows(out);
-        r.is_finite().then_some(r)
+        let rows = [
+            self.row(0).to_array(),
+            self.row(1).to_array(),
+            self.row(2).to_array(),
+        ];
+        let inv = super::equilibrated_inverse(rows, |r| {
+            Self::from_rows(r)
+                .inverse_in_range()
+                .map(|m| core::array::from_fn(|k| m.row(k).to_array()))
+        })?;
+        Some(Self::from_rows(inv))
     }
     /// Element-wise scaling.
     pub fn scale(&self, s: T) -> Self {

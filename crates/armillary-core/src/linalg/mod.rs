@@ -11,7 +11,9 @@ mod vec4;
 
 pub use mat3::Mat3;
 pub use mat4::Mat4;
-pub(crate) use norm::{max_abs, pow2_scale, scaled_down, scaled_norm, squares_in_range};
+pub(crate) use norm::{
+    equilibrated_inverse, max_abs, norm_of, pow2_scale, scaled_down, squares_in_range,
+};
 pub use quat::Quat;
 pub use vec3::Vec3;
 pub use vec4::Vec4;

@@ -22,6 +22,44 @@ pub(crate) fn squares_in_range<T: Real>(n2: T) -> bool {
     n2.is_finite() && n2 > T::min_positive_value() / T::EPS
 }
 
+/// The Euclidean norm of `c` given its sum of squares `n2` (computed by the caller in
+/// its own order, so that ordinary inputs keep their bits): `sqrt(n2)` when
+/// [`squares_in_range`], else [`scaled_norm`].
+#[inline(always)]
+pub(crate) fn norm_of<T: Real, const N: usize>(n2: T, c: [T; N]) -> T {
+    if squares_in_range(n2) {
+        n2.sqrt()
+    } else {
+        scaled_norm(c)
+    }
+}
+
+/// The inverse of the `N`×`N` matrix of `rows` whose determinant left the normal range,
+/// by `invert` (an adjugate inverse that refuses a determinant outside it) on the rows
+/// equilibrated by powers of two: `D M` with `D = diag(1/sᵢ)` (exact), `M⁻¹ = (D M)⁻¹ D`,
+/// column `j` of `(D M)⁻¹` divided by `s_j`. This covers a uniform scale and rows of
+/// different scales (a 1e-120 scale beside the homogeneous 1). `None` for a zero or
+/// non-finite row, a matrix still singular, or an inverse beyond the finite range.
+pub(crate) fn equilibrated_inverse<T: Real, const N: usize>(
+    rows: [[T; N]; N],
+    invert: impl FnOnce([[T; N]; N]) -> Option<[[T; N]; N]>,
+) -> Option<[[T; N]; N]> {
+    let mut scaled = rows;
+    let mut s = [T::one(); N];
+    for (row, si) in scaled.iter_mut().zip(s.iter_mut()) {
+        let (r, scale) = scaled_down(*row)?;
+        *row = r;
+        *si = scale;
+    }
+    let mut inv = invert(scaled)?;
+    for row in inv.iter_mut() {
+        for (x, sj) in row.iter_mut().zip(s) {
+            *x /= sj;
+        }
+    }
+    inv.iter().flatten().all(|x| x.is_finite()).then_some(inv)
+}
+
 /// The largest `|cᵢ|`, NaN when a component is NaN.
 #[inline]
 pub(crate) fn max_abs<T: Real, const N: usize>(c: [T; N]) -> T {

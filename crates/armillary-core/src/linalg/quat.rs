@@ -82,12 +82,7 @@ impl<T: Real> Quat<T> {
     /// extreme components (`linalg/norm.rs`).
     #[inline(always)]
     pub fn norm(self) -> T {
-        let n2 = self.norm_squared();
-        if super::squares_in_range(n2) {
-            n2.sqrt()
-        } else {
-            super::scaled_norm(self.to_array())
-        }
+        super::norm_of(self.norm_squared(), self.to_array())
     }
     /// `sqrt(x² + y² + z² + w²)` as written, without [`Quat::norm`]'s range check: for
     /// branch-free kernels over quaternions of about unit size (sums and differences of

@@ -96,12 +96,7 @@ impl<T: Real> Vec3<T> {
     /// ```
     #[inline(always)]
     pub fn length(self) -> T {
-        let n2 = self.length_squared();
-        if super::squares_in_range(n2) {
-            n2.sqrt()
-        } else {
-            super::scaled_norm(self.to_array())
-        }
+        super::norm_of(self.length_squared(), self.to_array())
     }
     /// Component-wise product (Unity's `Vector3.Scale`).
     #[inline(always)]

@@ -152,6 +152,7 @@ pub fn inverse<T: Real>(m: &Mat4<T>) -> Mat4<T> {
 /// let s = scale(Vec3::new(1.0, 1.0, 0.0_f64));
 /// assert_eq!(inverse3d_affine(&s), (false, s));
 /// ```
+#[inline]
 pub fn inverse3d_affine<T: Real>(m: &Mat4<T>) -> (bool, Mat4<T>) {
     match m.upper3().try_inverse() {
         Some(ai) => {
