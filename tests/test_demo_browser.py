@@ -1,7 +1,9 @@
 """``armillary demo`` in a real browser: Debian's Chromium driven by Playwright.
 
 The demo runs in-process on a free port (its animation thread and viser's server threads);
-the page is the real viser client. Screenshots go to ``artifacts/screenshots/``.
+each page is a real viser client with its own demo (:class:`ClientView`), found on the
+server by the client id that appeared when the page connected. Screenshots go to
+``artifacts/screenshots/``.
 
 Skipped only when Chromium (or Playwright) is missing and ``CI`` is not set; in CI a
 missing browser fails.
@@ -24,17 +26,8 @@ import pytest
 
 import armillary as am
 from armillary.convert import fmt, fmt_matrix, fmt_vec
+from armillary.viewer.screenshots import CHROMIUM, CHROMIUM_FLAGS, dismiss_notices, shoot_labs
 
-CHROMIUM = "/usr/bin/chromium"
-FLAGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--use-angle=swiftshader",
-]
 SHOTS = Path(__file__).resolve().parent.parent / "artifacts" / "screenshots"
 IN_CI = bool(os.environ.get("CI"))
 
@@ -69,7 +62,7 @@ def demo():
 
 
 @pytest.fixture(scope="module")
-def page(demo):
+def browser():
     _require(Path(CHROMIUM).exists(), f"{CHROMIUM} is not installed (apt-get install chromium)")
     try:
         from playwright.sync_api import sync_playwright
@@ -77,13 +70,41 @@ def page(demo):
         _require(False, "the playwright client is not installed (pip install playwright)")
     SHOTS.mkdir(parents=True, exist_ok=True)
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
-        pg = browser.new_page(viewport={"width": 1100, "height": 760})
-        pg.set_default_timeout(30_000)
-        pg.goto(demo.url)
-        pg.wait_for_selector("canvas")
-        yield pg
-        browser.close()
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS, headless=True)
+        yield b
+        b.close()
+
+
+def open_tab(browser, demo, width: int = 1280, height: int = 800):
+    """A new browser context (a student's own browser) on the demo: ``(context, page,
+    view)``, ``view`` being the :class:`ClientView` the server made for it."""
+    before = set(demo.views)
+    ctx = browser.new_context(viewport={"width": width, "height": height})
+    pg = ctx.new_page()
+    pg.set_default_timeout(30_000)
+    pg.goto(demo.url)
+    new = _poll(lambda: set(demo.views) - before, 60)  # the server built its demo
+    view = demo.views[max(new)]
+    _poll(lambda: _read(pg, "Active lab") == "Scene", 30)
+    dismiss_notices(pg)
+    return ctx, pg, view
+
+
+@pytest.fixture(scope="module")
+def tab(browser, demo):
+    ctx, pg, view = open_tab(browser, demo)
+    yield pg, view
+    ctx.close()
+
+
+@pytest.fixture(scope="module")
+def page(tab):
+    return tab[0]
+
+
+@pytest.fixture(scope="module")
+def view(tab):
+    return tab[1]
 
 
 def _field(page, label: str):
@@ -107,9 +128,8 @@ def _set_number(page, label: str, value: float) -> None:
 def _set_until(page, values: dict[str, float], done, timeout: float = 30.0) -> None:
     """Set the number fields ``values`` and wait until ``done()``. They are set again on
     every try: an Enter lost while the machine is busy, or a last animation frame, must
-    not leave a field elsewhere (CI runs once timed out waiting for a readout). On a
-    timeout the fields' last values are in the message (a CI run of session 4 timed out
-    after 15 s here with nothing to go on; the timeout is now 30 s)."""
+    not leave a field elsewhere. On a timeout the fields' last values are in the message,
+    so that a failure on a loaded machine says where the page was."""
 
     def attempt():
         for label, value in values.items():
@@ -132,6 +152,13 @@ def _lab(page, name: str) -> None:
     _until_reads(page, "Active lab", name)
 
 
+def _click_checkbox(page, label: str) -> None:
+    page.locator(
+        f"xpath=//label[normalize-space(.)='{label}']"
+        "/ancestor::div[contains(@class,'mantine-Flex-root')][1]//input"
+    ).first.click()
+
+
 def _canvas_stats(page) -> tuple[float, int]:
     from PIL import Image
 
@@ -142,6 +169,16 @@ def _canvas_stats(page) -> tuple[float, int]:
     a = a[:, : int(a.shape[1] * 0.6)]
     colours = len(np.unique(a.reshape(-1, 3) // 8, axis=0))
     return float(a.std()), colours
+
+
+def _colour_pixels(page, rgb, tol: int = 40) -> int:
+    """How many pixels of the 3D view (left of the panel) are within ``tol`` of ``rgb``
+    in every channel (lit surfaces vary around their colour)."""
+    from PIL import Image
+
+    a = np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB"), dtype=np.int32)
+    a = a[:, : int(a.shape[1] * 0.6)]
+    return int((np.abs(a - np.asarray(rgb)).max(axis=2) <= tol).sum())
 
 
 def _shot(page, name: str) -> None:
@@ -159,35 +196,32 @@ def test_canvas_renders_the_scene(page):
     assert std > 12 and colours > 60
 
 
-def test_cube_and_sphere_animate(page, demo):
+def test_cube_and_sphere_animate(page, view):
     _lab(page, "Scene")
     _until_reads(page, "Selected object", "Cube")
     a = _poll(lambda: _read(page, "World position"))
     b = _poll(lambda: (v := _read(page, "World position")) != a and v)
     assert a != b  # the Mover moved the Cube
-    demo.labs["Scene"].select("Sphere")
+    view.labs["Scene"].select("Sphere")
     _until_reads(page, "Parent", "Cube")
     s1 = _read(page, "World position")
     s2 = _poll(lambda: (v := _read(page, "World position")) != s1 and v)
     assert s1 != s2  # the Orbit (and its parent) moved the Sphere
     # and the two objects are in different places
-    cube = demo.labs["Scene"].object("Cube").transform.position
-    sphere = demo.labs["Scene"].object("Sphere").transform.position
+    cube = view.labs["Scene"].object("Cube").transform.position
+    sphere = view.labs["Scene"].object("Sphere").transform.position
     assert (cube - sphere).magnitude > 0.5
 
 
-def test_selecting_a_node_shows_its_matrices(page, demo):
+def test_selecting_a_node_shows_its_matrices(page, view):
     _lab(page, "Scene")
-    page.locator(
-        "xpath=//label[normalize-space(.)='Playing']"
-        "/ancestor::div[contains(@class,'mantine-Flex-root')][1]//input"
-    ).first.click()
-    _poll(lambda: not demo.labs["Scene"].playing)
+    _click_checkbox(page, "Playing")
+    _poll(lambda: not view.labs["Scene"].playing)
     # choose the Sphere in the dropdown, through the page
     _field(page, "Selected object").click()
     page.get_by_role("option", name="Sphere", exact=True).click()
     _until_reads(page, "Selected object", "Sphere")
-    sv = demo.labs["Scene"]
+    sv = view.labs["Scene"]
     t = sv.object("Sphere").transform
 
     def matrices_shown():
@@ -207,7 +241,7 @@ def test_selecting_a_node_shows_its_matrices(page, demo):
     _shot(page, "scene_selected")
 
 
-def test_orientation_sliders_drive_the_readouts(page, demo):
+def test_orientation_sliders_drive_the_readouts(page, view):
     _lab(page, "Orientation")
     q = am.Quaternion.euler(30, 60, 45)
     _set_until(
@@ -225,27 +259,40 @@ def test_orientation_sliders_drive_the_readouts(page, demo):
     _shot(page, "orientation")
     # x = 90 is Unity's gimbal lock (intrinsic YXZ, middle angle 90)
     _set_until(page, {"Angle 1": 90}, lambda: _read(page, "Gimbal lock").startswith("LOCKED"), 20.0)
-    assert "Gimbal lock" in page.inner_text("body")
+    body = page.inner_text("body")
+    assert "Gimbal lock" in body
     assert am.gimbal_lock(am.Quaternion.euler(90, 60, 45), "YXZ").locked
+    # Unity's order: the outer ring is y (Angle 2), the inner z (Angle 3); the read-back
+    # zeroes z and gives y the combined turn: (90, 15, 0) for sliders (90, 60, 45)
+    assert "the outer Y ring (Angle 2) and the inner Z ring (Angle 3)" in body
+    back = fmt_vec(am.Quaternion.euler(90, 60, 45).euler_angles, 1).replace("-0.0", "0.0")
+    assert back == "(90.0, 15.0, 0.0)"
+    assert "Read back from the rotation: (90.0, 15.0, 0.0)" in body
+    assert "Angle 3 is set to 0 and Angle 2 carries" in body
+    assert "magenta" in body and "orange" not in body
     _shot(page, "orientation_gimbal_lock")
     # the handedness switch
     page.get_by_role("button", name="Right-handed", exact=True).click()
     _until_reads(page, "Shown in", "Right-handed")
-    assert demo.labs["Orientation"].handed == "right"
+    assert view.labs["Orientation"].handed == "right"
     q = am.Quaternion.euler(90, 60, 45)
     assert _read(page, "Right-handed quaternion") == fmt_vec(am.mirror_quat(q), 6)
+    # the rings keep their colours in the right-handed view (they once turned grey):
+    # at the lock two rings are magenta and the middle one is the x ring's red
+    _poll(lambda: _colour_pixels(page, (230, 40, 220)) > 300, 20)
+    _poll(lambda: _colour_pixels(page, (220, 50, 50)) > 300, 20)
     _shot(page, "orientation_right_handed")
+    view.labs["Orientation"].set_angles((30.0, 60.0, 45.0))
+    for rgb in ((220, 50, 50), (40, 170, 60), (40, 90, 230)):  # x, y and z rings
+        _poll(lambda rgb=rgb: _colour_pixels(page, rgb) > 300, 20)
     page.get_by_role("button", name="Left-handed (Unity)", exact=True).click()
     _until_reads(page, "Shown in", "Left-handed (Unity)")
 
 
-def test_interpolation_lab(page, demo):
+def test_interpolation_lab(page, view):
     _lab(page, "Interpolation")
-    page.locator(
-        "xpath=//label[normalize-space(.)='Animate']"
-        "/ancestor::div[contains(@class,'mantine-Flex-root')][1]//input"
-    ).first.click()
-    _poll(lambda: not demo.labs["Interpolation"].playing)
+    _click_checkbox(page, "Animate")
+    _poll(lambda: not view.labs["Interpolation"].playing)
     from armillary.viewer.interpolation_lab import KEYS, PITFALL
 
     a, b = (am.Quaternion.euler(*k) for k in KEYS[:2])
@@ -259,10 +306,17 @@ def test_interpolation_lab(page, demo):
     p = am.interpolation.euler_interpolation_pitfall(*PITFALL, t=0.25)
     assert _read(page, "Pitfall disagreement (deg)") == fmt(p.disagreement, 4)
     assert p.disagreement > 1  # the pitfall is visible
+    # at t = 1 (the blend halfway): the slide's blended triple and, separately, the
+    # read-back of the same orientation
+    _set_until(page, {"t": 1.0}, lambda: _read(page, "Euler blend from (180,0,180)") != "")
+    _poll(lambda: _read(page, "Euler blend from (180,0,180)") == "(90.00, 0.00, 90.00)")
+    half = am.interpolation.euler_interpolation_pitfall(*PITFALL, t=0.5)
+    assert _read(page, "… read back (180,0,180 blend)") == fmt_vec(half.halfway_b.euler_angles, 2)
+    assert _read(page, "Euler blend from (0,180,0)") == "(0.00, 90.00, 0.00)"
     _shot(page, "interpolation")
 
 
-def test_path_lab(page, demo):
+def test_path_lab(page, view):
     _lab(page, "Path")
     from armillary.viewer.path_lab import CONTROL_POINTS
 
@@ -272,9 +326,347 @@ def test_path_lab(page, demo):
     _poll(lambda: _read(page, "Distance travelled") != d1)  # the follower moves
     pts = np.array(CONTROL_POINTS)
     pts[2] = (0.0, 3.0, 0.0)
-    demo.labs["Path"].move_point(2, pts[2])  # what dragging the gizmo calls
+    view.labs["Path"].move_point(2, pts[2])  # what dragging the gizmo calls
     _until_reads(page, "Path length", fmt(am.CatmullRom(pts, "centripetal").length, 4))
     _shot(page, "path")
+
+
+# ---------------------------------------------------------------- a lab per browser tab
+
+
+def test_two_tabs_have_their_own_labs_and_a_reload_starts_fresh(browser, demo):
+    ctx_a, a, view_a = open_tab(browser, demo)
+    ctx_b, b, view_b = open_tab(browser, demo)
+    try:
+        assert view_a is not view_b and view_a.client.client_id != view_b.client.client_id
+        # switching lab in B leaves A on the Scene
+        _lab(b, "Orientation")
+        assert view_b.active == "Orientation" and view_a.active == "Scene"
+        time.sleep(1.0)
+        assert _read(a, "Active lab") == "Scene"
+        # a slider in B moves B's rotation only
+        _set_until(b, {"Angle 1": 25.0}, lambda: view_b.labs["Orientation"].angles[0] == 25.0)
+        _lab(a, "Orientation")
+        assert view_a.labs["Orientation"].angles == (0.0, 0.0, 0.0)
+        assert _read(a, "Angle 1") in ("0", "0.0")
+        # pausing the scene in A leaves B's scene playing
+        _lab(a, "Scene")
+        _lab(b, "Scene")
+        _click_checkbox(a, "Playing")
+        _poll(lambda: not view_a.labs["Scene"].playing)
+        t_b = view_b.labs["Scene"].scene.time
+        _poll(lambda: view_b.labs["Scene"].scene.time > t_b + 0.3)
+        t_a = view_a.labs["Scene"].scene.time
+        time.sleep(0.5)
+        assert view_a.labs["Scene"].scene.time == t_a  # still paused
+        # B goes to the Path lab and types 500 for Angle 1 first; a reload starts fresh
+        _lab(b, "Orientation")
+        _set_number(b, "Angle 1", 500)
+        _poll(lambda: _read(b, "Angle 1") == "180")  # clamped as the slider is
+        assert view_b.labs["Orientation"].angles[0] == 180.0
+        old = view_b.client.client_id
+        b.reload()
+        _poll(lambda: old not in demo.views)  # the old tab's demo is dropped
+        _poll(lambda: _read(b, "Active lab") == "Scene", 30)
+        fresh = demo.views[max(demo.views)]
+        assert fresh.client.client_id != old and fresh.active == "Scene"
+        assert "Orientation" not in fresh.labs  # built on first use only
+        _lab(b, "Orientation")
+        assert fresh.labs["Orientation"].angles == (0.0, 0.0, 0.0)
+        assert view_a.labs["Scene"].playing is False  # A untouched by B's reload
+    finally:
+        ctx_b.close()
+        ctx_a.close()
+    assert demo.errors == 0
+
+
+def test_a_tab_that_leaves_mid_update_leaves_the_others_running(browser, demo):
+    ctx_a, a, view_a = open_tab(browser, demo)
+    ctxs = [open_tab(browser, demo)]
+    try:
+        ids = [v.client.client_id for _, _, v in ctxs]
+        for _, pg, _ in ctxs:
+            _lab(pg, "Interpolation")  # animating labs, updated every frame
+        for ctx, _, _ in ctxs:
+            ctx.close()  # gone in the middle of the animation
+        _poll(lambda: not any(i in demo.views for i in ids))
+        t = view_a.labs["Scene"].scene.time
+        _poll(lambda: view_a.labs["Scene"].scene.time > t + 0.5)
+        w1 = _read(a, "World position")
+        _poll(lambda: _read(a, "World position") != w1)  # A's page still updates
+    finally:
+        ctx_a.close()
+    assert demo.errors == 0
+
+
+def test_rapid_clicks_between_labs_settle_on_the_last(browser, demo):
+    ctx, pg, view = open_tab(browser, demo)
+    try:
+        order = ["Orientation", "Path", "Transformations", "Interpolation", "Scene"] * 3
+        for name in order + ["Path"]:
+            pg.get_by_role("button", name=name, exact=True).click(delay=0)
+        _until_reads(pg, "Active lab", "Path")
+        assert view.active == "Path"
+        # every lab is built once and only the active one is visible
+        assert set(view.labs) == set(order)
+        assert [n for n, lab in view.labs.items() if lab.folder.visible] == ["Path"]
+        # bad typed values: a word and an empty field in a number box are refused
+        _lab(pg, "Orientation")
+        f = _field(pg, "Angle 2")
+        for bad in ("abc", ""):
+            f.fill(bad)
+            f.press("Enter")
+        _set_until(pg, {"Angle 2": 33.0}, lambda: view.labs["Orientation"].angles[1] == 33.0)
+    finally:
+        ctx.close()
+    assert demo.errors == 0
+
+
+# ---------------------------------------------------------------- what the viewer shows
+
+
+def _panel_rect(page) -> dict:
+    """The control panel's rectangle (viser's floating panel)."""
+    return page.evaluate(
+        "() => { const l = [...document.querySelectorAll('label')]"
+        ".find(x => x.textContent.trim() === 'Active lab');"
+        " const p = l.closest('.mantine-Paper-root'); const r = p.getBoundingClientRect();"
+        " return {left: r.left, top: r.top, right: r.right, bottom: r.bottom}; }"
+    )
+
+
+@pytest.mark.parametrize("size", [(1280, 800), (1920, 1080)])
+def test_default_views_keep_every_lab_clear_of_the_panel(browser, demo, size):
+    from armillary.viewer import frames
+    from armillary.viewer.client_view import FOV_DEGREES, LAB_CLASSES, default_camera
+    from armillary.viewer.framing import project
+
+    ctx, pg, view = open_tab(browser, demo, *size)
+    try:
+        for name, cls in LAB_CLASSES.items():
+            _lab(pg, name)
+            cam = view.client.camera
+            want = frames.point(default_camera(cls)[1])
+            # the camera the browser reports: aimed at the lab, with the demo's lens
+            _poll(lambda cam=cam, want=want: np.allclose(cam.look_at, want, atol=1e-3), 15)
+            assert abs(np.degrees(cam.fov) - FOV_DEGREES) < 0.5
+            panel = _panel_rect(pg)
+            w, h = size
+            pos = frames.point_from_viewer(cam.position)  # as the browser reports it
+            look = frames.point_from_viewer(cam.look_at)
+            px = project(cls.view_points, pos, look, np.degrees(cam.fov), w, h)
+            assert px[:, 0].min() > 0 and px[:, 1].min() > 0 and px[:, 1].max() < h, name
+            assert px[:, 0].max() < panel["left"] - 5, (name, px[:, 0].max(), panel)
+            _shot(pg, f"default_{name.lower()}_{w}x{h}")
+        # the selected lab's button looks selected, the others do not
+        colour = lambda n: _button_colour(pg, n)  # noqa: E731
+        selected, others = colour("Path"), {colour(n) for n in LAB_CLASSES if n != "Path"}
+        assert len(others) == 1 and selected not in others
+    finally:
+        ctx.close()
+
+
+def _button_colour(page, name: str) -> str:
+    """A button's background colour with the mouse away from it (hover darkens it)."""
+    page.mouse.move(5, 5)
+    return page.get_by_role("button", name=name, exact=True).evaluate(
+        "e => getComputedStyle(e).backgroundColor"
+    )
+
+
+def test_frame_buttons_show_the_selected_frame(page, view):
+    _lab(page, "Orientation")
+    colour = lambda n: _button_colour(page, n)  # noqa: E731
+    left, right = colour("Left-handed (Unity)"), colour("Right-handed")
+    assert left != right and view.labs["Orientation"].handed == "left"
+    page.get_by_role("button", name="Right-handed", exact=True).click()
+    _until_reads(page, "Shown in", "Right-handed")
+    _poll(lambda: colour("Right-handed") == left and colour("Left-handed (Unity)") == right)
+    page.get_by_role("button", name="Left-handed (Unity)", exact=True).click()
+    _until_reads(page, "Shown in", "Left-handed (Unity)")
+
+
+def test_gimbal_banner_names_the_rings_of_an_intrinsic_sequence(page, view):
+    _lab(page, "Orientation")
+    lab = view.labs["Orientation"]
+    lab.set_sequence("XYZ")
+    lab.set_angles((30.0, 90.0, 45.0))
+    _poll(lambda: _read(page, "Gimbal lock").startswith("LOCKED"))
+    body = _poll(lambda: _body_with(page, "Read back"))
+    # intrinsic XYZ: the outer ring is X (Angle 1), the middle Y (Angle 2), inner Z (3)
+    assert "The middle ring, Y ring (Angle 2), is at 90.0°" in body
+    assert "the outer X ring (Angle 1) and the inner Z ring (Angle 3)" in body
+    back = am.quat_to_euler(am.euler_to_quat((30, 90, 45), "XYZ"), "XYZ")
+    assert f"({back[0]:.1f}, {back[1]:.1f}, {back[2] + 0.0:.1f})" == "(75.0, 90.0, 0.0)"
+    assert "Read back from the rotation: (75.0, 90.0, 0.0)" in body
+    assert "Angle 3 is set to 0 and Angle 1 carries" in body
+    _shot(page, "orientation_xyz_lock")
+    lab.set_sequence("unity")
+    lab.set_angles((0.0, 0.0, 0.0))
+
+
+def _yellow_pixels_in_box(page, view, lo, hi) -> int:
+    """Outline-yellow pixels inside the screen box of the Unity box ``[lo, hi]``, seen by
+    the tab's camera as the browser reports it."""
+    from PIL import Image
+
+    from armillary.viewer import frames
+    from armillary.viewer._widgets import box_corners
+    from armillary.viewer.framing import project
+
+    cam = view.client.camera
+    a = np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB"), dtype=np.int32)
+    h, w = a.shape[:2]
+    px = project(
+        box_corners(lo, hi),
+        frames.point_from_viewer(cam.position),
+        frames.point_from_viewer(cam.look_at),
+        np.degrees(cam.fov),
+        w,
+        h,
+    )
+    x0, y0 = np.clip(px.min(axis=0).astype(int), 0, [w, h])
+    x1, y1 = np.clip(px.max(axis=0).astype(int) + 1, 0, [w, h])
+    box = a[y0:y1, x0:x1]
+    r, g, b = box[..., 0], box[..., 1], box[..., 2]
+    return int(((r > 190) & (g > 140) & (g < 225) & (b < 120)).sum())
+
+
+def test_selecting_from_the_dropdown_outlines_the_object(page, view):
+    _lab(page, "Scene")
+    sv = view.labs["Scene"]
+    capsule = ((-0.6, 0.0, -0.6), (0.6, 2.1, 0.6))
+    _field(page, "Selected object").click()
+    page.get_by_role("option", name="Capsule", exact=True).click()
+    _until_reads(page, "Selected object", "Capsule")
+    _poll(lambda: sv.outlines["Capsule"].visible)
+    assert [n for n, o in sv.outlines.items() if o.visible] == ["Capsule"]
+    # the outline is drawn around the Capsule on screen, and gone when the Cube is chosen
+    _poll(lambda: _yellow_pixels_in_box(page, view, *capsule) > 150, 20)
+    _shot(page, "scene_capsule_selected")
+    _field(page, "Selected object").click()
+    page.get_by_role("option", name="Cube", exact=True).click()
+    _until_reads(page, "Selected object", "Cube")
+    _poll(lambda: _yellow_pixels_in_box(page, view, *capsule) < 30, 20)
+
+
+# ---------------------------------------------------------------- the Transformations lab
+
+
+def _factor(kind: str, lab) -> am.Matrix4x4:
+    """One factor from the core, independent of the lab's own composition code."""
+    if kind == "T":
+        return am.Matrix4x4.translate(lab.translation)
+    if kind == "R":
+        return am.Matrix4x4.rotate(am.Quaternion.euler(*lab.rotation))
+    return am.Matrix4x4.scale(lab.scale) * am.Matrix4x4.shear(*_shear_args(lab.shear))
+
+
+def _shear_args(shear):
+    xy, xz, yz = shear
+    return (xy, xz, 0.0, yz, 0.0, 0.0)
+
+
+def test_transformations_lab_readouts_equal_the_core_for_every_order(page, view):
+    from armillary.viewer.transform_lab import ORDERS
+
+    _lab(page, "Transformations")
+    lab = view.labs["Transformations"]
+    # the lecture's worked example, through the page's preset control
+    _field(page, "Preset").click()
+    page.get_by_role("option", name="Lecture TRS example", exact=True).click()
+    page.get_by_role("button", name="Apply preset", exact=True).click()
+    _until_reads(page, "multiply_point(p)", "(1.7071, 2.0000, -3.7071)")
+    _shot(page, "transformations_lecture_trs")
+    settings = [
+        dict(translation=(1.0, 2.0, -3.0), rotation=(0.0, 0.0, 45.0), scale=(0.5, 2.0, 1.0)),
+        dict(translation=(-2.0, 0.5, 1.0), rotation=(30.0, 60.0, 45.0), scale=(1.0, 1.0, 1.0)),
+    ]
+    for setting in settings:
+        for order in ORDERS:
+            lab.set_factors(
+                **setting, shear=(0.0, 0.0, 0.0), order=order, point=(5, 0, 0), direction=(0, 1, 1)
+            )
+            m = am.Matrix4x4.identity
+            for k in order.split("·"):
+                m = m * _factor(k, lab)
+            p, d = am.Vector3(5, 0, 0), am.Vector3(0, 1, 1)
+            _until_reads(page, "multiply_point(p)", fmt_vec(m.multiply_point(p), 4))
+            assert _read(page, "multiply_point3x4(p)") == fmt_vec(m.multiply_point3x4(p), 4)
+            assert _read(page, "multiply_vector(d)") == fmt_vec(m.multiply_vector(d), 4)
+            assert _read(page, "det(M)") == fmt(m.determinant, 4)
+            body = page.inner_text("body")
+            for mat in (m, m.inverse, *(_factor(k, lab) for k in "TRS")):
+                for row in fmt_matrix(np.asarray(mat), 4).splitlines():
+                    assert row in body, (order, row)
+            assert _read(page, "M⁻¹·M = I").startswith("yes")
+
+
+def _body_with(page, text: str) -> str | None:
+    """The page's text once it contains ``text`` (else None, for :func:`_poll`)."""
+    body = page.inner_text("body")
+    return body if text in body else None
+
+
+def _object_seen(page, rgb):
+    """:func:`_object_centroid` once the object is on screen (else None)."""
+    c = _object_centroid(page, rgb)
+    return c if c[2] else None
+
+
+def _object_centroid(page, rgb, tol=45):
+    from PIL import Image
+
+    a = np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB"), dtype=np.int32)
+    a = a[:, : int(a.shape[1] * 0.6)]
+    ys, xs = np.nonzero(np.abs(a - np.asarray(rgb)).max(axis=2) <= tol)
+    return (float(xs.mean()), float(ys.mean()), len(xs)) if len(xs) else (0.0, 0.0, 0)
+
+
+def test_transformations_order_moves_the_object_and_reflections_render(page, view):
+    from armillary.viewer.transform_lab import OBJECT_COLOUR
+
+    _lab(page, "Transformations")
+    lab = view.labs["Transformations"]
+    base = dict(translation=(3.0, 0.0, 0.0), rotation=(0.0, 0.0, 90.0), scale=(1.0, 1.0, 1.0))
+    spots = {}
+    for order in ("T·R·S", "R·T·S"):  # Rz(90) after T moves the object up to (0, 3, 0)
+        lab.set_factors(**base, shear=(0.0, 0.0, 0.0), order=order)
+        time.sleep(2.5)
+        spots[order] = _poll(lambda: _object_seen(page, OBJECT_COLOUR))
+    (x1, y1, _), (x2, y2, _) = spots.values()
+    assert np.hypot(x1 - x2, y1 - y2) > 40, spots  # a different place on the screen
+    _shot(page, "transformations_order")
+    # a reflection (det < 0): the object still renders, with as many pixels as unreflected
+    lab.set_factors(scale=(1.0, 1.0, 1.0), order="T·R·S")
+    time.sleep(2.5)
+    plain = _poll(lambda: _object_seen(page, OBJECT_COLOUR))
+    lab.set_factors(scale=(-1.0, 1.0, 1.0))
+    assert lab.matrices()["M"].determinant < 0
+    time.sleep(2.5)
+    mirrored = _poll(lambda: _object_seen(page, OBJECT_COLOUR))
+    assert mirrored[2] > 0.5 * plain[2], (plain, mirrored)
+    assert "flipped" in _read(page, "Handedness")
+    _shot(page, "transformations_reflected")
+    lab.preset("Identity")
+
+
+# ---------------------------------------------------------------- pictures of every lab
+
+
+def test_screenshots_of_every_lab(page, view):
+    paths = shoot_labs(page, view, SHOTS, settle=2.5, suffix="_lab")
+    for path in paths:
+        from PIL import Image
+
+        a = np.asarray(Image.open(path).convert("RGB"), dtype=np.int32)[:, :700]
+        assert a.std() > 8, path  # not blank
+        # no notice left over the scene (its orange bar sits top-left)
+        assert _colour_pixels_in(a[:160, :330], (253, 126, 20)) < 50, path
+
+
+def _colour_pixels_in(a, rgb, tol=30) -> int:
+    return int((np.abs(a - np.asarray(rgb)).max(axis=2) <= tol).sum())
 
 
 def _free_port() -> int:

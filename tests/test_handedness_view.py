@@ -104,12 +104,13 @@ def test_right_handed_view_is_the_unconverted_numbers():
 
 
 def test_demo_scene_objects_sit_at_the_converted_poses():
-    pytest.importorskip("viser")
-    from armillary.viewer.app import DemoApp
+    viser = pytest.importorskip("viser")
+    from armillary.viewer.app import _free_port
+    from armillary.viewer.scene_view import SceneView
 
-    app = DemoApp(port=0, start=False)
+    server = viser.ViserServer(port=_free_port("127.0.0.1"), verbose=False)
     try:
-        sv = app.labs["Scene"]
+        sv = SceneView(server)
         for name in ("Cube", "Sphere", "Capsule", "Plane"):
             t = sv.object(name).transform
             mesh = sv.meshes[name]
@@ -119,22 +120,22 @@ def test_demo_scene_objects_sit_at_the_converted_poses():
         # the Sphere is the Cube's child at local (1, 0, 0): world (6, 1, 0) at t = 0
         assert np.allclose(sv.meshes["Sphere"].position, [6, 1, 0], atol=1e-6)
     finally:
-        app.stop()
+        server.stop()
 
 
 def test_interpolation_lab_pauses_at_the_t_its_field_shows():
-    # The animation writes t to its field rounded to 0.01. Paused at t = 0.497 (shown as
-    # 0.5), the readouts used to stay at 0.497, and typing 0.5 (no change to the field)
-    # did nothing: the browser test's slerp readout then never read slerp(0.5).
-    pytest.importorskip("viser")
+    # The animation writes t to its field rounded to 0.01. Pausing at t = 0.497 (shown as
+    # 0.5) moves t to the shown 0.5: were the readouts left at 0.497, typing 0.5 (no change
+    # to the field) would do nothing, and a readout of slerp(0.5) could not be reached.
+    viser = pytest.importorskip("viser")
     import armillary as am
     from armillary.convert import fmt_vec
-    from armillary.viewer.app import DemoApp
-    from armillary.viewer.interpolation_lab import KEYS
+    from armillary.viewer.app import _free_port
+    from armillary.viewer.interpolation_lab import KEYS, InterpolationLab
 
-    app = DemoApp(port=0, start=False)
+    server = viser.ViserServer(port=_free_port("127.0.0.1"), verbose=False)
     try:
-        lab = app.labs["Interpolation"]
+        lab = InterpolationLab(server)
         lab.set_t(0.0)
         lab.tick(0.497 / lab.speed)
         assert abs(lab.t - 0.497) < 1e-9 and lab.g_t.value == 0.5
@@ -145,4 +146,4 @@ def test_interpolation_lab_pauses_at_the_t_its_field_shows():
         lab.g_t.value = 0.503  # while paused, a value near t is the user's, not an echo
         assert lab.t == 0.503
     finally:
-        app.stop()
+        server.stop()

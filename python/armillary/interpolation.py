@@ -67,6 +67,12 @@ class EulerPitfall(NamedTuple):
     slerp: Quaternion
     """The slerp in-between from the first key's quaternion: a true halfway orientation.
     (For the lecture's 180° key the short way is ambiguous: turning either way is 90°.)"""
+    blend_a: Vector3
+    """The blended triple itself, ``a + (target - a) t`` component-wise: the numbers the
+    blend produces (``halfway_a.euler_angles`` reads back other numbers for the same
+    orientation)."""
+    blend_b: Vector3
+    """The blended triple from the second key, ``b + (target - b) t``."""
 
 
 def euler_interpolation_pitfall(
@@ -103,12 +109,14 @@ def euler_interpolation_pitfall(
     (0.0, 180.0)
     """
     qa, qb, qt = Quaternion.euler(a), Quaternion.euler(b), Quaternion.euler(target)
-    ha = Quaternion.euler(lerp_euler(a, target, t))
-    hb = Quaternion.euler(lerp_euler(b, target, t))
+    ea, eb = lerp_euler(a, target, t), lerp_euler(b, target, t)
+    ha, hb = Quaternion.euler(ea), Quaternion.euler(eb)
     return EulerPitfall(
         key_difference=Quaternion.angle(qa, qb),
         halfway_a=ha,
         halfway_b=hb,
         disagreement=Quaternion.angle(ha, hb),
         slerp=slerp(qa, qt, t),
+        blend_a=Vector3(*ea),
+        blend_b=Vector3(*eb),
     )

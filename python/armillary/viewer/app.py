@@ -1,10 +1,12 @@
-"""The demo server: one viser server, four labs, one animation thread.
+"""The demo server: one viser server, a demo per browser tab, one animation thread.
 
-``DemoApp(host, port)`` builds the labs (:class:`SceneView`, :class:`OrientationLab`,
-:class:`InterpolationLab`, :class:`PathLab`); the "Lab" buttons at the top of the panel
-show one at a time (its 3D content, its controls, and a camera aimed at it). A background
-thread advances the visible lab in real time. The world's up direction is +Y, as in Unity;
-everything is placed through :mod:`armillary.viewer.frames`.
+``DemoApp(host, port)`` starts a viser server. Every browser tab that connects gets its
+own :class:`~armillary.viewer.client_view.ClientView` (its own GUI, 3D scene and labs:
+Scene, Transformations, Orientation, Interpolation, Path), built when it connects and
+dropped when it disconnects, so a class of students can share one server without
+touching each other's controls. One background thread advances every tab's visible lab
+in real time. The world's up direction is +Y, as in Unity; everything is placed through
+:mod:`armillary.viewer.frames`.
 
 Examples
 --------
@@ -16,20 +18,14 @@ from __future__ import annotations
 
 import threading
 import time
+import warnings
 from typing import Any
 
 import viser
 
-from armillary.viewer import frames
-from armillary.viewer.interpolation_lab import InterpolationLab
-from armillary.viewer.orientation_lab import OrientationLab
-from armillary.viewer.path_lab import PathLab
-from armillary.viewer.scene_view import SceneView
+from armillary.viewer.client_view import LABS, ClientView
 
 __all__ = ["LABS", "DemoApp"]
-
-#: The labs, in the order of the "Lab" buttons.
-LABS = ("Scene", "Orientation", "Interpolation", "Path")
 
 
 class DemoApp:
@@ -42,17 +38,15 @@ class DemoApp:
     port : int, default 8080
         Port; 0 picks a free one.
     fps : float, default 30
-        Animation rate of the background thread.
+        Animation rate of the background thread (frames per second, for every tab).
     start : bool, default True
         Start the animation thread now.
 
     Attributes
     ----------
     server : viser.ViserServer
-    labs : dict of str to lab
-        ``"Scene"``, ``"Orientation"``, ``"Interpolation"``, ``"Path"``.
-    active : str
-        The lab shown.
+    views : dict of int to ClientView
+        The connected tabs' demos, by viser client id.
     """
 
     def __init__(
@@ -62,34 +56,29 @@ class DemoApp:
             port = _free_port(host)
         self.server = viser.ViserServer(host=host, port=port, label="armillary", verbose=False)
         self.server.scene.set_up_direction("+y")
-        self.grid = self.server.scene.add_grid(
-            "/grid", width=20, height=20, plane="xz", cell_size=1.0, section_size=5.0
+        # A tab that closes while its frame is being sent makes viser warn about messages
+        # queued on the closed connection; that is a normal end of a tab, not a problem.
+        warnings.filterwarnings(
+            "ignore", message=r"Queued a \w+ on a closed connection", category=UserWarning
         )
-        gui = self.server.gui
-        gui.configure_theme(control_width="large")
-        gui.add_markdown("**armillary** — the lecture's scene and orientation labs")
-        self.g_lab = gui.add_button_group("Lab", LABS)
-        self.g_status = gui.add_text("Active lab", initial_value="Scene", disabled=True)
-        self.labs: dict[str, Any] = {
-            "Scene": SceneView(self.server),
-            "Orientation": OrientationLab(self.server),
-            "Interpolation": InterpolationLab(self.server),
-            "Path": PathLab(self.server),
-        }
-        self.active = "Scene"
         self.fps = float(fps)
+        self.views: dict[int, ClientView] = {}
+        self._views_lock = threading.Lock()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
-
-        @self.g_lab.on_click
-        def _(_e: Any) -> None:
-            self.show(str(self.g_lab.value))
+        self.errors = 0
 
         @self.server.on_client_connect
         def _(client: Any) -> None:
-            self._aim(client)
+            view = ClientView(client)
+            with self._views_lock:
+                self.views[client.client_id] = view
 
-        self.show("Scene")
+        @self.server.on_client_disconnect
+        def _(client: Any) -> None:
+            with self._views_lock:
+                self.views.pop(client.client_id, None)
+
         if start:
             self.start()
 
@@ -99,37 +88,46 @@ class DemoApp:
         host = self.server.get_host()
         return f"http://{'127.0.0.1' if host in ('0.0.0.0', '') else host}:{self.server.get_port()}"
 
-    def show(self, name: str) -> None:
-        """Show one lab and hide the others."""
-        if name not in self.labs:
-            raise ValueError(f"unknown lab {name!r}; expected one of {LABS}")
-        self.active = name
-        for n, lab in self.labs.items():
-            lab.set_visible(n == name)
-        self.g_status.value = name
-        self.grid.visible = name != "Scene"  # the lecture's Plane is that lab's floor
-        for client in self.server.get_clients().values():
-            self._aim(client)
-
-    def _aim(self, client: Any) -> None:
-        pos, look = self.labs[self.active].camera
-        client.camera.position = frames.point(pos)
-        client.camera.look_at = frames.point(look)
+    def view(self, client_id: int | None = None) -> ClientView:
+        """A connected tab's demo: by client id, or the only (else newest) one."""
+        with self._views_lock:
+            if not self.views:
+                raise LookupError("no browser tab is connected")
+            if client_id is None:
+                return self.views[max(self.views)]
+            return self.views[client_id]
 
     def tick(self, dt: float) -> None:
-        """Advance the visible lab by ``dt`` seconds (the thread calls this)."""
-        lab = self.labs[self.active]
-        if hasattr(lab, "tick"):
-            lab.tick(dt)
+        """Advance every tab's visible lab by ``dt`` seconds (the thread calls this).
+
+        A tab that fails (for example one that disconnects in the middle of an update)
+        does not stop the others.
+        """
+        with self._views_lock:
+            views = list(self.views.items())
+        for cid, view in views:
+            try:
+                view.tick(dt)
+            except Exception as e:
+                with self._views_lock:
+                    gone = cid not in self.views
+                if not gone:
+                    self.errors += 1
+                    if self.errors <= 5:  # keep serving; do not flood the log
+                        print(f"armillary demo: animation error in tab {cid}: {e!r}")
 
     def _loop(self) -> None:
+        # a fixed-rate clock: the wait shrinks by the time the ticks took, so the rate
+        # stays at fps while the work fits in a period (and degrades gracefully after)
         period = 1.0 / self.fps
         last = time.perf_counter()
-        while not self._stop.wait(period):
+        deadline = last + period
+        while not self._stop.wait(max(0.0, deadline - time.perf_counter())):
             now = time.perf_counter()
+            deadline = max(deadline + period, now)
             try:
                 self.tick(min(now - last, 0.25))
-            except Exception as e:  # keep serving; show the problem once per kind
+            except Exception as e:  # keep serving
                 print(f"armillary demo: animation error: {e!r}")
             last = now
 

@@ -23,18 +23,33 @@ from typing import Any
 
 import numpy as np
 
-from armillary import rotations
+from armillary import primitives, rotations
 from armillary._core import Quaternion
 from armillary.convert import SEQUENCES, fmt, fmt_vec
+from armillary.primitives import Mesh
 from armillary.viewer import _widgets, frames
 
-__all__ = ["HANDEDNESS", "OrientationLab", "gimbal_axes"]
+__all__ = [
+    "HANDEDNESS",
+    "LOCK_COLOUR",
+    "LOCK_COLOUR_NAME",
+    "OrientationLab",
+    "gimbal_axes",
+    "lock_banner",
+    "read_back",
+    "ring_angles",
+]
 
 #: The handedness switch's options.
 HANDEDNESS = ("Left-handed (Unity)", "Right-handed")
 
+#: The colour of the two aligned rings at gimbal lock, and its name in the banner (distinct
+#: from the yellow object and from the red, green and blue axis colours).
+LOCK_COLOUR = (230, 40, 220)
+LOCK_COLOUR_NAME = "magenta"
+
 _RADII = (2.0, 1.72, 1.44)
-_LOCK_COLOUR = (255, 140, 0)
+_LABEL_ANGLES = (35.0, 155.0, 275.0)  # degrees around each ring, from the ring's notch
 
 
 def gimbal_axes(seq: str, angles: tuple[float, float, float]) -> list[tuple[int, float]]:
@@ -53,20 +68,83 @@ def gimbal_axes(seq: str, angles: tuple[float, float, float]) -> list[tuple[int,
     return [("XYZ".index(c), float(a)) for c, a in zip(letters, vals)]
 
 
+def ring_angles(seq: str) -> tuple[int, int, int]:
+    """Which slider (1, 2 or 3) turns each ring, outer ring first.
+
+    ``"unity"``: (2, 1, 3) — the outer ring is y (Angle 2), then x (Angle 1), then z
+    (Angle 3); an intrinsic (upper-case) sequence: (1, 2, 3); an extrinsic (lower-case)
+    one: (3, 2, 1), its last letter being the outer ring.
+    """
+    if seq == "unity":
+        return (2, 1, 3)
+    return (1, 2, 3) if seq.isupper() else (3, 2, 1)
+
+
+def read_back(q: Quaternion, seq: str) -> tuple[float, float, float]:
+    """The three angles the core reads back from ``q`` (degrees, slider order).
+
+    ``"unity"``: :attr:`Quaternion.euler_angles` (x, y, z); otherwise
+    :func:`armillary.quat_to_euler` in the letters' order. At gimbal lock both set the
+    third value (z for Unity, the last letter otherwise) to 0 and let the first of the
+    two aligned angles carry the whole turn.
+    """
+    if seq == "unity":
+        return tuple(float(c) for c in q.euler_angles)  # type: ignore[return-value]
+    return tuple(float(c) for c in rotations.quat_to_euler(q, seq))  # type: ignore[return-value]
+
+
+def lock_banner(seq: str, angles: tuple[float, float, float], q: Quaternion) -> str:
+    """The gimbal-lock explanation for ``seq`` at ``angles``, naming rings and sliders.
+
+    The middle ring's angle is at its singular value, so the outer and inner rings turn
+    about one axis. Reading the rotation back (:func:`read_back`) sets the angle of the
+    *third* value to 0 and puts the combined turn into the other aligned angle; the banner
+    gives those numbers next to the sliders', so a student can see which slider "lost"
+    its meaning.
+    """
+    rings = gimbal_axes(seq, angles)
+    nums = ring_angles(seq)
+    names = [f"{'XYZ'[a]} ring (Angle {n})" for (a, _), n in zip(rings, nums)]
+    back = read_back(q, seq)
+    zeroed = 3  # both read-backs zero their third value: z for Unity, the last letter else
+    carrier = 2 if seq == "unity" else 1
+    shown = ", ".join(f"{round(a, 1) + 0.0:.1f}" for a in angles)  # + 0.0: no "-0.0"
+    got = ", ".join(f"{round(a, 1) + 0.0:.1f}" for a in back)
+    return (
+        "### ⚠ Gimbal lock\n"
+        f"The middle ring, {names[1]}, is at {angles[nums[1] - 1]:.1f}°: the outer "
+        f"{names[0]} and the inner {names[2]} now turn about the same axis (both drawn "
+        f"{LOCK_COLOUR_NAME}), and one degree of freedom is lost.\n\n"
+        f"Sliders: ({shown}). Read back from the rotation: ({got}) — Angle {zeroed} is set "
+        f"to 0 and Angle {carrier} carries the combined turn: the same orientation, other "
+        "numbers."
+    )
+
+
 class OrientationLab:
     """Euler angles, a gimbal, the representations, gimbal lock and handedness."""
 
     title = "Orientation"
-    camera = ((3.5, 3.0, -5.5), (0.0, 0.0, 0.0))
+    #: What the default view must show (Unity): the gimbal and the axis labels.
+    view_points = np.vstack(
+        [
+            2.2 * np.array([d for d in _widgets.box_corners(-1, 1)]) / np.sqrt(3.0),
+            2.2 * np.vstack([np.eye(3), -np.eye(3)]),
+            2.95 * np.eye(3),  # the +X, +Y, +Z labels
+            [(0.0, -2.6, 0.0)],  # the frame's label
+        ]
+    )
+    #: From the content towards the camera (Unity).
+    view_direction = (0.55, 0.45, -1.0)
 
-    def __init__(self, server: Any, root: str = "/orientation") -> None:
-        self.server = server
+    def __init__(self, target: Any, root: str = "/orientation") -> None:
+        self.target = target
         self.root = root
         self.lock = threading.RLock()
         self.seq = "unity"
         self.angles = (0.0, 0.0, 0.0)
         self.handed = "left"
-        sc = server.scene
+        sc = target.scene
         self.node = sc.add_frame(root, show_axes=False)
         # both handedness versions exist; the switch toggles which one is visible
         self.views: dict[str, dict[str, Any]] = {}
@@ -78,6 +156,13 @@ class OrientationLab:
             )
             for i, tip in enumerate(frames.points(np.eye(3) * 2.8, handed)):
                 sc.add_label(f"{base}/axis_label_{i}", "+" + "XYZ"[i], position=tuple(tip))
+            sc.add_label(
+                f"{base}/frame_label",
+                "world axes: Unity, left-handed"
+                if handed == "left"
+                else "world axes: right-handed",
+                position=tuple(frames.point((0.0, -2.45, 0.0), handed)),
+            )
             v["object"] = sc.add_frame(f"{base}/object", show_axes=False)
             _widgets.add_object(
                 sc, f"{base}/object/mesh", _widgets.pointer(1.1), (230, 200, 70), handed
@@ -86,15 +171,17 @@ class OrientationLab:
                 sc, f"{base}/object/axes", length=0.9, handed=handed, thickness=0.035
             )
             v["rings"] = [sc.add_frame(f"{base}/ring{i}", show_axes=False) for i in range(3)]
-            v["ring_lines"] = [None, None, None]
+            v["rings_drawn"] = [None, None, None]
+            v["ring_labels"] = [None, None, None]
             self.views[handed] = v
+        self._ring_colour: dict[tuple[str, int], tuple[int, int, int]] = {}
         self._build_gui()
         self._rebuild_rings()
         self.update()
 
     # ------------------------------------------------------------------ GUI
     def _build_gui(self) -> None:
-        gui = self.server.gui
+        gui = self.target.gui
         self.folder = gui.add_folder("Orientation lab")
         with self.folder:
             self.g_seq = gui.add_dropdown("Sequence", list(SEQUENCES), initial_value="unity")
@@ -103,7 +190,8 @@ class OrientationLab:
                 gui.add_slider(f"Angle {i + 1}", min=-180.0, max=180.0, step=0.5, initial_value=0.0)
                 for i in range(3)
             ]
-            self.g_hand = gui.add_button_group("Frame", HANDEDNESS)
+            gui.add_markdown("**Frame**")
+            self.g_hand = _widgets.ChoiceButtons(gui, HANDEDNESS, HANDEDNESS[0])
             self.g_handed = _widgets.add_readout(gui, "Shown in", HANDEDNESS[0])
             self.g_lock = _widgets.add_readout(gui, "Gimbal lock")
             self.g_lock_banner = gui.add_markdown("")
@@ -121,11 +209,18 @@ class OrientationLab:
 
             @s.on_update
             def _(_e: Any) -> None:
-                self.set_angles(tuple(float(g.value) for g in self.g_angles))  # type: ignore[arg-type]
+                # read all three (a typed value is clamped to the slider's range: typing
+                # 500 gives 180) and never write the sliders back from here: handlers of
+                # quick successive edits run in other threads, and a stale write-back
+                # would undo the newer value on the server while the page shows it
+                with self.lock:
+                    angles = [_widgets.number(g, a) for g, a in zip(self.g_angles, self.angles)]
+                    self.angles = tuple(angles)  # type: ignore[assignment]
+                    self.update()
 
-        @self.g_hand.on_click
-        def _(_e: Any) -> None:
-            self.set_handedness("right" if self.g_hand.value == HANDEDNESS[1] else "left")
+        @self.g_hand.on_change
+        def _(value: str) -> None:
+            self.set_handedness("right" if value == HANDEDNESS[1] else "left")
 
     # ------------------------------------------------------------------ state
     def set_sequence(self, seq: str) -> None:
@@ -141,7 +236,10 @@ class OrientationLab:
         """Set the three slider angles (degrees, in the order of the sequence's letters;
         for ``"unity"``: x, y, z)."""
         with self.lock:
-            self.angles = tuple(float(a) for a in angles)  # type: ignore[assignment]
+            a = [float(x) for x in angles]
+            if len(a) != 3 or not all(np.isfinite(a)):
+                raise ValueError(f"angles must be three finite numbers, got {angles!r}")
+            self.angles = tuple(min(max(x, -180.0), 180.0) for x in a)  # type: ignore[assignment]
             for g, a in zip(self.g_angles, self.angles):
                 if float(g.value) != a:  # keep the sliders in step when set from Python
                     g.value = a
@@ -149,8 +247,11 @@ class OrientationLab:
 
     def set_handedness(self, handed: str) -> None:
         """``"left"``: Unity's frame (converted); ``"right"``: the numbers unconverted."""
+        if handed not in ("left", "right"):
+            raise ValueError(f'handed must be "left" or "right", got {handed!r}')
         with self.lock:
             self.handed = handed
+            self.g_hand.select(HANDEDNESS[0 if handed == "left" else 1])
             self.update()
 
     def rotation(self) -> Quaternion:
@@ -169,23 +270,44 @@ class OrientationLab:
         return out
 
     def _rebuild_rings(self) -> None:
-        sc = self.server.scene
+        sc = self.target.scene
         rings = gimbal_axes(self.seq, self.angles)
+        nums = ring_angles(self.seq)
+        self._ring_colour.clear()
         for handed, v in self.views.items():
             for i, (axis, _a) in enumerate(rings):
-                if v["ring_lines"][i] is not None:
-                    v["ring_lines"][i].remove()
-                segs = _widgets.circle(axis, _RADII[i])
+                if v["rings_drawn"][i] is not None:
+                    v["rings_drawn"][i].remove()
+                    v["ring_labels"][i].remove()
                 bead = np.zeros(3)
                 bead[(axis + 1) % 3] = _RADII[i]
-                pivot = np.zeros((1, 2, 3))
-                pivot[0, 0, axis], pivot[0, 1, axis] = -0.25, 0.25
-                segs = np.concatenate([segs, pivot + bead])  # a notch shows the ring's turn
-                v["ring_lines"][i] = sc.add_line_segments(
+                # a ring (a thin torus mesh: its colour is one property, reliably updated)
+                # with a notch across it that shows the ring's turn
+                notch = primitives.cube()
+                size = np.full(3, 0.07)
+                size[axis] = 0.5
+                ring = _widgets.merge(
+                    _widgets.torus(axis, _RADII[i]),
+                    Mesh(notch.vertices * size + bead, notch.normals, notch.triangles),
+                )
+                v["rings_drawn"][i] = _widgets.add_object(
+                    sc,
                     f"{self.root}/{handed}/ring{i}/line",
-                    frames.points(segs, handed),
+                    ring,
                     _widgets.AXIS_COLOURS[axis],
-                    thickness=0.05,
+                    handed,
+                )
+                # the label sits just outside the ring and turns with it; each ring's at
+                # another angle, so that the labels stay apart when rings align (the lock)
+                phi = np.radians(_LABEL_ANGLES[i])
+                u, w = (axis + 1) % 3, (axis + 2) % 3
+                tag = np.zeros(3)
+                tag[u], tag[w] = np.cos(phi), np.sin(phi)
+                tag *= _RADII[i] + 0.12
+                v["ring_labels"][i] = sc.add_label(
+                    f"{self.root}/{handed}/ring{i}/label",
+                    f"{'XYZ'[axis]} ring · Angle {nums[i]}",
+                    position=tuple(frames.point(tag, handed)),
                 )
         names = [f"{'XYZ'[a]}" for a, _ in rings]
         if self.seq == "unity":
@@ -200,7 +322,7 @@ class OrientationLab:
 
     def update(self) -> None:
         """Recompute everything from the angles and redraw."""
-        with self.lock, self.server.atomic():
+        with self.lock, self.target.atomic():
             q = self.rotation()
             gl = rotations.gimbal_lock(q, "YXZ" if self.seq == "unity" else self.seq)
             for handed, v in self.views.items():
@@ -211,19 +333,14 @@ class OrientationLab:
             for i, g in enumerate(self.ring_rotations()):
                 v["rings"][i].wxyz = frames.wxyz(g, self.handed)
                 locked_ring = gl.locked and i != 1  # the outer and inner rings align
-                colour = _LOCK_COLOUR if locked_ring else _widgets.AXIS_COLOURS[rings[i][0]]
-                line = v["ring_lines"][i]
-                if getattr(line, "_armillary_colour", None) != colour:
-                    n = len(line.points)
-                    line.colors = np.tile(np.asarray(colour, dtype=np.uint8), (n, 2, 1))
-                    line._armillary_colour = colour
+                colour = LOCK_COLOUR if locked_ring else _widgets.AXIS_COLOURS[rings[i][0]]
+                if self._ring_colour.get((self.handed, i)) != colour:
+                    v["rings_drawn"][i].color = colour
+                    self._ring_colour[(self.handed, i)] = colour
             self.g_handed.value = HANDEDNESS[0 if self.handed == "left" else 1]
             if gl.locked:
                 self.g_lock.value = f"LOCKED (margin {fmt(gl.margin_degrees, 3)} deg)"
-                self.g_lock_banner.content = (
-                    "### ⚠ Gimbal lock\nThe outer and inner rings are aligned (orange): "
-                    f"{gl.assumption}."
-                )
+                self.g_lock_banner.content = lock_banner(self.seq, self.angles, q)
             else:
                 self.g_lock.value = f"free (margin {fmt(gl.margin_degrees, 3)} deg)"
                 self.g_lock_banner.content = ""

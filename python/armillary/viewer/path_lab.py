@@ -37,10 +37,14 @@ class PathLab:
     """A Catmull-Rom path with gizmos, moving frames and a follower."""
 
     title = "Path"
-    camera = ((0.0, 7.0, -10.0), (0.0, 1.0, 0.0))
+    #: What the default view must show (Unity): every control point and the follower
+    #: with a margin.
+    view_points = _widgets.box_corners((-5.8, 0.0, -2.3), (5.8, 2.8, 2.8))
+    #: From the content towards the camera (Unity): in front and above.
+    view_direction = (0.0, 0.6, -1.0)
 
-    def __init__(self, server: Any, root: str = "/path") -> None:
-        self.server = server
+    def __init__(self, target: Any, root: str = "/path") -> None:
+        self.target = target
         self.root = root
         self.lock = threading.RLock()
         self.points = np.array(CONTROL_POINTS, dtype=float)
@@ -48,7 +52,7 @@ class PathLab:
         self.orientation = "tangent"
         self.closed = False
         self.time = 0.0
-        sc = server.scene
+        sc = target.scene
         self.node = sc.add_frame(root, show_axes=False)
         self.controls = []
         for i, p in enumerate(self.points):
@@ -56,6 +60,8 @@ class PathLab:
                 f"{root}/control_{i}", scale=0.7, disable_rotations=True, position=frames.point(p)
             )
             sc.add_icosphere(f"{root}/control_{i}/ball", radius=0.12, color=(240, 200, 0))
+            # the name, as in the panel's list (it moves with the point)
+            sc.add_label(f"{root}/control_{i}/label", f"P{i}", position=(0.0, 0.4, 0.0))
             c.on_update(
                 lambda e, i=i: self.move_point(i, frames.point_from_viewer(e.target.position))
             )
@@ -69,7 +75,7 @@ class PathLab:
         self.rebuild()
 
     def _build_gui(self) -> None:
-        gui = self.server.gui
+        gui = self.target.gui
         self.folder = gui.add_folder("Path lab")
         with self.folder:
             gui.add_markdown(
@@ -91,7 +97,7 @@ class PathLab:
         @self.g_speed.on_update
         def _(_e: Any) -> None:
             with self.lock:
-                self.speed = float(self.g_speed.value)
+                self.speed = _widgets.number(self.g_speed, self.speed)  # typed: clamped
                 self.rebuild()
 
         @self.g_orient.on_update
@@ -122,7 +128,7 @@ class PathLab:
 
     def rebuild(self) -> None:
         """Rebuild curve, motion, the drawn path and its moving frames from the points."""
-        with self.lock, self.server.atomic():
+        with self.lock, self.target.atomic():
             self.curve = CatmullRom(self.points, "centripetal", closed=self.closed)
             self.motion = PathMotion(
                 self.curve, self.speed, orientation=self.orientation, looped=self.closed
@@ -132,7 +138,7 @@ class PathLab:
             segs = np.stack([p[:-1], p[1:]], axis=1)
             if self.curve_line is not None:
                 self.curve_line.remove()
-            self.curve_line = self.server.scene.add_line_segments(
+            self.curve_line = self.target.scene.add_line_segments(
                 f"{self.root}/curve", segs, (30, 30, 30), thickness=0.04
             )
             stations = np.linspace(0.0, float(self.curve.segments), 4 * self.curve.segments + 1)
@@ -147,7 +153,7 @@ class PathLab:
                     cols.append([_widgets.AXIS_COLOURS[k]] * 2)
             if self.frame_lines is not None:
                 self.frame_lines.remove()
-            self.frame_lines = self.server.scene.add_line_segments(
+            self.frame_lines = self.target.scene.add_line_segments(
                 f"{self.root}/frames",
                 frames.points(np.asarray(tri)),
                 np.asarray(cols, dtype=np.uint8),

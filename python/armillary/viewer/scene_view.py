@@ -3,9 +3,11 @@
 The Mover moves the Cube, the Orbit turns the Sphere around it, and the Sphere follows its
 parent. Every frame the world matrices come from the core's scene graph and are placed
 through :mod:`armillary.viewer.frames`; a frame gizmo (Unity's axes) sits on every object
-and yellow links join each child to its parent. Selecting an object (the dropdown, or a
-click on it) shows its local and world position, rotation (quaternion and Unity Euler),
-scale and both matrices, in Unity's numbers.
+(the Plane's, at the world origin, is long enough to stand out of the Capsule and carries
+the +X/+Y/+Z legend), a grid lies on the Plane, and a yellow bridge above the objects
+joins each child to its parent. Selecting an object (the dropdown, or a click on it)
+outlines it and shows its local and world position, rotation (quaternion and Unity
+Euler), scale and both matrices, in Unity's numbers.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ from armillary.convert import fmt_matrix, fmt_vec
 from armillary.scene import GameObject, Scene
 from armillary.viewer import _widgets, frames
 
-__all__ = ["COLOURS", "SceneView"]
+__all__ = ["COLOURS", "LABEL_OFFSETS", "LINK_HEIGHT", "SceneView"]
 
 #: Display colour of each primitive kind.
 COLOURS = {
@@ -31,13 +33,28 @@ COLOURS = {
     "sphere": (70, 120, 220),
 }
 
+#: Where each object's name is drawn, relative to its origin (Unity, world-aligned
+#: offsets): clear of the mesh, of the gizmo and of the other labels.
+LABEL_OFFSETS = {
+    "Plane": (1.8, 0.02, -2.0),
+    "Capsule": (0.0, 1.35, 0.0),
+    "Cube": (0.0, 0.8, 0.0),
+    "Sphere": (0.0, -0.62, 0.0),
+}
+#: How far above the parent's origin the parent link's bridge runs.
+LINK_HEIGHT = 1.3
+_GIZMO_LENGTH = {"Plane": 3.2}
+_OUTLINE = (255, 200, 0)
+_LINK = (240, 170, 0)
+
 
 class SceneView:
     """The lecture's scene in the viewer.
 
     Parameters
     ----------
-    server : viser.ViserServer
+    target : viser.ClientHandle or viser.ViserServer
+        Where the lab lives: one browser tab (a client) or every tab (the server).
     root : str
         Scene-tree name of the lab's root node.
 
@@ -53,10 +70,14 @@ class SceneView:
     """
 
     title = "Scene"
-    camera = ((2.0, 4.0, -7.0), (5.0, 1.0, 1.0))  # Unity (position, look at)
+    #: What the default view must show (Unity): the Capsule, the Cube's travel, the
+    #: Sphere's orbit around it, the labels and the parent link above them.
+    view_points = _widgets.box_corners((-0.8, 0.0, -1.6), (7.4, 2.6, 1.6))
+    #: From the content towards the camera (Unity): in front, to the left, above.
+    view_direction = (-0.35, 0.45, -1.0)
 
-    def __init__(self, server: Any, root: str = "/scene") -> None:
-        self.server = server
+    def __init__(self, target: Any, root: str = "/scene") -> None:
+        self.target = target
         self.root = root
         self.lock = threading.RLock()
         self.playing = True
@@ -64,37 +85,84 @@ class SceneView:
         self.scene: Scene = scenes.lecture()
         self.selected = "Cube"
         self._readout_clock = 0.0
-        sc = server.scene
+        self._sent = _widgets.PoseCache()
+        sc = target.scene
         self.node = sc.add_frame(root, show_axes=False)
         self.meshes: dict[str, Any] = {}
+        self.outlines: dict[str, Any] = {}
         self.gizmos: dict[str, Any] = {}
+        self.labels: dict[str, Any] = {}
         for obj in self.scene.objects:
             name = obj.name
             kind = obj.primitive or "cube"
             path = f"{root}/objects/{name}"
+            mesh = primitives.mesh(kind)
             self.meshes[name] = _widgets.add_object(
-                sc, path, primitives.mesh(kind), COLOURS.get(kind, (200, 200, 200))
+                sc, path, mesh, COLOURS.get(kind, (200, 200, 200))
             )
             self.meshes[name].on_click(lambda _e, n=name: self.select(n))
+            # the selection outline: a wireframe a little larger than the mesh, a child of
+            # the mesh node (so it follows its pose and scale), shown while selected
+            grown = primitives.Mesh(mesh.vertices * 1.08, mesh.normals, mesh.triangles)
+            self.outlines[name] = _widgets.add_object(
+                sc, f"{path}/outline", grown, _OUTLINE, wireframe=True, visible=False
+            )
             g = sc.add_frame(f"{root}/frames/{name}", show_axes=False)
-            _widgets.add_unity_axes(sc, f"{root}/frames/{name}/axes", length=0.9, thickness=0.04)
-            sc.add_label(f"{root}/frames/{name}/label", name, position=(0.0, 0.75, 0.0))
+            length = _GIZMO_LENGTH.get(name, 0.9)
+            _widgets.add_unity_axes(sc, f"{root}/frames/{name}/axes", length=length, thickness=0.04)
+            if name == "Plane":  # the Plane's frame is the world's: label its axes
+                for i, tip in enumerate(frames.points(np.eye(3) * (length + 0.25))):
+                    sc.add_label(f"{root}/frames/{name}/axis_{i}", "+" + "XYZ"[i], position=tip)
+            offset = LABEL_OFFSETS.get(name, (0.0, 0.0, 0.0))
+            self.labels[name] = sc.add_label(
+                f"{root}/labels/{name}", name, position=frames.point(offset)
+            )
             self.gizmos[name] = g
-        self.links = sc.add_line_segments(
-            f"{root}/frames/links", np.zeros((1, 2, 3)), (240, 200, 0), thickness=0.05
-        )
+        if self.scene.find("Plane") is not None:
+            # a grid on the lecture's Plane (100 x 100 units at y = 0), so that motion and
+            # scale can be judged; a hair above it so it is not hidden in the slab
+            sc.add_grid(
+                f"{root}/plane_grid",
+                width=100.0,
+                height=100.0,
+                plane="xz",
+                cell_size=1.0,
+                section_size=5.0,
+                position=(0.0, 0.01, 0.0),
+            )
+        # one bridge per child: three unit segments placed by pose and scale every frame
+        # (moving a node is cheap; replacing line geometry every frame made it lag behind)
+        self.links = sc.add_frame(f"{root}/frames/links", show_axes=False)
+        self.link_parts: dict[str, list[Any]] = {}
+        unit = {
+            "up": [[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
+            "across": [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]],
+        }
+        for obj in self.scene.objects:
+            if obj.transform.parent is not None:
+                self.link_parts[obj.name] = [
+                    sc.add_line_segments(
+                        f"{root}/frames/links/{obj.name}/{part}",
+                        np.asarray([unit[kind]], dtype=np.float32),
+                        _LINK,
+                        thickness=0.06,
+                    )
+                    for part, kind in (("parent", "up"), ("across", "across"), ("child", "up"))
+                ]
         self._build_gui()
+        self.select(self.selected)
         self.update_view(force_readouts=True)
 
     # ------------------------------------------------------------------ GUI
     def _build_gui(self) -> None:
-        gui = self.server.gui
+        gui = self.target.gui
         self.folder = gui.add_folder("Scene (the lecture's)")
         with self.folder:
             gui.add_markdown(
                 "Plane, Capsule, Cube with a **Mover**, Sphere (child of Cube) with an "
-                "**Orbit**. Numbers are Unity's: left-handed, +Y up. Click an object or "
-                "choose it below."
+                "**Orbit**. Numbers are Unity's: left-handed, +Y up (the labelled axes at "
+                "the origin). The yellow bridge joins a child to its parent. Click an object "
+                "or choose it below: it is outlined."
             )
             self.g_playing = gui.add_checkbox("Playing", initial_value=True)
             self.g_speed = gui.add_slider("Speed", min=0.0, max=4.0, step=0.05, initial_value=1.0)
@@ -145,6 +213,9 @@ class SceneView:
             self.selected = name
             if self.g_select.value != name:
                 self.g_select.value = name
+            for n, outline in self.outlines.items():
+                if outline.visible != (n == name):
+                    outline.visible = n == name
             self.update_readouts()
 
     def reset(self) -> None:
@@ -170,19 +241,22 @@ class SceneView:
 
     def update_view(self, force_readouts: bool = False) -> None:
         """Place every mesh and gizmo at its current world pose."""
-        with self.lock, self.server.atomic():
-            links = []
+        with self.lock, self.target.atomic():
+            put = self._sent.set
             for obj in self.scene.objects:
                 t = obj.transform
                 pose = frames.pose(t.local_to_world_matrix)
-                m = self.meshes[obj.name]
-                m.position, m.wxyz, m.scale = pose.position, pose.wxyz, pose.scale
-                g = self.gizmos[obj.name]
-                g.position, g.wxyz = pose.position, pose.wxyz
-                if t.parent is not None:
-                    links.append([frames.point(t.parent.position), frames.point(t.position)])
-            if links:
-                self.links.points = np.asarray(links, dtype=np.float32)
+                m, g = self.meshes[obj.name], self.gizmos[obj.name]
+                put(m, "position", pose.position)
+                put(m, "wxyz", pose.wxyz)
+                put(m, "scale", pose.scale)
+                put(g, "position", pose.position)
+                put(g, "wxyz", pose.wxyz)
+                offset = LABEL_OFFSETS.get(obj.name, (0.0, 0.0, 0.0))
+                put(self.labels[obj.name], "position", frames.point(np.add(t.position, offset)))
+            for name, parts in self.link_parts.items():
+                t = self.object(name).transform
+                place_link(parts, t.parent.position, t.position, put)
             if force_readouts:
                 self.update_readouts()
 
@@ -219,3 +293,33 @@ class SceneView:
         """Show or hide the lab (its 3D root and its GUI folder)."""
         self.node.visible = visible
         self.folder.visible = visible
+
+
+def parent_link(parent: Any, child: Any) -> list[list[Any]]:
+    """The parent link as three segments (Unity): up from the parent's origin, across
+    above both objects (:data:`LINK_HEIGHT`), and down to the child's origin; the bridge
+    stays visible where a straight link would run inside the meshes."""
+    p, c = np.asarray(parent, dtype=float), np.asarray(child, dtype=float)
+    top = max(p[1], c[1]) + LINK_HEIGHT
+    p_up, c_up = np.array([p[0], top, p[2]]), np.array([c[0], top, c[2]])
+    return [[p, p_up], [p_up, c_up], [c_up, c]]
+
+
+def place_link(parts: list[Any], parent: Any, child: Any, put: Any = setattr) -> None:
+    """Pose the three unit segments of a link (up along +Y, across along +X) so that they
+    draw :func:`parent_link` (viewer frame: a turn about +Y and a scale per segment).
+    ``put(handle, name, value)`` sets a property (default ``setattr``; the lab passes
+    its :class:`~armillary.viewer._widgets.PoseCache`)."""
+    for handle, (a, b) in zip(parts, parent_link(parent, child)):
+        a, b = frames.point(a), frames.point(b)
+        d = b - a
+        length = float(np.linalg.norm(d))
+        if abs(d[1]) > 1e-12 or length == 0.0:  # a vertical leg, from its lower end up
+            put(handle, "position", a if d[1] >= 0 else b)
+            put(handle, "wxyz", (1.0, 0.0, 0.0, 0.0))
+            put(handle, "scale", (1.0, max(length, 1e-6), 1.0))
+        else:  # the bridge: +X turned about +Y onto d (viewer frame, right-handed)
+            angle = np.arctan2(-d[2], d[0])
+            put(handle, "position", a)
+            put(handle, "wxyz", (np.cos(angle / 2), 0.0, np.sin(angle / 2), 0.0))
+            put(handle, "scale", (length, 1.0, 1.0))
