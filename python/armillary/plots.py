@@ -1,8 +1,11 @@
 """Static figures with matplotlib (``armillary plot``), for docs and notebooks.
 
 Needs the ``plot`` extra (``pip install 'armillary[plot]'``). Every number is the core's;
-the figures are drawn in Unity's coordinates (left-handed: the 3D axes are labelled so, and
-z is drawn mirrored so that the picture is the one Unity shows).
+the figures are drawn in Unity's coordinates. Unity's frame is left-handed with +Y up,
+matplotlib's 3D axes are right-handed with the third axis up: the 3D figures put Unity's
+``(x, z, y)`` on matplotlib's ``(x, y, z)`` axes (labelled with Unity's names). Swapping y
+and z is the one change of handedness needed, so the picture is the one Unity shows (x to
+the right, y up, z into the page) and not its mirror image.
 
 ==================  ==========================================================
 figure              what it shows
@@ -12,6 +15,11 @@ figure              what it shows
 ``path_frames``     a Catmull-Rom path with parallel-transport frames
 ``gimbal_lock``     the orientation lab's gimbal at Unity's lock, Euler(90, y, z)
 ==================  ==========================================================
+
+Each figure has a function that builds it and returns the matplotlib ``Figure``
+(``*_figure``) and one that writes it as a PNG file and returns the path. Files are
+written at :data:`SAVE_DPI`, twice the figures' :data:`DPI`, so that they stay sharp on
+high-density screens.
 """
 
 from __future__ import annotations
@@ -21,13 +29,32 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import numpy.typing as npt
 
 from armillary import rotations
 from armillary._core import Quaternion, Vector3
 from armillary.interpolation import CatmullRom, slerp
-from armillary.viewer import frames
 
-__all__ = ["FIGURES", "gimbal_lock", "path_frames", "slerp_vs_lerp", "write_all"]
+__all__ = [
+    "DPI",
+    "FIGURES",
+    "SAVE_DPI",
+    "gimbal_lock",
+    "gimbal_lock_figure",
+    "path_frames",
+    "path_frames_figure",
+    "slerp_vs_lerp",
+    "slerp_vs_lerp_figure",
+    "write_all",
+]
+
+#: Resolution of the figures on screen (dots per inch).
+DPI = 100
+#: Resolution of the PNG files: twice :data:`DPI`.
+SAVE_DPI = 2 * DPI
+
+#: Colours of Unity's x, y, z axes (red, green, blue), as in its gizmos and the viewer.
+_AXIS_COLOURS = ("#dc3232", "#28aa3c", "#285ae6")
 
 
 def _plt() -> Any:
@@ -39,95 +66,287 @@ def _plt() -> Any:
     return plt
 
 
-def slerp_vs_lerp(path: str | Path, a: Any = (0, 0, 0), b: Any = (0, 170, 0)) -> Path:
-    """Angle from ``a`` along Slerp and Lerp between two Unity Euler keys, and its rate."""
+def _xzy(p: Any) -> npt.NDArray[np.float64]:
+    """Unity points (..., 3) as matplotlib 3D coordinates: Unity's (x, z, y)."""
+    return np.asarray(p, dtype=float)[..., [0, 2, 1]]
+
+
+def _label_3d_axes(ax: Any) -> None:
+    ax.set_xlabel("x")
+    ax.set_ylabel("z (into the page)")
+    ax.set_zlabel("y (up)")
+
+
+def slerp_vs_lerp_figure(a: Any = (0, 0, 0), b: Any = (0, 170, 0)) -> Any:
+    """Angle from key ``a`` along Slerp and normalised Lerp to key ``b``, and its rate.
+
+    Parameters
+    ----------
+    a, b : sequence of 3 float
+        Unity Euler angles ``(x, y, z)`` in degrees of the two keys.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels: the angle from ``a`` against t, and the angular speed against t.
+    """
     plt = _plt()
     qa, qb = Quaternion.euler(*a), Quaternion.euler(*b)
     t = np.linspace(0.0, 1.0, 201)
     ang_s = np.array([Quaternion.angle(qa, slerp(qa, qb, float(x))) for x in t])
     ang_l = np.array([Quaternion.angle(qa, Quaternion.lerp(qa, qb, float(x))) for x in t])
-    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(8, 3.2), dpi=90)
-    ax1.plot(t, ang_s, label="Slerp", color="tab:blue")
-    ax1.plot(t, ang_l, label="Lerp (normalised)", color="tab:orange", ls="--")
-    ax1.set(xlabel="t", ylabel="angle from key A (deg)", title=f"A = {a}, B = {b}")
-    ax1.legend()
-    ax2.plot(t[1:], np.diff(ang_s) / np.diff(t), color="tab:blue", label="Slerp")
-    ax2.plot(t[1:], np.diff(ang_l) / np.diff(t), color="tab:orange", ls="--", label="Lerp")
-    ax2.set(xlabel="t", ylabel="angular speed (deg per unit t)", title="speed")
-    ax2.legend()
-    fig.tight_layout()
-    return _save(fig, path)
+    tm = 0.5 * (t[1:] + t[:-1])
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(8, 3.6), dpi=DPI, layout="constrained")
+    styles = {
+        "Slerp": {"color": "tab:blue", "ls": "-"},
+        "Lerp (normalised)": {"color": "tab:orange", "ls": "--"},
+    }
+    for (name, st), ang in zip(styles.items(), (ang_s, ang_l)):
+        ax1.plot(t, ang, lw=2, label=name, **st)
+        ax2.plot(tm, np.diff(ang) / np.diff(t), lw=2, **st)
+    ax1.set(xlabel="t", ylabel="angle from key A (deg)", title="angle from A")
+    ax2.set(xlabel="t", ylabel="angular speed (deg per unit t)", title="angular speed")
+    for ax in (ax1, ax2):
+        ax.set_xlim(0.0, 1.0)
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"Unity keys A = Euler{tuple(a)}, B = Euler{tuple(b)}")
+    fig.legend(loc="outside lower center", ncols=2, frameon=False)
+    return fig
 
 
-def path_frames(path: str | Path, points: Any = None) -> Path:
-    """The path lab's Catmull-Rom curve (centripetal) with parallel-transport frames."""
+def slerp_vs_lerp(path: str | Path, a: Any = (0, 0, 0), b: Any = (0, 170, 0)) -> Path:
+    """Write :func:`slerp_vs_lerp_figure` as a PNG file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The PNG file to write (its directory is created).
+    a, b : sequence of 3 float
+        Unity Euler angles ``(x, y, z)`` in degrees of the two keys.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    return _save(slerp_vs_lerp_figure(a, b), path)
+
+
+def path_frames_figure(points: Any = None, frames: int = 13, frame_size: float = 0.75) -> Any:
+    """The path lab's Catmull-Rom curve (centripetal) with parallel-transport frames.
+
+    The 3D box has the data's proportions (one unit is as long on every axis).
+
+    Parameters
+    ----------
+    points : array_like (n, 3), optional
+        Control points in Unity coordinates; default the path lab's.
+    frames : int, default 13
+        How many frames to draw, evenly spaced in the curve parameter.
+    frame_size : float, default 0.75
+        Length of a frame's axes.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One 3D axes.
+    """
     plt = _plt()
+    from matplotlib.lines import Line2D
+
     from armillary.viewer.path_lab import CONTROL_POINTS
 
     pts = np.asarray(CONTROL_POINTS if points is None else points, dtype=float)
     curve = CatmullRom(pts, "centripetal")
-    s = np.linspace(0.0, float(curve.segments), 300)
-    p = frames.points(curve.point(s))  # Unity's picture in a right-handed plot
-    st = np.linspace(0.0, float(curve.segments), 17)
-    fig = plt.figure(figsize=(6.5, 4.2), dpi=90)
-    ax = fig.add_subplot(projection="3d")
-    ax.plot(p[:, 0], p[:, 2], p[:, 1], color="k", lw=1.5)
-    cp = frames.points(pts)
-    ax.scatter(cp[:, 0], cp[:, 2], cp[:, 1], color="gold", s=30, depthshade=False)
-    for o, q in zip(curve.point(st), curve.transport_frames(st)):
+    s = np.linspace(0.0, float(curve.segments), 400)
+    p = _xzy(curve.point(s))
+    cp = _xzy(pts)
+    st = np.linspace(0.0, float(curve.segments), frames)
+    origins = np.asarray(curve.point(st))
+    tips: list[npt.NDArray[np.float64]] = []
+    width, height = 9.0, 4.2
+    fig = plt.figure(figsize=(width, height), dpi=DPI)
+    # A 3D axes is always square: make it as wide as the figure (taller than the figure,
+    # centred a little above the legend) so that the flat box of the path fills the width.
+    side = width / height
+    ax = fig.add_axes((0.0, 0.53 - side / 2, 1.0, side), projection="3d")
+    ax.plot(p[:, 0], p[:, 1], p[:, 2], color="k", lw=2, zorder=1)
+    for o, q in zip(origins, curve.transport_frames(st)):
         m = rotations.quat_to_matrix(q)
-        for k, c in enumerate(("tab:red", "tab:green", "tab:blue")):
-            seg = frames.points(np.array([o, o + 0.6 * m[:, k]]))
-            ax.plot(seg[:, 0], seg[:, 2], seg[:, 1], color=c, lw=1)
-    ax.set(xlabel="x", ylabel="−z (Unity z into the page)", zlabel="y (up)")
-    ax.set_title(f"Catmull-Rom path, length {curve.length:.3f}; frames: parallel transport")
-    ax.set_box_aspect((np.ptp(p[:, 0]), np.ptp(p[:, 2]) + 1, np.ptp(p[:, 1]) + 1))
-    fig.tight_layout()
-    return _save(fig, path)
+        for k in range(3):
+            seg = _xzy(np.array([o, o + frame_size * m[:, k]]))
+            tips.append(seg[1])
+            ax.plot(seg[:, 0], seg[:, 1], seg[:, 2], color=_AXIS_COLOURS[k], lw=2.2)
+    ax.scatter(cp[:, 0], cp[:, 1], cp[:, 2], color="gold", edgecolor="k", s=60, depthshade=False)
+    # Labels above each control point, lifted clear of the frames drawn there.
+    lift = 0.35 + frame_size
+    for i, c in enumerate(cp):
+        ax.text(
+            c[0],
+            c[1],
+            c[2] + lift,
+            f"P{i}",
+            ha="center",
+            va="bottom",
+            fontsize=11,
+            fontweight="bold",
+            bbox={"boxstyle": "round,pad=0.2", "fc": "white", "ec": "0.6", "alpha": 0.85},
+        )
+        ax.plot([c[0], c[0]], [c[1], c[1]], [c[2], c[2] + lift], color="0.5", lw=0.8, ls=":")
+    everything = np.vstack([p, cp, np.array(tips), cp + [0.0, 0.0, lift + 0.3]])
+    lo, hi = everything.min(axis=0), everything.max(axis=0)
+    pad = 0.05 * float(np.max(hi - lo))
+    lo, hi = lo - pad, hi + pad
+    ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), zlim=(lo[2], hi[2]))
+    ax.set_box_aspect(tuple(hi - lo), zoom=0.7)
+    ax.view_init(elev=22, azim=-72)
+    _label_3d_axes(ax)
+    ax.xaxis.set_major_locator(plt.MultipleLocator(2.0))
+    for axis in (ax.yaxis, ax.zaxis):
+        axis.set_major_locator(plt.MultipleLocator(1.0))
+    ax.tick_params(labelsize=8, pad=0)
+    ax.xaxis.labelpad = 8
+    fig.suptitle(
+        f"Centripetal Catmull-Rom path through P0…P{len(pts) - 1} (length {curve.length:.3f}) "
+        "with parallel-transport frames",
+        fontsize=11,
+    )
+    handles = [
+        Line2D([], [], color=_AXIS_COLOURS[0], lw=2.2, label="frame x (right)"),
+        Line2D([], [], color=_AXIS_COLOURS[1], lw=2.2, label="frame y (up, transported)"),
+        Line2D([], [], color=_AXIS_COLOURS[2], lw=2.2, label="frame z (forward = tangent)"),
+        Line2D([], [], color="k", lw=2, label="path"),
+        Line2D([], [], color="gold", marker="o", mec="k", ls="", ms=8, label="control point"),
+    ]
+    fig.legend(
+        handles=handles,
+        loc="lower center",
+        ncols=5,
+        fontsize=9,
+        frameon=False,
+        bbox_to_anchor=(0.5, 0.0),
+    )
+    return fig
 
 
-def gimbal_lock(path: str | Path, angles: Sequence[float] = (90.0, 30.0, 20.0)) -> Path:
-    """The gimbal of Unity's ``Quaternion.Euler(x, y, z)`` at lock (x = 90): the outer (Y)
-    and inner (Z) rings lie in one plane."""
+def path_frames(path: str | Path, points: Any = None) -> Path:
+    """Write :func:`path_frames_figure` as a PNG file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The PNG file to write (its directory is created).
+    points : array_like (n, 3), optional
+        Control points in Unity coordinates; default the path lab's.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    return _save(path_frames_figure(points), path)
+
+
+#: Line styles of the gimbal's rings, outer first: two rings about the same axis (a
+#: proper Euler sequence) or lying in one plane (at lock) still look different.
+_RING_STYLES = ("-", (0, (1.2, 1.2)), (0, (5, 2)))
+_RING_NAMES = ("outer", "middle", "inner")
+
+
+def gimbal_lock_figure(angles: Sequence[float] = (90.0, 30.0, 20.0)) -> Any:
+    """The gimbal of Unity's ``Quaternion.Euler(x, y, z)``, locked when x = ±90.
+
+    Unity's Euler angles are intrinsic Y, X, Z: the outer ring turns about y, the middle
+    about x, the inner about z. At x = ±90 the inner ring lies in the outer ring's plane,
+    so y and z turn the object about the same (vertical) axis and one degree of freedom is
+    lost.
+
+    Parameters
+    ----------
+    angles : sequence of 3 float, default (90, 30, 20)
+        Unity Euler angles ``(x, y, z)`` in degrees.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One 3D axes and a legend beside it naming every ring.
+    """
     plt = _plt()
+    from matplotlib.lines import Line2D
+
     from armillary.viewer._widgets import circle
     from armillary.viewer.orientation_lab import gimbal_axes
 
-    q = Quaternion.euler(*angles)
+    x, y, z = (float(a) for a in angles)
+    q = Quaternion.euler(x, y, z)
     g = rotations.gimbal_lock(q, "YXZ")
-    fig = plt.figure(figsize=(5, 4.6), dpi=90)
-    ax = fig.add_subplot(projection="3d")
+    fig = plt.figure(figsize=(8.2, 5.0), dpi=DPI)
+    ax = fig.add_axes((0.0, 0.05, 0.54, 0.81), projection="3d")
     rot = Quaternion.identity
-    colours = ("tab:red", "tab:green", "tab:blue")
-    for i, (axis, angle) in enumerate(gimbal_axes("unity", tuple(angles))):  # type: ignore[arg-type]
+    handles = []
+    rings = gimbal_axes("unity", (x, y, z))
+    for i, (axis, angle) in enumerate(rings):
         rot = rot * rotations.axis_angle_to_quat(np.eye(3)[axis], angle)
         m = rotations.quat_to_matrix(rot)
         segs = circle(axis, (2.0, 1.72, 1.44)[i]) @ m.T
-        ring = frames.points(np.vstack([segs[:, 0], segs[-1:, 1]]))
-        locked_ring = g.locked and i != 1
-        ax.plot(
-            ring[:, 0],
-            ring[:, 2],
-            ring[:, 1],
-            color="darkorange" if locked_ring else colours[axis],
-            lw=3,
-            label=f"ring {i + 1}: {'XYZ'[axis]} {angle:g}°",
+        ring = _xzy(np.vstack([segs[:, 0], segs[-1:, 1]]))
+        style: dict[str, Any] = {"color": _AXIS_COLOURS[axis], "ls": _RING_STYLES[i], "lw": 3}
+        ax.plot(ring[:, 0], ring[:, 1], ring[:, 2], **style)
+        note = f", locked with ring {3 - i}" if g.locked and i != 1 else ""
+        label = f"ring {i + 1}, {_RING_NAMES[i]}: {'xyz'[axis]} = {angle:g}°{note}"
+        handles.append(Line2D([], [], label=label, **style))
+    fwd = _xzy(np.asarray(q * Vector3.forward, dtype=float))
+    ax.quiver(0, 0, 0, *fwd, color="k", lw=2.5, arrow_length_ratio=0.2)
+    handles.append(Line2D([], [], color="k", lw=2.5, label="object forward (+z)"))
+    ax.set(xlim=(-2, 2), ylim=(-2, 2), zlim=(-2, 2))
+    ax.set_box_aspect((1, 1, 1), zoom=1.0)
+    _label_3d_axes(ax)
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_ticks([-1, 0, 1])
+    ax.tick_params(labelsize=9, pad=1)
+    ax.view_init(elev=20, azim=-60)
+    head = f"Unity Quaternion.Euler({x:g}, {y:g}, {z:g})"
+    if g.locked:
+        title = (
+            f"{head}: gimbal LOCKED\n"
+            f"x = {x:g}° locks y and z: rings 1 (y) and 3 (z) turn about one axis"
         )
-    fwd = frames.point(q * Vector3.forward)
-    ax.quiver(0, 0, 0, fwd[0], fwd[2], fwd[1], color="k", lw=2, label="object forward")
-    ax.set(xlim=(-2, 2), ylim=(-2, 2), zlim=(-2, 2), xlabel="x", ylabel="−z", zlabel="y")
-    state = f"LOCKED (margin {g.margin_degrees:.3f}°)" if g.locked else "free"
-    ax.set_title(f"Unity Euler{tuple(angles)}: gimbal {state}", fontsize=10)
-    ax.view_init(elev=18, azim=-50)
-    ax.legend(loc="lower left", fontsize=8)
-    fig.tight_layout()
-    return _save(fig, path)
+    else:
+        title = f"{head}: gimbal free\nx is {g.margin_degrees:.1f}° from the lock at ±90°"
+    fig.suptitle(title, fontsize=11)
+    fig.legend(
+        handles=handles,
+        loc="center left",
+        bbox_to_anchor=(0.585, 0.45),
+        fontsize=9,
+        title="rings (outer to inner)",
+        title_fontsize=9,
+    )
+    return fig
+
+
+def gimbal_lock(path: str | Path, angles: Sequence[float] = (90.0, 30.0, 20.0)) -> Path:
+    """Write :func:`gimbal_lock_figure` as a PNG file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The PNG file to write (its directory is created).
+    angles : sequence of 3 float, default (90, 30, 20)
+        Unity Euler angles ``(x, y, z)`` in degrees.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    return _save(gimbal_lock_figure(angles), path)
 
 
 def _save(fig: Any, path: str | Path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
+    fig.savefig(path, dpi=SAVE_DPI)
     import matplotlib.pyplot as plt
 
     plt.close(fig)
@@ -143,7 +362,20 @@ FIGURES: dict[str, Callable[[str | Path], Path]] = {
 
 
 def write_all(out: str | Path, names: Sequence[str] | None = None) -> list[Path]:
-    """Write the figures (all, or ``names``) as ``<out>/<name>.png``; returns the paths."""
+    """Write the figures (all, or ``names``) as ``<out>/<name>.png``.
+
+    Parameters
+    ----------
+    out : str or Path
+        Directory for the files (created if missing).
+    names : sequence of str, optional
+        A subset of :data:`FIGURES`; default all.
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
     names = list(FIGURES) if names is None else list(names)
     unknown = [n for n in names if n not in FIGURES]
     if unknown:
