@@ -5,7 +5,7 @@ Not a test; run by hand on a release build (see docs/performance.md for the comm
 
     scripts/dev-build --release
     env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE PYTHONPATH=python \\
-        /work/venv-dev/bin/python bench/bench_batch.py [--big] [--quick]
+        .venv/bin/python bench/bench_batch.py [--big] [--quick]
 
 Peers (each skipped when not installed): scipy's Rotation, numpy-quaternion (``quaternion``,
 stores w, x, y, z), quaternionic, PyGLM (scalar table), plain NumPy. Every peer result is

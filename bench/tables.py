@@ -42,7 +42,7 @@ def parse(
                 old = scalar.get(cells[0], [a, g])
                 scalar[cells[0]] = [min(old[0], a), min(old[1], g)]
                 continue
-            # 9 cells in the logs of sessions 1-3, 10 since the three-stream floor
+            # 9 cells in logs without the three-stream floor column, 10 with it
             if len(cells) not in (9, 10) or not re.match(r"\d\.?\d*e\+\d\d", cells[0]):
                 continue
             key = (cells[0], cells[1], cells[2])

@@ -2,7 +2,7 @@
 
 Run from the repository root::
 
-    PYTHONPATH=python /work/venv-dev/bin/python scripts/accuracy.py
+    PYTHONPATH=python .venv/bin/python scripts/accuracy.py
 
 It writes ``docs/accuracy.md``. Every input is a float64 value; the reference is the exact
 conversion of that same float input, evaluated with mpmath at 50 significant digits. Errors

@@ -1,8 +1,9 @@
-"""Shared test helpers and hypothesis strategies.
+"""Shared test functions and hypothesis strategies.
 
 Test names say their kind: ``test_golden_*`` follow from verified Unity code or docs
-(spec grade G), ``test_model_*`` from the spec's model of a native function (grade M),
-``test_*_property`` are hypothesis properties, ``test_*_vs_scipy`` differential tests.
+(grade G of docs/unity-semantics.md §0.1), ``test_model_*`` from that page's model of a
+native function (grade M), ``test_*_property`` are hypothesis properties,
+``test_*_vs_scipy`` differential tests.
 """
 
 from __future__ import annotations

@@ -76,7 +76,8 @@ def test_lecture_rotate_axis_angle_120_about_111():
 
 
 def test_golden_angle_axis_vectors():
-    # spec §2.7 (G): AngleAxis(90, up), AngleAxis(-90, right), AngleAxis(120, (1,1,1)).
+    # docs/unity-semantics.md §2.7 (G): AngleAxis(90, up), AngleAxis(-90, right),
+    # AngleAxis(120, (1,1,1)).
     h = math.sqrt(0.5)
     assert ar.axis_angle_to_quat((0, 1, 0), 90).approx_equal(Quaternion(0, h, 0, h), 1e-15)
     assert ar.axis_angle_to_quat((1, 0, 0), -90).approx_equal(Quaternion(-h, 0, 0, h), 1e-15)
@@ -88,7 +89,8 @@ def test_golden_angle_axis_vectors():
 
 def test_quat_to_axis_angle_range_differs_from_unity():
     h = math.sqrt(0.5)
-    raw = Quaternion(0, h, 0, -h)  # spec §2.8 (M): the raw result of Euler(0, 270, 0)
+    # docs/unity-semantics.md §2.8 (M): the raw result of Euler(0, 270, 0)
+    raw = Quaternion(0, h, 0, -h)
     axis, angle = ar.quat_to_axis_angle(raw)
     assert axis.approx_equal(Vector3(0, -1, 0), 1e-15) and angle == pytest.approx(90)
     u_angle, u_axis = raw.to_angle_axis()  # Unity: [0, 360]

@@ -296,7 +296,8 @@ def _misaligned(rows: int) -> np.ndarray:
 
 def test_misaligned_arrays_are_computed_not_a_panic() -> None:
     """A C-contiguous view at an odd byte offset is misaligned: rust-numpy refuses it as a
-    slice (it panicked the direct path, review of session 5); it is copied instead."""
+    slice, so the direct path (which would panic on it) leaves it to the general path, which
+    copies it."""
     from armillary import Rotation
 
     mis = _misaligned(5)

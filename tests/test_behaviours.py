@@ -147,7 +147,7 @@ def test_spin_self_vs_world():
     a.add_component(Spin(90, axis=(0, 1, 0), space=Space.SELF))
     b.add_component(Spin(90, axis=(0, 1, 0), space=Space.WORLD))
     s.step(1.0)
-    # spec §5.6: the same 90° about y, self vs world, from Euler(90,0,0)
+    # docs/unity-semantics.md §5.6: the same 90° about y, self vs world, from Euler(90,0,0)
     assert same_rotation(a.transform.rotation, (0.5, 0.5, 0.5, 0.5))
     assert same_rotation(b.transform.rotation, (0.5, 0.5, -0.5, 0.5))
 

@@ -20,7 +20,8 @@ AXIS = {"x": 0, "y": 1, "z": 2}
 
 
 def elementary(axis: str, deg: float) -> np.ndarray:
-    """Textbook elementary matrices (spec §1.2), written out independently of armillary."""
+    """Textbook elementary matrices (docs/unity-semantics.md §1.2), written out independently
+    of armillary."""
     c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
     return {
         "x": np.array([[1, 0, 0], [0, c, -s], [0, s, c]]),
@@ -44,8 +45,8 @@ seqs = st.sampled_from(ALL_SEQS)
 # ------------------------------------------------------------------ known answers
 
 
-# spec §6.3 (G): Unity.Mathematics quaternion.EulerXYZ...ZYX(radians(-50, 28, 39)).
-# UM orders are EXTRINSIC and the float3 is always (x, y, z) by axis, whatever the order.
+# docs/unity-semantics.md §6.3 (G): Unity.Mathematics quaternion.EulerXYZ...ZYX(radians(-50, 28,
+# 39)). UM orders are EXTRINSIC and the float3 is always (x, y, z) by axis, whatever the order.
 UM_TABLE = {
     "zxy": (-0.3133549, 0.3435619, 0.3899215, 0.7948176),
     "xyz": (-0.4597331, 0.06979711, 0.3899215, 0.7948176),
@@ -83,7 +84,8 @@ def test_golden_um_euler_table_30_60_45(seq):
 
 
 def test_golden_unity_matrix_rotate_euler_10_20_30():
-    # spec §2.9 (G): Matrix4x4.Rotate(Euler(10, 20, 30)); Euler(x, y, z) is "zxy" (z, x, y).
+    # docs/unity-semantics.md §2.9 (G): Matrix4x4.Rotate(Euler(10, 20, 30)); Euler(x, y, z) is "zxy"
+    # (z, x, y).
     m = ar.euler_to_matrix((30, 10, 20), "zxy")
     want = [
         [0.84349, -0.41841, 0.33682],
@@ -170,7 +172,8 @@ def test_unity_euler_is_extrinsic_zxy_and_intrinsic_yxz(x, y, z):
 
 
 def test_golden_unity_euler_angles_round_trip_30_60_45():
-    # spec §2.10 (G): Euler(30,60,45).eulerAngles == (30, 60, 45): here "zxy" -> (z, x, y)
+    # docs/unity-semantics.md §2.10 (G): Euler(30,60,45).eulerAngles == (30, 60, 45): here "zxy" ->
+    # (z, x, y)
     q = Quaternion.euler(30, 60, 45)
     assert np.allclose(ar.quat_to_euler(q, "zxy"), (45, 30, 60), rtol=0, atol=1e-12)
     assert np.allclose(ar.quat_to_euler(q, "YXZ"), (60, 30, 45), rtol=0, atol=1e-12)

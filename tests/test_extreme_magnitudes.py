@@ -35,8 +35,9 @@ def test_quaternion_kernels_at_extreme_scales(dtype: type) -> None:
         )
 
 
-def test_the_audit_cases() -> None:
-    """The inputs that gave inf/NaN, a false error or a zero (session-5 audit)."""
+def test_edge_magnitudes_give_finite_results() -> None:
+    """Inputs whose plain formulas overflow or underflow: no inf/NaN, no false error, no
+    spurious zero."""
     h = np.sqrt(0.5)
     x90 = np.array([[1.0, 0, 0], [0, 0, -1], [0, 1, 0]])
     np.testing.assert_allclose(batch.quat_to_matrix([1e-160, 0, 0, 1e-160]), x90, atol=1e-15)
@@ -87,7 +88,7 @@ def test_mean_does_not_depend_on_the_weights_scale() -> None:
 
 def test_edges_of_the_range() -> None:
     """The top binade, an inverse near underflow, rows of different scales and vector sets of
-    opposite scales (review of session 5)."""
+    opposite scales."""
     from armillary import Rotation
 
     big = np.finfo(np.float64).max

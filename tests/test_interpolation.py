@@ -89,7 +89,7 @@ def test_nlerp_matches_unity_lerp_and_unity_mathematics():
     assert nlerp(I, r, 0.25).approx_equal(Q.lerp(I, r, 0.25), atol=1e-15)
     q0 = Q(0.3270836, 0.8449658, -0.1090279, 0.4088545)
     q1 = Q(-0.05623216, 0.731018, -0.6747859, -0.08434824)
-    # Unity.Mathematics nlerp test vectors (spec §6.6), inputs normalised first
+    # Unity.Mathematics nlerp test vectors (docs/unity-semantics.md §6.6), inputs normalised first
     assert nlerp(q0, q1, 0.3).approx_equal((0.2302977, 0.8803911, -0.3026878, 0.2832927), atol=1e-6)
     assert nlerp(q0, q1, 5.1).approx_equal(
         (-0.4054004, 0.06570576, -0.7457358, -0.5246059), atol=1e-6

@@ -498,7 +498,7 @@ def slide_matrix_to_quat(m3: np.ndarray) -> tuple[float, float, float, float]:
 
 
 def correct_matrix_to_quat(m: np.ndarray) -> tuple[float, float, float, float]:
-    """Column-vector form, 0-based (spec 3.17): x = (m21 - m12) / 4w, ..."""
+    """Column-vector form, 0-based (docs/unity-semantics.md §3.17): x = (m21 - m12) / 4w, ..."""
     w = math.sqrt(1 + np.trace(m)) / 2
     return (
         (m[2, 1] - m[1, 2]) / (4 * w),

@@ -61,7 +61,8 @@ def test_sphere_world_is_cube_local_times_sphere_local(seconds):
 @pytest.mark.parametrize("seconds", [0.5, 1.25, 3.0])
 def test_closed_form_after_simulated_time(seconds):
     # Mover defaults: x = 5 + sin(2π t / 2); Orbit defaults: 90°/s about +y through the Cube,
-    # so the offset (1, 0, 0) turns to (cos θ, 0, −sin θ) (left-handed, spec §1.2).
+    # so the offset (1, 0, 0) turns to (cos θ, 0, −sin θ) (left-handed,
+    # docs/unity-semantics.md §1.2).
     s = scenes.lecture()
     r = s.run(seconds, fps=50)
     t = r.times[-1]

@@ -1,7 +1,8 @@
-"""Matrix4x4: Unity's semantics (spec §3), the lecture's numbers, properties, differentials.
+"""Matrix4x4: Unity's semantics, the lecture's numbers, properties, differentials.
 
-Test names carry ``golden`` (G: verified Unity C# / docs / published tests) or ``model``
-(M: the spec's model of a native function) where they check a spec vector.
+Unity's semantics are in docs/unity-semantics.md §3; the section banners below cite its
+subsections. Test names carry ``golden`` (G: verified Unity C# / docs / published tests) or
+``model`` (M: the page's model of a native function) where they check one of its vectors.
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from scipy.spatial.transform import Rotation
 
 from armillary import Matrix4x4, Quaternion, Vector3, Vector4
 
-TOL = 1e-5  # spec §0.3: printed vectors are rounded to 5-6 digits
+TOL = 1e-5  # docs/unity-semantics.md §0.3: printed vectors are rounded to 5-6 digits
 
 
 def rows(m: Matrix4x4) -> np.ndarray:
@@ -49,7 +50,7 @@ def trs(spec) -> Matrix4x4:
     return Matrix4x4.trs(pos, euler(*e), s)
 
 
-# ---------------------------------------------------------------- §3.1 storage, indexers
+# ---------------------------------------- docs/unity-semantics.md §3.1 storage, indexers
 
 
 def test_golden_3_1_indexers_and_rows_columns():
@@ -111,7 +112,7 @@ def test_set_row_column_trs_return_new_matrices():
     assert t.equals(trs(TRS_90))
 
 
-# ---------------------------------------------------------------- §3.2 products
+# ---------------------------------------- docs/unity-semantics.md §3.2 products
 
 
 def test_golden_3_2_products():
@@ -143,7 +144,7 @@ def test_matmul_with_ndarray_falls_back_to_numpy():
         m * Vector3(1, 2, 3)
 
 
-# ---------------------------------------------------------------- §3.3 equality
+# ---------------------------------------- docs/unity-semantics.md §3.3 equality
 
 
 def test_golden_3_3_equality_is_per_column_tolerant():
@@ -170,7 +171,7 @@ def test_equality_with_infinity_is_false():
     assert inf.equals(inf)
 
 
-# ---------------------------------------------------------------- §3.4 Translate / Scale / Rotate
+# ---------------------------------------- docs/unity-semantics.md §3.4 Translate / Scale / Rotate
 
 
 def test_lecture_translate_10_in_x():
@@ -205,13 +206,14 @@ def test_lecture_euler_30_60_45_is_ry_rx_rz():
 
 
 def test_rotate_does_not_normalise():
-    # spec §3.4: the formula assumes a unit q; q = (0, 0, 0, 2) gives m00 = 1, no rescale.
+    # docs/unity-semantics.md §3.4: the formula assumes a unit q; q = (0, 0, 0, 2) gives m00 = 1, no
+    # rescale.
     assert Matrix4x4.rotate(Quaternion(0, 0, 0, 2)).equals(Matrix4x4.identity)
     m = Matrix4x4.rotate(Quaternion(0, 0, 2, 0))
     assert m.m00 == 1 - 2 * 4  # 1 - 2(y^2 + z^2)
 
 
-# ---------------------------------------------------------------- §3.5 MultiplyPoint & co
+# ---------------------------------------- docs/unity-semantics.md §3.5 MultiplyPoint & co
 
 
 def test_lecture_trs_example_maps_5_0_0():
@@ -247,7 +249,7 @@ def test_golden_3_5_projective_divide():
 
 
 def test_multiply_point_unguarded_divide():
-    # w' = 0: Unity divides anyway (±inf / NaN); spec §3.5.
+    # w' = 0: Unity divides anyway (±inf / NaN); docs/unity-semantics.md §3.5.
     p = Matrix4x4.perspective(90, 1, 1, 10)
     out = p.multiply_point((1, 0, 0))
     assert math.isinf(out.x)
@@ -258,7 +260,7 @@ def test_golden_3_5_transform_plane():
     assert n.equals(Vector3(0, 1, 0)) and d == -2
 
 
-# ---------------------------------------------------------------- §3.6 TRS
+# ---------------------------------------- docs/unity-semantics.md §3.6 TRS
 
 
 def test_golden_3_6_trs_rows():
@@ -279,7 +281,7 @@ def test_model_3_6_trs_rows_and_det():
     assert m.determinant == pytest.approx(24, abs=1e-12)
 
 
-# ---------------------------------------------------------------- §3.7-3.11
+# ---------------------------------------- docs/unity-semantics.md §3.7-3.11
 
 
 def test_golden_3_7_inverse():
@@ -343,7 +345,7 @@ def test_model_3_11_is_identity():
     assert not Matrix4x4.translate((0, 0, 0.5)).is_identity
 
 
-# ---------------------------------------------------------------- §3.12 rotation / lossyScale
+# ---------------------------------------- docs/unity-semantics.md §3.12 rotation / lossyScale
 
 
 def test_model_3_12_rotation_and_lossy_scale():
@@ -379,7 +381,7 @@ def test_model_3_12_valid_trs():
     assert not Matrix4x4.scale((math.inf, 1, 1)).valid_trs()
 
 
-# ---------------------------------------------------------------- §3.13-3.17 projections, LookAt
+# ---------------------------------------- docs/unity-semantics.md §3.13-3.17 projections, LookAt
 
 
 def test_golden_3_13_perspective():
@@ -482,7 +484,7 @@ def test_golden_3_17_look_at():
     )
 
 
-# ---------------------------------------------------------------- construction, numpy, pickle
+# ---------------------------------------- construction, numpy, pickle
 
 
 def test_constructor_takes_columns():
@@ -526,7 +528,7 @@ def test_immutable():
         m.m00 = 2  # type: ignore[misc]
 
 
-# ---------------------------------------------------------------- bad input
+# ---------------------------------------- bad input
 
 
 def test_constructor_rejects_nan_allows_inf():
@@ -577,7 +579,7 @@ def test_bad_arguments_name_the_argument(call, exc, msg):
         call()
 
 
-# ---------------------------------------------------------------- properties (hypothesis)
+# ---------------------------------------- properties (hypothesis)
 
 finite = st.floats(-100, 100, allow_nan=False)
 pos3 = st.tuples(finite, finite, finite)
@@ -648,7 +650,7 @@ def test_rotate_is_a_homomorphism(p, q):
     )
 
 
-# ---------------------------------------------------------------- differential (numpy, scipy)
+# ---------------------------------------- differential (numpy, scipy)
 
 
 @settings(max_examples=150, deadline=None)

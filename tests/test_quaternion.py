@@ -1,4 +1,5 @@
-"""Quaternion: Unity semantics (spec §2), the lecture's algebra, properties, scipy, bad input."""
+"""Quaternion: Unity semantics (docs/unity-semantics.md §2), the lecture's algebra,
+properties, scipy, bad input."""
 
 from __future__ import annotations
 
@@ -44,7 +45,7 @@ def test_golden_product_order():
 
 
 def test_golden_rotate_vector_table():
-    # spec §1.2: the sign of positive rotations in Unity's left-handed frame
+    # docs/unity-semantics.md §1.2: the sign of positive rotations in Unity's left-handed frame
     assert (RY90 * V.right).approx_equal((0, 0, -1), atol=1e-12)
     assert (RY90 * V.forward).approx_equal((1, 0, 0), atol=1e-12)
     assert (Q.euler(90, 0, 0) * V.forward).approx_equal((0, -1, 0), atol=1e-12)
@@ -52,7 +53,7 @@ def test_golden_rotate_vector_table():
     assert (Q.euler(0, 0, 90) * V.right).approx_equal((0, 1, 0), atol=1e-12)
     assert (Q.euler(0, 0, 90) * V.up).approx_equal((-1, 0, 0), atol=1e-12)
     assert (Q.angle_axis(120, (1, 1, 1)) * V.right).approx_equal((0, 1, 0), atol=1e-12)
-    # non-unit quaternions are not normalised (spec §2.3)
+    # non-unit quaternions are not normalised (docs/unity-semantics.md §2.3)
     assert (Q(0, math.sqrt(2), 0, math.sqrt(2)) * V.right).approx_equal((-3, 0, -4), atol=1e-12)
     assert (Q(0, 0, 0, 2) * V.right).approx_equal((1, 0, 0))
     assert (Q(0, 0, 0, 0) * V(1, 2, 3)).approx_equal((1, 2, 3))
@@ -155,7 +156,7 @@ def test_golden_euler_angles(euler, want):
 
 
 def test_model_euler_angles_gimbal():
-    # spec model: at x = ±90 the z angle is 0 and y takes the remainder
+    # docs/unity-semantics.md §2.10 model: at x = ±90 the z angle is 0 and y takes the rest
     assert Q.euler(90, 0, 30).euler_angles.approx_equal((90, 330, 0), atol=1e-7)
     assert Q.euler(-90, 0, 30).euler_angles.approx_equal((270, 30, 0), atol=1e-7)
     assert Q.look_rotation(V(1, 2, 3).normalized).euler_angles.approx_equal(
@@ -330,7 +331,8 @@ def test_lecture_basic_math():
     assert p.conjugate().equals((-1, -2, -3, 4))
     assert (p * p.reciprocal()).approx_equal(I, atol=1e-15)
     assert (p.reciprocal() * p).approx_equal(I, atol=1e-15)
-    # Unity's Inverse is the conjugate (spec §2.16 model); equal to the reciprocal for unit q
+    # Unity's Inverse is the conjugate (docs/unity-semantics.md §2.16 model); equal to the
+    # reciprocal for unit q
     q10 = Q.euler(10, 20, 30)
     assert Q.inverse(q10).approx_equal((-0.127679, -0.144878, -0.239298, 0.951549), atol=1e-6)
     assert Q.inverse(q10).approx_equal(q10.reciprocal(), atol=1e-15)

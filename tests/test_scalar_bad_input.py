@@ -59,8 +59,8 @@ def test_nan_numbers_are_refused_naming_the_argument(name, call, arg) -> None:  
     call(np.float32(0.5))
 
 
-def test_rotate_towards_nan_angle_no_longer_points_away() -> None:
-    """It returned (≈0, -3.74, ≈0), the opposite of the target (session-5 audit)."""
+def test_rotate_towards_nan_angle_raises() -> None:
+    """A NaN angle raises; it must not give a vector pointing away from the target."""
     with pytest.raises(ValueError):
         V.rotate_towards((0, 1, 0), NAN, 0.0)
     r = V.rotate_towards((0, 1, 0), math.pi, 0.0)

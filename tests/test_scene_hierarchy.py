@@ -1,5 +1,5 @@
-"""Hierarchy: parenting (spec §5.4), cycles, destroy, find, sibling order, batch access,
-and hypothesis properties on random trees."""
+"""Hierarchy: parenting (docs/unity-semantics.md §5.4), cycles, destroy, find, sibling order,
+batch access, and hypothesis properties on random trees."""
 
 from __future__ import annotations
 
@@ -36,7 +36,7 @@ def local_np(t) -> np.ndarray:
     return trs_np(t.local_position, t.local_rotation, t.local_scale)
 
 
-# ---------------------------------------------------------------- §5.4
+# ---------------------------------------- docs/unity-semantics.md §5.4
 def test_golden_5_4_set_parent_world_position_stays():
     s = Scene()
     p = s.create("P", local_position=(10, 0, 0), local_rotation=E(0, 90, 0), local_scale=(2, 2, 2))
@@ -102,7 +102,7 @@ def test_parent_from_another_scene_raises():
         a.transform.set_parent(b.transform)
 
 
-# ---------------------------------------------------------------- destroy, find, order
+# ---------------------------------------- destroy, find, order
 def test_destroyed_handles_raise_clear_error():
     s = Scene()
     a = s.create("A")
@@ -165,7 +165,7 @@ def test_inactive_parent_deactivates_children():
     assert c.active_self and not c.active_in_hierarchy
 
 
-# ---------------------------------------------------------------- batch access
+# ---------------------------------------- batch access
 def test_batch_setter_and_world_matrices():
     s = Scene()
     a = s.create("A")
@@ -208,7 +208,7 @@ def test_destroyed_rows_are_nan():
     assert np.isfinite(w[ib]).all()
 
 
-# ---------------------------------------------------------------- properties
+# ---------------------------------------- properties
 scales = st.sampled_from([0.5, 1.0, 2.0, 3.0, -1.0])
 positions = st.tuples(*[st.floats(-5, 5, allow_nan=False)] * 3)
 
@@ -281,7 +281,7 @@ def test_reparent_with_world_position_stays_property(tree, data):
     else:
         # The flag is truthful: the world matrix did change.
         assert not close(new, old, atol=1e-9)
-        # It changes only when no local TRS with the spec's model rotation
+        # It changes only when no local TRS with the model's rotation
         # (localRotation = parent.rotation⁻¹ · rotation) reproduces the world matrix: the
         # needed local 3x3, seen in that rotation's frame, is then not diagonal (shear, a
         # mirror, or a negative or non-uniform scale up either chain).

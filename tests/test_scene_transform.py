@@ -1,4 +1,4 @@
-"""Transform semantics from the spec (unity-semantics.md §5): golden (G) and model (M)."""
+"""Transform semantics (docs/unity-semantics.md §5): golden (G) and model (M) vectors."""
 
 from __future__ import annotations
 
@@ -15,7 +15,8 @@ H = math.sqrt(0.5)
 
 
 def parent_child():
-    """spec §5.1: P = (pos (1,0,0), Euler(0,90,0), scale 2), C at local (0,0,1)."""
+    """docs/unity-semantics.md §5.1: P = (pos (1,0,0), Euler(0,90,0), scale 2), C at local
+    (0,0,1)."""
     s = Scene()
     p = s.create("P", local_position=(1, 0, 0), local_rotation=E(0, 90, 0), local_scale=(2, 2, 2))
     c = s.create("C", parent=p, local_position=(0, 0, 1))
@@ -30,7 +31,7 @@ def single(rot=None, pos=(0, 0, 0), scale=(1, 1, 1)):
     return o.transform
 
 
-# ---------------------------------------------------------------- §5.1
+# ---------------------------------------- docs/unity-semantics.md §5.1
 def test_golden_5_1_child_position_and_rotation():
     _, _, c = parent_child()
     assert close(c.position, (3, 0, 0))
@@ -71,7 +72,7 @@ def test_model_rotation_setter_normalises():
         t.rotation = (0, 0, 0, 0)
 
 
-# ---------------------------------------------------------------- §5.3
+# ---------------------------------------- docs/unity-semantics.md §5.3
 def test_model_5_3_lossy_scale_exact_without_skew():
     s = Scene()
     p = s.create("P", local_scale=(2, 1, 1))
@@ -102,7 +103,7 @@ def test_world_decomposition_keeps_shear():
     assert not close(d.shear, (0, 0, 0), atol=1e-6)
 
 
-# ---------------------------------------------------------------- §5.5
+# ---------------------------------------- docs/unity-semantics.md §5.5
 def test_golden_5_5_point_direction_vector():
     _, p, _ = parent_child()
     f = Vector3.forward
@@ -114,7 +115,7 @@ def test_golden_5_5_point_direction_vector():
     assert close(p.inverse_transform_direction((1, 0, 0)), (0, 0, 1))
 
 
-# ---------------------------------------------------------------- §5.6
+# ---------------------------------------- docs/unity-semantics.md §5.6
 def test_golden_5_6_rotate_self_and_world():
     t = single(E(90, 0, 0))
     t.rotate(0, 90, 0)
@@ -150,7 +151,7 @@ def test_golden_5_6_rotate_around():
     assert close(t.position, (0, 0, 0))
 
 
-# ---------------------------------------------------------------- §5.7
+# ---------------------------------------- docs/unity-semantics.md §5.7
 def test_golden_5_7_translate_self_ignores_scale():
     t = single(E(0, 90, 0), scale=(5, 5, 5))
     assert close(t.transform_vector((0, 0, 1)), (5, 0, 0))
@@ -168,7 +169,7 @@ def test_translate_relative_to_other_transform():
     assert close(a.position, (2, 0, 0))
 
 
-# ---------------------------------------------------------------- §5.8
+# ---------------------------------------- docs/unity-semantics.md §5.8
 def test_golden_5_8_look_at():
     t = single()
     t.look_at((1, 0, 0))
@@ -195,7 +196,7 @@ def test_look_at_transform_target_and_zero_direction():
     assert close(a.forward, (1, 0, 0))
 
 
-# ---------------------------------------------------------------- §5.9
+# ---------------------------------------- docs/unity-semantics.md §5.9
 def test_golden_5_9_axes_get():
     t = single(E(0, 90, 0))
     assert close(t.forward, (1, 0, 0))
@@ -215,7 +216,7 @@ def test_golden_5_9_axes_set_start_from_world_axes():
     assert close(t.up, (0, 0, 1))
 
 
-# ---------------------------------------------------------------- zero scale and bad input
+# ---------------------------------------- zero scale and bad input
 def test_model_zero_scale_world_to_local_is_guarded():
     s = Scene()
     p = s.create("P", local_position=(1, 2, 3), local_scale=(2, 0, 4))

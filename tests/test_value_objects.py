@@ -112,8 +112,8 @@ def test_value_objects_give_their_memory_back() -> None:
 
 def test_value_objects_survive_collections() -> None:
     """Many untracked objects, alive and dying across full collections, keep their values
-    (their type stays alive through the reference each holds, which the collector no longer
-    sees)."""
+    (their type stays alive through the reference each holds, which the collector does not
+    see)."""
     expected = [Quaternion.euler(float(i), 0.0, 0.0) * Vector3(0.0, 1.0, 0.0) for i in range(360)]
     for _ in range(3):
         kept = [Quaternion.euler(float(i), 0.0, 0.0) * Vector3(0.0, 1.0, 0.0) for i in range(360)]

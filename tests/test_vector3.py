@@ -1,4 +1,5 @@
-"""Vector3 and Vector4: Unity semantics (spec §4), algebra properties, bad input."""
+"""Vector3 and Vector4: Unity semantics (docs/unity-semantics.md §4), algebra properties,
+bad input."""
 
 from __future__ import annotations
 
@@ -182,8 +183,8 @@ def test_angle_matches_numpy_property(a, b):
     na, nb = np.linalg.norm(va), np.linalg.norm(vb)
     if na * nb < 1e-6:
         return
-    # atan2 form as the accurate reference; Unity's acos form (which we keep, spec §4.5)
-    # loses about sqrt(eps) rad near 0° and 180°.
+    # atan2 form as the accurate reference; Unity's acos form (which we keep,
+    # docs/unity-semantics.md §4.5) loses about sqrt(eps) rad near 0° and 180°.
     want = math.degrees(math.atan2(np.linalg.norm(np.cross(va, vb)), va @ vb))
     assert V(*a).angle(V(*b)) == pytest.approx(want, abs=1e-5)
 

@@ -729,14 +729,14 @@ class Transform:
     def euler_angles(self, v: _Vec3Like) -> None: ...
     @property
     def lossy_scale(self) -> Vector3:
-        """Spec §5.3 model ``diag(R(rotation)ᵀ·M)``; approximate under shear."""
+        """docs/unity-semantics.md §5.3 model ``diag(R(rotation)ᵀ·M)``; approximate under shear."""
     @property
     def has_shear(self) -> bool: ...
     @property
     def local_to_world_matrix(self) -> Matrix4x4: ...
     @property
     def world_to_local_matrix(self) -> Matrix4x4:
-        """Guarded per-level inverse: a zero scale gives 0, not infinity (spec §5.1 model)."""
+        """Guarded per-level inverse, 0 for a zero scale (docs/unity-semantics.md §5.1 model)."""
     def world_decomposition(self) -> Decomposition: ...
     @property
     def forward(self) -> Vector3: ...

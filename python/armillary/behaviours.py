@@ -127,7 +127,7 @@ class Spin(Behaviour):
         Axis of the spin, in the object's own axes (``Space.SELF``) or the world's.
     space : Space, default Space.SELF
         ``Space.SELF`` spins about the object's own axis, ``Space.WORLD`` about the world
-        axis (spec §5.6).
+        axis (docs/unity-semantics.md §5.6).
     """
 
     def __init__(

@@ -4,19 +4,20 @@ The hierarchy lives in the Rust core (an arena of nodes with parent indices and 
 flags; world matrices are products of the local TRS matrices, propagated in one pass).
 :class:`Transform` objects are *handles* (slot index + generation): after
 :meth:`Scene.destroy` every handle to the destroyed subtree raises :class:`DestroyedError`.
-Semantics follow ``shared/spec/unity-semantics.md`` §5; conventions are in
+Semantics follow ``docs/unity-semantics.md`` §5; conventions are in
 ``docs/conventions.md``.
 
 Shear. Under a non-uniformly scaled parent a rotated child's world matrix has shear, which
-no (position, rotation, scale) can hold (spec §5.3, §5.10). armillary keeps the exact
-matrix (``local_to_world_matrix``, ``transform_point``), reports it with
-``transform.has_shear``, approximates ``lossy_scale`` with the spec's model
-``diag(R(rotation)ᵀ·M)``, and ``transform.set_parent(p, world_position_stays=True)`` returns
-``False`` when the world matrix could not be kept (``True`` when it was).
+no (position, rotation, scale) can hold (docs/unity-semantics.md §5.3, §5.10). armillary
+keeps the exact matrix (``local_to_world_matrix``, ``transform_point``), reports it with
+``transform.has_shear``, approximates ``lossy_scale`` with the model
+``diag(R(rotation)ᵀ·M)`` of that page, and
+``transform.set_parent(p, world_position_stays=True)`` returns ``False`` when the world
+matrix could not be kept (``True`` when it was).
 
 Zero scale is allowed (as in Unity). ``world_to_local_matrix`` and the inverse transforms
-then use the spec's guarded per-level inverse: ``1/0 → 0`` (spec §5.1, a model), so they
-stay finite.
+then use a guarded per-level inverse: ``1/0 → 0`` (docs/unity-semantics.md §5.1, a model),
+so they stay finite.
 
 Examples
 --------
@@ -251,7 +252,7 @@ class RunResult:
     rotations : ndarray, shape (n_frames, n_nodes, 4)
         World rotations as (x, y, z, w).
     scales : ndarray, shape (n_frames, n_nodes, 3)
-        Lossy (world) scales, spec §5.3 model.
+        Lossy (world) scales, docs/unity-semantics.md §5.3 model.
 
     Rows of nodes destroyed during the run are NaN from then on.
     """

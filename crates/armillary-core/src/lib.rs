@@ -29,7 +29,7 @@
 //! assert!(p.max_abs_diff(Vec3::new(1.0 + 0.5_f64.sqrt(), 2.0, -3.0 - 0.5_f64.sqrt())) < 1e-12);
 //! ```
 #![warn(missing_docs)]
-// Test vectors are quoted from the spec to its printed digits (0.707107 and the like).
+// Test vectors are quoted to the digits docs/unity-semantics.md prints (0.707107 and the like).
 #![cfg_attr(test, allow(clippy::approx_constant))]
 
 pub mod affine;

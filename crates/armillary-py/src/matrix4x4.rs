@@ -1,5 +1,5 @@
-//! `armillary.Matrix4x4`: Unity's `Matrix4x4` (spec §3) plus the lecture's reflection,
-//! shear and an exact decomposition (`armillary.Decomposition`).
+//! `armillary.Matrix4x4`: Unity's `Matrix4x4` (docs/unity-semantics.md §3) plus the lecture's
+//! reflection, shear and an exact decomposition (`armillary.Decomposition`).
 
 use armillary_core::affine;
 use armillary_core::unity::matrix4x4 as um;
@@ -278,7 +278,7 @@ impl PyMatrix4x4 {
     }
 
     // ------------------------------------------------------------ methods
-    /// `ValidTRS()`: last row (0,0,0,1), orthogonal non-zero columns, all finite (spec §3.12, model).
+    /// `ValidTRS()`: last row (0,0,0,1), orthogonal non-zero columns, all finite (docs/unity-semantics.md §3.12, model).
     fn valid_trs(&self) -> bool {
         um::valid_trs(&self.m)
     }
@@ -317,15 +317,16 @@ impl PyMatrix4x4 {
     ) -> PyResult<Self> {
         Self::trs(pos, q, s)
     }
-    /// `MultiplyPoint`: the full homogeneous product with w = 1, divided by the resulting w (no guard: w = 0 gives inf/NaN, as Unity; spec §3.5).
+    /// `MultiplyPoint`: the full homogeneous product with w = 1, divided by the resulting w (no guard: w = 0 gives inf/NaN, as Unity; docs/unity-semantics.md §3.5).
     fn multiply_point(&self, p: &Bound<'_, PyAny>) -> PyResult<PyVector3> {
         Ok(PyVector3::wrap(um::multiply_point(&self.m, v3(p, "p")?)))
     }
-    /// `MultiplyPoint3x4`: the affine transform `A p + t` (top three rows, no divide; spec §3.5).
+    /// `MultiplyPoint3x4`: the affine transform `A p + t` (top three rows, no divide;
+    /// docs/unity-semantics.md §3.5).
     fn multiply_point3x4(&self, p: &Bound<'_, PyAny>) -> PyResult<PyVector3> {
         Ok(PyVector3::wrap(um::multiply_point3x4(&self.m, v3(p, "p")?)))
     }
-    /// `MultiplyVector`: the upper 3x3 only, `A v` (no translation; not the inverse-transpose for normals; spec §3.5).
+    /// `MultiplyVector`: the upper 3x3 only, `A v` (no translation; not the inverse-transpose for normals; docs/unity-semantics.md §3.5).
     fn multiply_vector(&self, v: &Bound<'_, PyAny>) -> PyResult<PyVector3> {
         Ok(PyVector3::wrap(um::multiply_vector(&self.m, v3(v, "v")?)))
     }

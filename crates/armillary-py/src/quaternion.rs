@@ -1,4 +1,5 @@
-//! `armillary.Quaternion`: Unity's `Quaternion` (spec §2) plus the lecture's algebra.
+//! `armillary.Quaternion`: Unity's `Quaternion` (docs/unity-semantics.md §2) plus the lecture's
+//! algebra.
 
 use armillary_core::unity::quaternion as uq;
 use armillary_core::{Quat, Vec3};
@@ -91,7 +92,7 @@ impl PyQuaternion {
     /// `Quaternion.LookRotation(forward, upwards)`: +Z along forward, +Y toward upwards.
     /// A (near) zero forward, `|forward| < 1e-5`, gives the identity; forward parallel to
     /// upwards (the sine of their angle below 1e-5) or a zero upwards gives
-    /// `from_to_rotation((0, 0, 1), forward)` (spec §2.11 model).
+    /// `from_to_rotation((0, 0, 1), forward)` (docs/unity-semantics.md §2.11 model).
     #[staticmethod]
     #[pyo3(signature = (forward, upwards = None))]
     fn look_rotation(
@@ -109,7 +110,7 @@ impl PyQuaternion {
     }
     /// `Quaternion.FromToRotation(from, to)`: the shortest arc from one direction to another.
     /// A (near) zero vector, `|v| ≤ 1e-15`, gives the identity; opposite directions give
-    /// 180° about an axis perpendicular to `from_direction` (spec §2.12 model).
+    /// 180° about an axis perpendicular to `from_direction` (docs/unity-semantics.md §2.12 model).
     #[staticmethod]
     fn from_to_rotation(
         from_direction: &Bound<'_, PyAny>,
@@ -150,17 +151,17 @@ impl PyQuaternion {
     fn euler_angles(&self) -> PyVector3 {
         PyVector3::wrap(uq::euler_angles(self.q))
     }
-    /// This quaternion divided by its norm, or the identity when the norm is (near) zero (spec §2.17).
+    /// This quaternion divided by its norm, or the identity when the norm is (near) zero (docs/unity-semantics.md §2.17).
     #[getter]
     fn normalized(&self) -> Self {
         w(uq::normalize(self.q))
     }
 
-    /// `Quaternion.Normalize(q)`: `q/|q|`, or the identity for a (near) zero norm (spec §2.17). Returns a new quaternion.
+    /// `Quaternion.Normalize(q)`: `q/|q|`, or the identity for a (near) zero norm (docs/unity-semantics.md §2.17). Returns a new quaternion.
     fn normalize(&self) -> Self {
         w(uq::normalize(self.q))
     }
-    /// Four-component dot product `x x' + y y' + z z' + w w'` (spec §2.5).
+    /// Four-component dot product `x x' + y y' + z z' + w w'` (docs/unity-semantics.md §2.5).
     fn dot(&self, other: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(self.q.dot(quat(other, "other")?))
     }
@@ -209,7 +210,7 @@ impl PyQuaternion {
         }
         Ok(w(self.q.powf(t.0)))
     }
-    /// Unity's `Quaternion.Slerp`: great-arc interpolation the short way, `t` clamped to [0, 1] (spec §2.13).
+    /// Unity's `Quaternion.Slerp`: great-arc interpolation the short way, `t` clamped to [0, 1] (docs/unity-semantics.md §2.13).
     fn slerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uq::slerp(self.q, quat(b, "b")?, t.0)))
     }
@@ -217,7 +218,7 @@ impl PyQuaternion {
     fn slerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uq::slerp_unclamped(self.q, quat(b, "b")?, t.0)))
     }
-    /// Unity's `Quaternion.Lerp`: normalised linear blend the short way, `t` clamped (spec §2.14); faster than slerp, not constant-speed.
+    /// Unity's `Quaternion.Lerp`: normalised linear blend the short way, `t` clamped (docs/unity-semantics.md §2.14); faster than slerp, not constant-speed.
     fn lerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uq::lerp(self.q, quat(b, "b")?, t.0)))
     }
@@ -225,7 +226,7 @@ impl PyQuaternion {
     fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uq::lerp_unclamped(self.q, quat(b, "b")?, t.0)))
     }
-    /// `Quaternion.RotateTowards`: turn toward `to` by at most `max_degrees_delta`; a negative delta turns away (spec §2.15).
+    /// `Quaternion.RotateTowards`: turn toward `to` by at most `max_degrees_delta`; a negative delta turns away (docs/unity-semantics.md §2.15).
     fn rotate_towards(&self, to: &Bound<'_, PyAny>, max_degrees_delta: Number) -> PyResult<Self> {
         Ok(w(uq::rotate_towards(
             self.q,

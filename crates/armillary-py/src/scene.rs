@@ -301,7 +301,8 @@ impl PyTransform {
             h.set_rotation(id, finite_euler(v, "euler_angles")?)
         })
     }
-    /// `lossyScale` (spec §5.3 model `diag(R(rotation)ᵀ·M)`; approximate under shear).
+    /// `lossyScale` (docs/unity-semantics.md §5.3 model `diag(R(rotation)ᵀ·M)`; approximate under
+    /// shear).
     #[getter]
     fn lossy_scale(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.lossy_scale(id))
@@ -400,11 +401,11 @@ impl PyTransform {
     fn set_parent_prop(&self, py: Python<'_>, parent: &Bound<'_, PyAny>) -> PyResult<()> {
         self.set_parent(py, parent, true).map(|_| ())
     }
-    /// `SetParent(parent, world_position_stays=True)` (spec §5.4). Returns True when the
-    /// world matrix was kept (always the aim with `world_position_stays`); False when it
-    /// could not be (shear or a zero-scale parent: the spec's approximate model was used),
-    /// or, with `world_position_stays=False`, when the world pose changed. Parenting to
-    /// itself or a descendant raises ValueError.
+    /// `SetParent(parent, world_position_stays=True)` (docs/unity-semantics.md §5.4). Returns True
+    /// when the world matrix was kept (always the aim with `world_position_stays`); False when it
+    /// could not be (shear or a zero-scale parent: the approximate model was used), or, with
+    /// `world_position_stays=False`, when the world pose changed. Parenting to itself or a
+    /// descendant raises ValueError.
     #[pyo3(signature = (parent, world_position_stays = true))]
     fn set_parent(
         &self,

@@ -1,4 +1,5 @@
-//! `armillary.Vector3`: Unity's `Vector3` (spec §4) as an immutable Python value type.
+//! `armillary.Vector3`: Unity's `Vector3` (docs/unity-semantics.md §4) as an immutable Python value
+//! type.
 
 use armillary_core::unity::vector3 as uv;
 use armillary_core::Vec3;
@@ -108,13 +109,14 @@ impl PyVector3 {
     fn sqr_magnitude(&self) -> f64 {
         self.v.length_squared()
     }
-    /// This vector with length 1, or (0, 0, 0) when the length is at most 1e-5 (Unity, spec §4.4).
+    /// This vector with length 1, or (0, 0, 0) when the length is at most 1e-5 (Unity,
+    /// docs/unity-semantics.md §4.4).
     #[getter]
     fn normalized(&self) -> Self {
         w(uv::normalize(self.v))
     }
 
-    /// `Vector3.Normalize(v)`: `v/|v|`, or (0, 0, 0) when `|v| ≤ 1e-5` (spec §4.4). Returns a new vector.
+    /// `Vector3.Normalize(v)`: `v/|v|`, or (0, 0, 0) when `|v| ≤ 1e-5` (docs/unity-semantics.md §4.4). Returns a new vector.
     fn normalize(&self) -> Self {
         w(uv::normalize(self.v))
     }
@@ -126,11 +128,11 @@ impl PyVector3 {
     fn cross(&self, other: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(self.v.cross(vec3(other, "other")?)))
     }
-    /// `Vector3.Angle(from, to)` in degrees, in [0, 180]; 0 when either vector is (near) zero (spec §4.5).
+    /// `Vector3.Angle(from, to)` in degrees, in [0, 180]; 0 when either vector is (near) zero (docs/unity-semantics.md §4.5).
     fn angle(&self, to: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(uv::angle(self.v, vec3(to, "to")?))
     }
-    /// `Vector3.SignedAngle(from, to, axis)`: `angle(from, to)` with the sign of `axis · (from × to)`; the sign of 0 is + (spec §4.6).
+    /// `Vector3.SignedAngle(from, to, axis)`: `angle(from, to)` with the sign of `axis · (from × to)`; the sign of 0 is + (docs/unity-semantics.md §4.6).
     fn signed_angle(&self, to: &Bound<'_, PyAny>, axis: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(uv::signed_angle(
             self.v,
@@ -142,7 +144,7 @@ impl PyVector3 {
     fn distance(&self, other: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok((self.v - vec3(other, "other")?).length())
     }
-    /// `a + (b − a) t` with `t` clamped to [0, 1] (spec §4.7).
+    /// `a + (b − a) t` with `t` clamped to [0, 1] (docs/unity-semantics.md §4.7).
     fn lerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uv::lerp(self.v, vec3(b, "b")?, t.0)))
     }
@@ -150,7 +152,7 @@ impl PyVector3 {
     fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(self.v.lerp(vec3(b, "b")?, t.0)))
     }
-    /// Unity's `Vector3.Slerp`: direction turned by `t · angle(a, b)`, magnitude interpolated linearly, `t` clamped; zero or parallel inputs fall back to `lerp` (spec §4.9, model).
+    /// Unity's `Vector3.Slerp`: direction turned by `t · angle(a, b)`, magnitude interpolated linearly, `t` clamped; zero or parallel inputs fall back to `lerp` (docs/unity-semantics.md §4.9, model).
     fn slerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uv::slerp(self.v, vec3(b, "b")?, t.0)))
     }
@@ -158,7 +160,7 @@ impl PyVector3 {
     fn slerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uv::slerp_unclamped(self.v, vec3(b, "b")?, t.0)))
     }
-    /// `Vector3.MoveTowards`: at most `max_distance_delta` toward `target`, never past it; a negative delta moves away (spec §4.8).
+    /// `Vector3.MoveTowards`: at most `max_distance_delta` toward `target`, never past it; a negative delta moves away (docs/unity-semantics.md §4.8).
     fn move_towards(
         &self,
         target: &Bound<'_, PyAny>,
@@ -170,7 +172,7 @@ impl PyVector3 {
             max_distance_delta.0,
         )))
     }
-    /// `Vector3.RotateTowards`: turn toward `target` by at most `max_radians_delta` (radians, as Unity) and move the length by at most `max_magnitude_delta` (spec §4.10, model).
+    /// `Vector3.RotateTowards`: turn toward `target` by at most `max_radians_delta` (radians, as Unity) and move the length by at most `max_magnitude_delta` (docs/unity-semantics.md §4.10, model).
     fn rotate_towards(
         &self,
         target: &Bound<'_, PyAny>,
@@ -184,11 +186,12 @@ impl PyVector3 {
             max_magnitude_delta.0,
         )))
     }
-    /// Projection onto `on_normal` (need not be unit); zero for a zero normal (spec §4.11).
+    /// Projection onto `on_normal` (need not be unit); zero for a zero normal
+    /// (docs/unity-semantics.md §4.11).
     fn project(&self, on_normal: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(uv::project(self.v, vec3(on_normal, "on_normal")?)))
     }
-    /// Projection onto the plane through the origin with normal `plane_normal`; unchanged for a zero normal (spec §4.12).
+    /// Projection onto the plane through the origin with normal `plane_normal`; unchanged for a zero normal (docs/unity-semantics.md §4.12).
     fn project_on_plane(&self, plane_normal: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(uv::project_on_plane(
             self.v,
@@ -215,7 +218,7 @@ impl PyVector3 {
     fn clamp_magnitude(&self, max_length: Number) -> Self {
         w(uv::clamp_magnitude(self.v, max_length.0))
     }
-    /// `Vector3.OrthoNormalize`: Gram–Schmidt keeping each input's sign; returns (normal, tangent[, binormal]) as new vectors (spec §4.14, model for degenerate input).
+    /// `Vector3.OrthoNormalize`: Gram–Schmidt keeping each input's sign; returns (normal, tangent[, binormal]) as new vectors (docs/unity-semantics.md §4.14, model for degenerate input).
     #[staticmethod]
     #[pyo3(signature = (normal, tangent, binormal = None))]
     fn ortho_normalize<'py>(

@@ -20,7 +20,7 @@ fn w(v: Vec4<f64>) -> PyVector4 {
     PyVector4 { v }
 }
 
-/// `Vector4.kEpsilon` (spec §0.3).
+/// `Vector4.kEpsilon` (docs/unity-semantics.md §0.3).
 const K_EPSILON: f64 = 1e-5;
 
 #[pymethods]

@@ -474,7 +474,7 @@ class _Reader:
         norm = self.get(a, "normalized", where, bool, False)
         bvi = self.index(a, "bufferView", where, doc.get("bufferViews") or [], None)
         if bvi is None:
-            # zero-filled (spec §3.6.2.3); bounded, since no byte length backs the count
+            # zero-filled (glTF specification §3.6.2.3); bounded: no byte length backs the count
             if count * k > _MAX_ZERO_ELEMENTS:
                 raise self.err(f"{where}.count", f"{count} elements without a bufferView")
             out = np.zeros((count, k))

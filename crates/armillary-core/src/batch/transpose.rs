@@ -23,9 +23,10 @@ use crate::Real;
 /// Measured (A/B in one process, ns per row at 4 000 / 10⁶ rows): quat → matrix f64 (72 bytes)
 /// 3.8 → 2.7 / 6.1 → 5.7, f32 2.5 → 1.7 / 2.0 → 1.4; TRS f32 (64 bytes) 5.6 → 2.7 /
 /// 6.4 → 4.6; but TRS f64 (128 bytes) 3.5 → 3.8 / 9.4 → 11.2, so it stays direct.
-/// (Session 4: staging 128-byte rows only when the output is streamed made TRS f64 faster at
-/// 10⁶ rows, out= / copy floor 0.85 → 0.69, but the row loop then held two copies of every
-/// f64 4x4 kernel, and affine_inverse ran 15–20% slower at every size, f32 too. Not kept.)
+/// Staging 128-byte rows only when the output is streamed would make TRS f64 faster at 10⁶
+/// rows (out= / copy floor 0.85 → 0.69), but the row loop would then hold two copies of every
+/// f64 4x4 kernel, and affine_inverse measured 15–20% slower at every size, f32 too; so
+/// 128-byte rows are never staged.
 pub(crate) const fn pays<T, const O: usize>() -> bool {
     O >= 8 && O < 24 && O * core::mem::size_of::<T>() < 128
 }

@@ -289,7 +289,7 @@ mod tests {
 
     #[test]
     fn inverse_matches_spec_vector() {
-        // unity-semantics §3.7: rows [2,0,0,1],[0,3,0,2],[1,0,4,3],[0,0,0,1], det 24.
+        // docs/unity-semantics.md §3.7: rows [2,0,0,1],[0,3,0,2],[1,0,4,3],[0,0,0,1], det 24.
         let m = Mat4::from_rows([
             [2.0, 0.0, 0.0, 1.0],
             [0.0, 3.0, 0.0, 2.0],

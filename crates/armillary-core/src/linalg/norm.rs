@@ -194,7 +194,7 @@ mod tests {
     }
 
     /// The top binade (`log₂` rounds to 1024 there), a quaternion whose inverse is
-    /// subnormal, and a matrix whose rows have different scales (review, session 5).
+    /// subnormal, and a matrix whose rows have different scales.
     #[test]
     fn edges_of_the_range() {
         let max = f64::MAX;

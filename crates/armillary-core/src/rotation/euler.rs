@@ -143,7 +143,7 @@ fn axis_quat_with<T: Real, const REDUCED: bool>(axis: usize, angle: T) -> Quat<T
     Quat::new(on(0), on(1), on(2), c)
 }
 
-/// The textbook elementary rotation matrix about basis axis `axis` (spec §1.2):
+/// The textbook elementary rotation matrix about basis axis `axis` (docs/unity-semantics.md §1.2):
 /// `Rx = [[1,0,0],[0,c,−s],[0,s,c]]`, `Ry = [[c,0,s],[0,1,0],[−s,0,c]]`,
 /// `Rz = [[c,−s,0],[s,c,0],[0,0,1]]`.
 pub fn axis_matrix<T: Real>(axis: usize, angle: T) -> Mat3<T> {
@@ -527,7 +527,8 @@ mod tests {
 
     #[test]
     fn unity_mathematics_table() {
-        // spec §6.3 (G): UM EulerABC(x, y, z) is extrinsic "abc" with angles taken by axis.
+        // docs/unity-semantics.md §6.3 (G): UM EulerABC(x, y, z) is extrinsic "abc" with angles
+        // taken by axis.
         let r = [-50.0, 28.0, 39.0].map(deg_to_rad::<f64>);
         let table = [
             ("xyz", [-0.4597331, 0.06979711, 0.3899215, 0.7948176]),

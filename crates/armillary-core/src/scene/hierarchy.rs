@@ -440,8 +440,8 @@ impl<T: Real> Hierarchy<T> {
     }
 
     /// Recomputes slot `i` from its (clean) parent: `world = parent.world · TRS(local)`,
-    /// `world_rot = parent.world_rot ⊗ local_rot` (spec §5.1). Both matrices are affine
-    /// (last row 0 0 0 1), so the product is the 3x3 product plus `A·t + t_p`: 36
+    /// `world_rot = parent.world_rot ⊗ local_rot` (docs/unity-semantics.md §5.1). Both matrices are
+    /// affine (last row 0 0 0 1), so the product is the 3x3 product plus `A·t + t_p`: 36
     /// multiplications instead of 64, the same values as the full `Mat4` product.
     #[inline(always)]
     fn recompute(&mut self, i: usize) {

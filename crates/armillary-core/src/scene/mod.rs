@@ -1,4 +1,4 @@
-//! A scene graph with Unity's `Transform` semantics (spec `unity-semantics.md` §5).
+//! A scene graph with Unity's `Transform` semantics (`docs/unity-semantics.md` §5).
 //!
 //! [`Hierarchy`] is an arena of nodes: each slot holds a node's local position, rotation and
 //! scale (T, R, S), its parent index, its children in sibling order, a name, an active flag,
@@ -12,16 +12,18 @@
 //!   `TransformPoint` and friends, `Rotate`, `RotateAround`, `Translate`, `LookAt`,
 //!   `forward/right/up`, `lossyScale`, `SetParent(p, worldPositionStays)`.
 //!
-//! World matrices are products of local TRS matrices (spec §5.10), so shear from a
-//! non-uniformly scaled parent is represented exactly; `rotation` is the quaternion product
-//! of the local rotations and `lossy_scale` follows the spec's §5.3 model.
+//! World matrices are products of local TRS matrices (docs/unity-semantics.md §5.10), so
+//! shear from a non-uniformly scaled parent is represented exactly; `rotation` is the
+//! quaternion product of the local rotations and `lossy_scale` follows the model of
+//! docs/unity-semantics.md §5.3.
 //!
 //! # Examples
 //! ```
 //! use armillary_core::scene::{Hierarchy, Space};
 //! use armillary_core::unity::quaternion::euler;
 //! use armillary_core::Vec3;
-//! // spec §5.1: parent at (1,0,0), Euler(0,90,0), scale 2; child at local (0,0,1).
+//! // docs/unity-semantics.md §5.1: parent at (1,0,0), Euler(0,90,0), scale 2; child at
+//! // local (0,0,1).
 //! let mut h = Hierarchy::<f64>::new();
 //! let p = h.create("P", None).unwrap();
 //! h.set_local_trs(p, Vec3::new(1.0, 0.0, 0.0), euler(Vec3::new(0.0, 90.0, 0.0)), Vec3::splat(2.0))

@@ -1,4 +1,5 @@
-//! Unity's `Transform` API on the node arena (spec §5). Every function cites its section.
+//! Unity's `Transform` API on the node arena (docs/unity-semantics.md §5). Every function cites its
+//! section.
 
 use super::hierarchy::{Hierarchy, NONE};
 use super::{NodeId, Space};
@@ -24,7 +25,8 @@ fn check_vec<T: Real>(v: Vec3<T>, arg: &'static str) -> Result<()> {
     }
 }
 
-/// `1/s`, or 0 for `s = 0`: the spec's guarded reciprocal for zero scale (§5.1, model).
+/// `1/s`, or 0 for `s = 0`: the guarded reciprocal for zero scale, a model
+/// (docs/unity-semantics.md §5.1).
 #[inline]
 fn guarded_recip<T: Real>(s: T) -> T {
     if s == T::zero() {
@@ -34,7 +36,8 @@ fn guarded_recip<T: Real>(s: T) -> T {
     }
 }
 
-/// The guarded inverse of one level, `S⁻¹ · Rᵀ · T(−p)` with `1/0 → 0` (spec §5.1, model).
+/// The guarded inverse of one level, `S⁻¹ · Rᵀ · T(−p)` with `1/0 → 0`, a model
+/// (docs/unity-semantics.md §5.1).
 fn inverse_trs<T: Real>(p: Vec3<T>, q: Quat<T>, s: Vec3<T>) -> Mat4<T> {
     let rt = q.to_mat3().transpose();
     let inv_s = [guarded_recip(s.x), guarded_recip(s.y), guarded_recip(s.z)];
@@ -43,7 +46,8 @@ fn inverse_trs<T: Real>(p: Vec3<T>, q: Quat<T>, s: Vec3<T>) -> Mat4<T> {
     Mat4::from_mat3_translation(&a, -a.mul_vec(p))
 }
 
-/// `diag(Rᵀ · M)`: the §5.3/§5.4 model for a scale under rotation `R` of the 3x3 block `M`.
+/// `diag(Rᵀ · M)`: the model of docs/unity-semantics.md §5.3/§5.4 for a scale under rotation
+/// `R` of the 3x3 block `M`.
 fn diag_rt_m<T: Real>(r: &Mat3<T>, m: &Mat3<T>) -> Vec3<T> {
     Vec3::new(
         r.col(0).dot(m.col(0)),
@@ -55,7 +59,7 @@ fn diag_rt_m<T: Real>(r: &Mat3<T>, m: &Mat3<T>) -> Vec3<T> {
 impl<T: Real> Hierarchy<T> {
     // ------------------------------------------------------------------ local values
 
-    /// `localPosition` (spec §5.1).
+    /// `localPosition` (docs/unity-semantics.md §5.1).
     pub fn local_position(&self, id: NodeId) -> Result<Vec3<T>> {
         Ok(self.local_pos[self.index(id, "object")?])
     }
@@ -69,13 +73,13 @@ impl<T: Real> Hierarchy<T> {
         Ok(())
     }
 
-    /// `localRotation` (spec §5.1).
+    /// `localRotation` (docs/unity-semantics.md §5.1).
     pub fn local_rotation(&self, id: NodeId) -> Result<Quat<T>> {
         Ok(self.local_rot[self.index(id, "object")?])
     }
 
-    /// Sets `localRotation`, normalised (the spec's model of Unity's setter, §5.1); a
-    /// non-finite or zero quaternion is an error.
+    /// Sets `localRotation`, normalised (the model of Unity's setter,
+    /// docs/unity-semantics.md §5.1); a non-finite or zero quaternion is an error.
     pub fn set_local_rotation(&mut self, id: NodeId, q: Quat<T>) -> Result<()> {
         let i = self.index(id, "object")?;
         check_rotation(q, "local_rotation")?;
@@ -84,7 +88,7 @@ impl<T: Real> Hierarchy<T> {
         Ok(())
     }
 
-    /// `localScale` (spec §5.3).
+    /// `localScale` (docs/unity-semantics.md §5.3).
     pub fn local_scale(&self, id: NodeId) -> Result<Vec3<T>> {
         Ok(self.local_scale[self.index(id, "object")?])
     }
@@ -114,7 +118,8 @@ impl<T: Real> Hierarchy<T> {
 
     // ------------------------------------------------------------------ world values
 
-    /// `localToWorldMatrix = parent.localToWorldMatrix · TRS(local)` (spec §5.1, §5.10).
+    /// `localToWorldMatrix = parent.localToWorldMatrix · TRS(local)`
+    /// (docs/unity-semantics.md §5.1, §5.10).
     pub fn local_to_world(&mut self, id: NodeId) -> Result<Mat4<T>> {
         let i = self.index(id, "object")?;
         self.ensure(i);
@@ -122,8 +127,9 @@ impl<T: Real> Hierarchy<T> {
     }
 
     /// `worldToLocalMatrix`: the product of the guarded per-level inverses
-    /// `S⁻¹ Rᵀ T(−p)`, child first (spec §5.1; the zero-scale guard `1/0 → 0` is the
-    /// spec's model). Equal to the inverse of [`Self::local_to_world`] when no scale is 0.
+    /// `S⁻¹ Rᵀ T(−p)`, child first (docs/unity-semantics.md §5.1; the zero-scale guard
+    /// `1/0 → 0` is that section's model). Equal to the inverse of [`Self::local_to_world`]
+    /// when no scale is 0.
     pub fn world_to_local(&self, id: NodeId) -> Result<Mat4<T>> {
         let mut j = self.index(id, "object")? as u32;
         let mut acc = Mat4::identity();
@@ -155,12 +161,13 @@ impl<T: Real> Hierarchy<T> {
         }
     }
 
-    /// `position = localToWorldMatrix.GetPosition()` (spec §5.1).
+    /// `position = localToWorldMatrix.GetPosition()` (docs/unity-semantics.md §5.1).
     pub fn position(&mut self, id: NodeId) -> Result<Vec3<T>> {
         Ok(self.local_to_world(id)?.translation())
     }
 
-    /// `position = p` sets `localPosition = parent.InverseTransformPoint(p)` (spec §5.1).
+    /// `position = p` sets `localPosition = parent.InverseTransformPoint(p)`
+    /// (docs/unity-semantics.md §5.1).
     pub fn set_position(&mut self, id: NodeId, p: Vec3<T>) -> Result<()> {
         let i = self.index(id, "object")?;
         check_vec(p, "position")?;
@@ -170,7 +177,7 @@ impl<T: Real> Hierarchy<T> {
         Ok(())
     }
 
-    /// `rotation = parent.rotation ⊗ localRotation` (spec §5.1).
+    /// `rotation = parent.rotation ⊗ localRotation` (docs/unity-semantics.md §5.1).
     pub fn rotation(&mut self, id: NodeId) -> Result<Quat<T>> {
         let i = self.index(id, "object")?;
         self.ensure(i);
@@ -178,7 +185,7 @@ impl<T: Real> Hierarchy<T> {
     }
 
     /// `rotation = q` sets `localRotation = Inverse(parent.rotation) ⊗ q`, q normalised
-    /// (spec §5.1).
+    /// (docs/unity-semantics.md §5.1).
     pub fn set_rotation(&mut self, id: NodeId, q: Quat<T>) -> Result<()> {
         let i = self.index(id, "object")?;
         check_rotation(q, "rotation")?;
@@ -189,8 +196,8 @@ impl<T: Real> Hierarchy<T> {
         Ok(())
     }
 
-    /// `lossyScale` (spec §5.3, model): `diag(R(rotation)ᵀ · M)` with `M` the world 3x3.
-    /// Exact without shear; an approximation when a non-uniformly scaled ancestor is
+    /// `lossyScale` (docs/unity-semantics.md §5.3, model): `diag(R(rotation)ᵀ · M)` with `M` the
+    /// world 3x3. Exact without shear; an approximation when a non-uniformly scaled ancestor is
     /// rotated relative to its descendant (see [`Self::has_shear`]).
     pub fn lossy_scale(&mut self, id: NodeId) -> Result<Vec3<T>> {
         let m = self.local_to_world(id)?.upper3();
@@ -198,9 +205,9 @@ impl<T: Real> Hierarchy<T> {
         Ok(diag_rt_m(&r, &m))
     }
 
-    /// True when the world 3x3 has non-orthogonal columns (shear, spec §5.3): some pair has
-    /// `|cᵢ·cⱼ| > √ε |cᵢ| |cⱼ|`. Then no `(position, rotation, scale)` reproduces the world
-    /// matrix, `lossy_scale` is approximate and re-parenting cannot keep it exactly.
+    /// True when the world 3x3 has non-orthogonal columns (shear, docs/unity-semantics.md §5.3):
+    /// some pair has `|cᵢ·cⱼ| > √ε |cᵢ| |cⱼ|`. Then no `(position, rotation, scale)` reproduces the
+    /// world matrix, `lossy_scale` is approximate and re-parenting cannot keep it exactly.
     pub fn has_shear(&mut self, id: NodeId) -> Result<bool> {
         let m = self.local_to_world(id)?.upper3();
         let tol = T::EPS.sqrt();
@@ -212,8 +219,9 @@ impl<T: Real> Hierarchy<T> {
 
     // ------------------------------------------------------------------ parenting
 
-    /// `SetParent(parent, worldPositionStays)` (spec §5.4). With `stays = false` the local
-    /// values are kept. With `stays = true`: `localPosition = newParent.InverseTransformPoint(p)`,
+    /// `SetParent(parent, worldPositionStays)` (docs/unity-semantics.md §5.4). With
+    /// `stays = false` the local values are kept. With `stays = true`:
+    /// `localPosition = newParent.InverseTransformPoint(p)`,
     /// `localRotation = Inverse(newParent.rotation) ⊗ rotation`, and the model scale
     /// `diag(localRotationᵀ · (parentRS)⁻¹ · worldRS)`, with the guarded inverse.
     ///
@@ -260,39 +268,43 @@ impl<T: Real> Hierarchy<T> {
 
     // ------------------------------------------------------------------ point transforms
 
-    /// `TransformPoint(p) = localToWorldMatrix.MultiplyPoint3x4(p)` (spec §5.5).
+    /// `TransformPoint(p) = localToWorldMatrix.MultiplyPoint3x4(p)` (docs/unity-semantics.md §5.5).
     pub fn transform_point(&mut self, id: NodeId, p: Vec3<T>) -> Result<Vec3<T>> {
         Ok(self.local_to_world(id)?.transform_point3x4(p))
     }
 
-    /// `InverseTransformPoint(p) = worldToLocalMatrix.MultiplyPoint3x4(p)` (spec §5.5).
+    /// `InverseTransformPoint(p) = worldToLocalMatrix.MultiplyPoint3x4(p)`
+    /// (docs/unity-semantics.md §5.5).
     pub fn inverse_transform_point(&self, id: NodeId, p: Vec3<T>) -> Result<Vec3<T>> {
         Ok(self.world_to_local(id)?.transform_point3x4(p))
     }
 
-    /// `TransformDirection(d) = rotation * d`: rotation only, keeps length (spec §5.5).
+    /// `TransformDirection(d) = rotation * d`: rotation only, keeps length
+    /// (docs/unity-semantics.md §5.5).
     pub fn transform_direction(&mut self, id: NodeId, d: Vec3<T>) -> Result<Vec3<T>> {
         Ok(self.rotation(id)?.rotate(d))
     }
 
-    /// `InverseTransformDirection(d) = Inverse(rotation) * d` (spec §5.5).
+    /// `InverseTransformDirection(d) = Inverse(rotation) * d` (docs/unity-semantics.md §5.5).
     pub fn inverse_transform_direction(&mut self, id: NodeId, d: Vec3<T>) -> Result<Vec3<T>> {
         Ok(uq::inverse(self.rotation(id)?).rotate(d))
     }
 
-    /// `TransformVector(v) = localToWorldMatrix.MultiplyVector(v)`: rotation and scale (§5.5).
+    /// `TransformVector(v) = localToWorldMatrix.MultiplyVector(v)`: rotation and scale
+    /// (docs/unity-semantics.md §5.5).
     pub fn transform_vector(&mut self, id: NodeId, v: Vec3<T>) -> Result<Vec3<T>> {
         Ok(self.local_to_world(id)?.transform_vector(v))
     }
 
-    /// `InverseTransformVector(v) = worldToLocalMatrix.MultiplyVector(v)` (spec §5.5).
+    /// `InverseTransformVector(v) = worldToLocalMatrix.MultiplyVector(v)`
+    /// (docs/unity-semantics.md §5.5).
     pub fn inverse_transform_vector(&self, id: NodeId, v: Vec3<T>) -> Result<Vec3<T>> {
         Ok(self.world_to_local(id)?.transform_vector(v))
     }
 
     // ------------------------------------------------------------------ motions
 
-    /// `Rotate(eulers, space)` (spec §5.6): `e = Euler(eulers)`; Self:
+    /// `Rotate(eulers, space)` (docs/unity-semantics.md §5.6): `e = Euler(eulers)`; Self:
     /// `localRotation = localRotation ⊗ e`; World:
     /// `rotation = rotation ⊗ (Inverse(rotation) ⊗ e ⊗ rotation)`.
     pub fn rotate_euler(&mut self, id: NodeId, eulers_deg: Vec3<T>, space: Space) -> Result<()> {
@@ -311,15 +323,16 @@ impl<T: Real> Hierarchy<T> {
         }
     }
 
-    /// `RotateAroundInternal(worldAxis, angle)` (spec §5.6, model):
+    /// `RotateAroundInternal(worldAxis, angle)` (docs/unity-semantics.md §5.6, model):
     /// `rotation = AngleAxis(angle, axis) ⊗ rotation`, the axis normalised.
     fn rotate_about_world_axis(&mut self, id: NodeId, axis: Vec3<T>, angle_deg: T) -> Result<()> {
         let r = self.rotation(id)?;
         self.set_rotation(id, uq::angle_axis(angle_deg, axis) * r)
     }
 
-    /// `Rotate(axis, angle, space)` (spec §5.6): Self turns about `TransformDirection(axis)`,
-    /// World about `axis`. A zero axis does nothing (`AngleAxis` model: identity).
+    /// `Rotate(axis, angle, space)` (docs/unity-semantics.md §5.6): Self turns about
+    /// `TransformDirection(axis)`, World about `axis`. A zero axis does nothing (`AngleAxis` model:
+    /// identity).
     pub fn rotate_axis(
         &mut self,
         id: NodeId,
@@ -339,7 +352,7 @@ impl<T: Real> Hierarchy<T> {
         self.rotate_about_world_axis(id, world_axis, angle_deg)
     }
 
-    /// `RotateAround(point, axis, angle)` (spec §5.6):
+    /// `RotateAround(point, axis, angle)` (docs/unity-semantics.md §5.6):
     /// `position = point + AngleAxis(angle, axis) * (position − point)`, then the rotation
     /// turns by the same world-axis rotation.
     pub fn rotate_around(
@@ -361,8 +374,8 @@ impl<T: Real> Hierarchy<T> {
         self.rotate_about_world_axis(id, axis, angle_deg)
     }
 
-    /// `Translate(v, space)` (spec §5.7): Self adds `TransformDirection(v)` (scale is
-    /// ignored), World adds `v`.
+    /// `Translate(v, space)` (docs/unity-semantics.md §5.7): Self adds `TransformDirection(v)`
+    /// (scale is ignored), World adds `v`.
     pub fn translate(&mut self, id: NodeId, v: Vec3<T>, space: Space) -> Result<()> {
         self.index(id, "object")?;
         check_vec(v, "translation")?;
@@ -374,7 +387,8 @@ impl<T: Real> Hierarchy<T> {
         self.set_position(id, p + d)
     }
 
-    /// `Translate(v, relativeTo)` (spec §5.7): adds `relativeTo.TransformDirection(v)`.
+    /// `Translate(v, relativeTo)` (docs/unity-semantics.md §5.7): adds
+    /// `relativeTo.TransformDirection(v)`.
     pub fn translate_relative(
         &mut self,
         id: NodeId,
@@ -389,10 +403,10 @@ impl<T: Real> Hierarchy<T> {
         self.set_position(id, p + d)
     }
 
-    /// `LookAt(worldPosition, worldUp)` (spec §5.8, model):
+    /// `LookAt(worldPosition, worldUp)` (docs/unity-semantics.md §5.8, model):
     /// `rotation = LookRotation(worldPosition − position, worldUp)`. When the target is at
     /// the object's position (direction shorter than 1e-5) the rotation is left unchanged
-    /// (the spec leaves this UNVERIFIED; Unity warns "Look rotation viewing vector is zero").
+    /// (UNVERIFIED in Unity, which warns "Look rotation viewing vector is zero").
     pub fn look_at(&mut self, id: NodeId, target: Vec3<T>, world_up: Vec3<T>) -> Result<()> {
         self.index(id, "object")?;
         check_vec(target, "target")?;
@@ -404,24 +418,24 @@ impl<T: Real> Hierarchy<T> {
         self.set_rotation(id, uq::look_rotation(d, world_up))
     }
 
-    /// `forward`, `right`, `up` getters (spec §5.9): `rotation * axis`.
+    /// `forward`, `right`, `up` getters (docs/unity-semantics.md §5.9): `rotation * axis`.
     pub fn axis(&mut self, id: NodeId, local_axis: Vec3<T>) -> Result<Vec3<T>> {
         self.transform_direction(id, local_axis)
     }
 
-    /// `forward = v`: `rotation = LookRotation(v)` with world up (spec §5.9).
+    /// `forward = v`: `rotation = LookRotation(v)` with world up (docs/unity-semantics.md §5.9).
     pub fn set_forward(&mut self, id: NodeId, v: Vec3<T>) -> Result<()> {
         check_vec(v, "forward")?;
         self.set_rotation(id, uq::look_rotation(v, Vec3::unit_y()))
     }
 
-    /// `right = v`: `rotation = FromToRotation(Vector3.right, v)` (spec §5.9).
+    /// `right = v`: `rotation = FromToRotation(Vector3.right, v)` (docs/unity-semantics.md §5.9).
     pub fn set_right(&mut self, id: NodeId, v: Vec3<T>) -> Result<()> {
         check_vec(v, "right")?;
         self.set_rotation(id, uq::from_to_rotation(Vec3::unit_x(), v))
     }
 
-    /// `up = v`: `rotation = FromToRotation(Vector3.up, v)` (spec §5.9).
+    /// `up = v`: `rotation = FromToRotation(Vector3.up, v)` (docs/unity-semantics.md §5.9).
     pub fn set_up(&mut self, id: NodeId, v: Vec3<T>) -> Result<()> {
         check_vec(v, "up")?;
         self.set_rotation(id, uq::from_to_rotation(Vec3::unit_y(), v))
@@ -447,7 +461,7 @@ mod tests {
         Vec3::new(x, y, z)
     }
 
-    /// spec §5.1 parent P and child C.
+    /// docs/unity-semantics.md §5.1 parent P and child C.
     fn pc() -> (Hierarchy<f64>, NodeId, NodeId) {
         let mut h = Hierarchy::new();
         let p = h.create("P", None).unwrap();
@@ -499,7 +513,7 @@ mod tests {
 
     #[test]
     fn set_parent_stays_under_uniform_parent() {
-        // spec §5.4
+        // docs/unity-semantics.md §5.4
         let mut h = Hierarchy::<f64>::new();
         let p = h.create("P", None).unwrap();
         h.set_local_trs(

@@ -1,16 +1,19 @@
-//! Unity's `Matrix4x4` functions (spec §3).
+//! Unity's `Matrix4x4` functions (docs/unity-semantics.md §3).
 //!
 //! Managed (C#) functions are verified against Unity's reference source; the native ones
 //! (`TRS`, `inverse`, `rotation`, `lossyScale`, `ValidTRS`, the projections, `LookAt`, …)
-//! implement the spec's model, and the doc comment says where that model is UNVERIFIED.
-//! Elements are `Mat4::get(row, col)`; storage is column-major (`m[row + 4 col]`, §3.1).
+//! implement the model of `docs/unity-semantics.md`, and the doc comment says where that
+//! model is UNVERIFIED.
+//! Elements are `Mat4::get(row, col)`; storage is column-major (`m[row + 4 col]`,
+//! docs/unity-semantics.md §3.1).
 
 use crate::{deg_to_rad, Error, Mat3, Mat4, Quat, Real, Result, Vec3, Vec4};
 
-/// `Vector4.kEpsilon` (spec §0.3), the per-column tolerance of `Matrix4x4 ==` (§3.3).
+/// `Vector4.kEpsilon`, the per-column tolerance of `Matrix4x4 ==`
+/// (docs/unity-semantics.md §0.3, §3.3).
 pub const K_EPSILON: f64 = 1e-5;
 
-/// `Matrix4x4.Translate(v)` (spec §3.4): the identity with `m03, m13, m23 = v`.
+/// `Matrix4x4.Translate(v)` (docs/unity-semantics.md §3.4): the identity with `m03, m13, m23 = v`.
 ///
 /// # Examples
 /// ```
@@ -23,7 +26,7 @@ pub fn translate<T: Real>(v: Vec3<T>) -> Mat4<T> {
     Mat4::from_translation(v)
 }
 
-/// `Matrix4x4.Scale(v)` (spec §3.4): `diag(v.x, v.y, v.z, 1)`.
+/// `Matrix4x4.Scale(v)` (docs/unity-semantics.md §3.4): `diag(v.x, v.y, v.z, 1)`.
 ///
 /// # Examples
 /// ```
@@ -39,8 +42,8 @@ pub fn scale<T: Real>(v: Vec3<T>) -> Mat4<T> {
     Mat4::from_mat3_translation(&a, Vec3::zero())
 }
 
-/// `Matrix4x4.Rotate(q)` (spec §3.4): the quaternion-to-matrix formula (`Quat::to_mat3`),
-/// which assumes a unit `q` and does not normalise it.
+/// `Matrix4x4.Rotate(q)` (docs/unity-semantics.md §3.4): the quaternion-to-matrix formula
+/// (`Quat::to_mat3`), which assumes a unit `q` and does not normalise it.
 ///
 /// # Examples
 /// ```
@@ -52,9 +55,10 @@ pub fn rotate<T: Real>(q: Quat<T>) -> Mat4<T> {
     Mat4::from_mat3_translation(&q.to_mat3(), Vec3::zero())
 }
 
-/// `Matrix4x4.TRS(pos, q, s) = Translate(pos) · Rotate(q) · Scale(s)` (spec §3.6): the columns
-/// of `R(q)` times `s.x`, `s.y`, `s.z`, and `(pos, 1)`. `q` is used as given (not normalised;
-/// Unity's behaviour for a non-unit `q` is UNVERIFIED, this is the spec's model).
+/// `Matrix4x4.TRS(pos, q, s) = Translate(pos) · Rotate(q) · Scale(s)`
+/// (docs/unity-semantics.md §3.6): the columns of `R(q)` times `s.x`, `s.y`, `s.z`, and
+/// `(pos, 1)`. `q` is used as given (not normalised; Unity's behaviour for a non-unit `q` is
+/// UNVERIFIED, this is the model).
 ///
 /// # Examples
 /// ```
@@ -68,8 +72,8 @@ pub fn trs<T: Real>(pos: Vec3<T>, q: Quat<T>, s: Vec3<T>) -> Mat4<T> {
     Mat4::from_mat3_translation(&a, pos)
 }
 
-/// `Matrix4x4.MultiplyPoint(p)` (spec §3.5): full homogeneous product and divide by
-/// `w' = m30 x + m31 y + m32 z + m33`, unguarded (w' = 0 gives ±∞ or NaN, as in Unity).
+/// `Matrix4x4.MultiplyPoint(p)` (docs/unity-semantics.md §3.5): full homogeneous product and divide
+/// by `w' = m30 x + m31 y + m32 z + m33`, unguarded (w' = 0 gives ±∞ or NaN, as in Unity).
 ///
 /// # Examples
 /// ```
@@ -82,7 +86,8 @@ pub fn multiply_point<T: Real>(m: &Mat4<T>, p: Vec3<T>) -> Vec3<T> {
     m.transform_point(p)
 }
 
-/// `Matrix4x4.MultiplyPoint3x4(p)` (spec §3.5): the top three rows with w = 1, no divide.
+/// `Matrix4x4.MultiplyPoint3x4(p)` (docs/unity-semantics.md §3.5): the top three rows with w = 1,
+/// no divide.
 ///
 /// # Examples
 /// ```
@@ -94,8 +99,8 @@ pub fn multiply_point3x4<T: Real>(m: &Mat4<T>, p: Vec3<T>) -> Vec3<T> {
     m.transform_point3x4(p)
 }
 
-/// `Matrix4x4.MultiplyVector(v)` (spec §3.5): the upper 3x3 only (no translation, no divide;
-/// not the inverse-transpose, so not for normals under non-uniform scale).
+/// `Matrix4x4.MultiplyVector(v)` (docs/unity-semantics.md §3.5): the upper 3x3 only (no
+/// translation, no divide; not the inverse-transpose, so not for normals under non-uniform scale).
 ///
 /// # Examples
 /// ```
@@ -107,8 +112,8 @@ pub fn multiply_vector<T: Real>(m: &Mat4<T>, v: Vec3<T>) -> Vec3<T> {
     m.transform_vector(v)
 }
 
-/// `a == b` (spec §3.3): for every column, the squared length of the difference of the
-/// columns is below `kEpsilon² = 1e-10`. NaN makes it false.
+/// `a == b` (docs/unity-semantics.md §3.3): for every column, the squared length of the difference
+/// of the columns is below `kEpsilon² = 1e-10`. NaN makes it false.
 ///
 /// # Examples
 /// ```
@@ -127,9 +132,9 @@ pub fn approx_eq<T: Real>(a: &Mat4<T>, b: &Mat4<T>) -> bool {
     })
 }
 
-/// `Matrix4x4.inverse` (spec §3.7): the general 4x4 inverse; a singular matrix gives
-/// `Matrix4x4.zero`, as documented by Unity. The "zero determinant" test is exact
-/// (`det == 0` or not finite); Unity's threshold is UNVERIFIED.
+/// `Matrix4x4.inverse` (docs/unity-semantics.md §3.7): the general 4x4 inverse; a singular matrix
+/// gives `Matrix4x4.zero`, as documented by Unity. The "zero determinant" test is exact (`det == 0`
+/// or not finite); Unity's threshold is UNVERIFIED.
 ///
 /// # Examples
 /// ```
@@ -141,10 +146,10 @@ pub fn inverse<T: Real>(m: &Mat4<T>) -> Mat4<T> {
     m.try_inverse().unwrap_or_else(Mat4::zero)
 }
 
-/// `Matrix4x4.Inverse3DAffine(input, ref result)` (spec §3.8): inverts the 3x3 block `A`
-/// and sets the translation to `−A⁻¹ t`, treating the last row as (0, 0, 0, 1) (model:
-/// a non-affine last row is ignored, UNVERIFIED). On a singular `A` it returns
-/// `(false, *m)`: failure and a copy of the input, as documented.
+/// `Matrix4x4.Inverse3DAffine(input, ref result)` (docs/unity-semantics.md §3.8): inverts the 3x3
+/// block `A` and sets the translation to `−A⁻¹ t`, treating the last row as (0, 0, 0, 1) (model: a
+/// non-affine last row is ignored, UNVERIFIED). On a singular `A` it returns `(false, *m)`: failure
+/// and a copy of the input, as documented.
 ///
 /// # Examples
 /// ```
@@ -163,7 +168,7 @@ pub fn inverse3d_affine<T: Real>(m: &Mat4<T>) -> (bool, Mat4<T>) {
     }
 }
 
-/// `Matrix4x4.transpose` (spec §3.9).
+/// `Matrix4x4.transpose` (docs/unity-semantics.md §3.9).
 ///
 /// # Examples
 /// ```
@@ -174,8 +179,8 @@ pub fn transpose<T: Real>(m: &Mat4<T>) -> Mat4<T> {
     m.transpose()
 }
 
-/// `Matrix4x4.determinant` (spec §3.10): the full 4x4 determinant (Laplace expansion by
-/// complementary 2x2 minors; Unity's float evaluation order is UNVERIFIED).
+/// `Matrix4x4.determinant` (docs/unity-semantics.md §3.10): the full 4x4 determinant (Laplace
+/// expansion by complementary 2x2 minors; Unity's float evaluation order is UNVERIFIED).
 ///
 /// # Examples
 /// ```
@@ -186,7 +191,8 @@ pub fn determinant<T: Real>(m: &Mat4<T>) -> T {
     m.determinant()
 }
 
-/// `Matrix4x4.isIdentity` (spec §3.11). Model (UNVERIFIED): exact equality with the identity.
+/// `Matrix4x4.isIdentity` (docs/unity-semantics.md §3.11). Model (UNVERIFIED): exact equality with
+/// the identity.
 ///
 /// # Examples
 /// ```
@@ -206,9 +212,9 @@ fn columns<T: Real>(m: &Mat4<T>) -> ([Vec3<T>; 3], Vec3<T>, bool) {
     (c, len, a.determinant() < T::zero())
 }
 
-/// `Matrix4x4.lossyScale` (spec §3.12). Model (UNVERIFIED): the lengths of the three 3x3
-/// columns, with the **z** component negated when the 3x3 determinant is negative (so that
-/// `TRS(GetPosition(), rotation, lossyScale)` reproduces an unskewed mirrored matrix). Exact
+/// `Matrix4x4.lossyScale` (docs/unity-semantics.md §3.12). Model (UNVERIFIED): the lengths of the
+/// three 3x3 columns, with the **z** component negated when the 3x3 determinant is negative (so
+/// that `TRS(GetPosition(), rotation, lossyScale)` reproduces an unskewed mirrored matrix). Exact
 /// for `TRS` input with positive scale; for a skewed matrix it is only "lossy".
 ///
 /// # Examples
@@ -226,8 +232,8 @@ pub fn lossy_scale<T: Real>(m: &Mat4<T>) -> Vec3<T> {
     }
 }
 
-/// `Matrix4x4.rotation` (spec §3.12). Model (UNVERIFIED): divide each 3x3 column by its
-/// length, negate the z column when the determinant is negative (the mirror is carried by
+/// `Matrix4x4.rotation` (docs/unity-semantics.md §3.12). Model (UNVERIFIED): divide each 3x3 column
+/// by its length, negate the z column when the determinant is negative (the mirror is carried by
 /// `lossy_scale().z`), make the result the nearest rotation (`Mat3::orthonormalize`), then
 /// `Quat::from_mat3`. For `TRS(t, q, s)` with `s > 0` this returns `q` or `−q`.
 ///
@@ -281,8 +287,8 @@ pub fn rotation<T: Real>(m: &Mat4<T>) -> Quat<T> {
     }
 }
 
-/// `Matrix4x4.ValidTRS()` (spec §3.12). Model (UNVERIFIED): every element finite, last row
-/// (0, 0, 0, 1) within 1e-6, no zero-length 3x3 column, and the columns mutually
+/// `Matrix4x4.ValidTRS()` (docs/unity-semantics.md §3.12). Model (UNVERIFIED): every element
+/// finite, last row (0, 0, 0, 1) within 1e-6, no zero-length 3x3 column, and the columns mutually
 /// orthogonal: `|cᵢ·cⱼ| ≤ 1e-5 |cᵢ||cⱼ|` (no shear).
 ///
 /// # Examples
@@ -326,10 +332,10 @@ fn finite<T: Real>(args: &[(&'static str, T)]) -> Result<()> {
     }
 }
 
-/// `Matrix4x4.Perspective(fovDeg, aspect, zNear, zFar)` (spec §3.13): OpenGL convention
-/// (view space looks down −Z, NDC z ∈ [−1, 1]); `fov` is the vertical field of view in
-/// degrees. With `c = 1/tan(fov/2)`: `m00 = c/aspect`, `m11 = c`,
-/// `m22 = (f+n)/(n−f)`, `m23 = 2nf/(n−f)`, `m32 = −1`, the rest 0.
+/// `Matrix4x4.Perspective(fovDeg, aspect, zNear, zFar)` (docs/unity-semantics.md §3.13): OpenGL
+/// convention (view space looks down −Z, NDC z ∈ [−1, 1]); `fov` is the vertical field of view in
+/// degrees. With `c = 1/tan(fov/2)`: `m00 = c/aspect`, `m11 = c`, `m22 = (f+n)/(n−f)`,
+/// `m23 = 2nf/(n−f)`, `m32 = −1`, the rest 0.
 ///
 /// Deviation: Unity's result for degenerate arguments is UNVERIFIED; here non-finite
 /// arguments, `aspect = 0`, `tan(fov/2) = 0` and `zNear = zFar` are errors instead of
@@ -373,8 +379,8 @@ pub fn perspective<T: Real>(fov: T, aspect: T, z_near: T, z_far: T) -> Result<Ma
     Ok(m)
 }
 
-/// `Matrix4x4.Ortho(left, right, bottom, top, zNear, zFar)` (spec §3.14), the glOrtho form:
-/// `m00 = 2/(r−l)`, `m11 = 2/(t−b)`, `m22 = −2/(f−n)`, `m03 = −(r+l)/(r−l)`,
+/// `Matrix4x4.Ortho(left, right, bottom, top, zNear, zFar)` (docs/unity-semantics.md §3.14), the
+/// glOrtho form: `m00 = 2/(r−l)`, `m11 = 2/(t−b)`, `m22 = −2/(f−n)`, `m03 = −(r+l)/(r−l)`,
 /// `m13 = −(t+b)/(t−b)`, `m23 = −(f+n)/(f−n)`, `m33 = 1`.
 ///
 /// Deviation (Unity UNVERIFIED): non-finite arguments and `left = right`, `bottom = top`,
@@ -428,7 +434,7 @@ fn check_box<T: Real>(l: T, r: T, b: T, t: T, n: T, f: T) -> Result<(T, T, T)> {
     Ok((r - l, t - b, f - n))
 }
 
-/// `Matrix4x4.Frustum(l, r, b, t, n, f)` (spec §3.15), the glFrustum form:
+/// `Matrix4x4.Frustum(l, r, b, t, n, f)` (docs/unity-semantics.md §3.15), the glFrustum form:
 /// `m00 = 2n/(r−l)`, `m02 = (r+l)/(r−l)`, `m11 = 2n/(t−b)`, `m12 = (t+b)/(t−b)`,
 /// `m22 = −(f+n)/(f−n)`, `m23 = −2fn/(f−n)`, `m32 = −1`, the rest 0.
 ///
@@ -461,7 +467,7 @@ pub fn frustum<T: Real>(
     Ok(m)
 }
 
-/// The six planes of a projection, Unity's `FrustumPlanes` (spec §3.16).
+/// The six planes of a projection, Unity's `FrustumPlanes` (docs/unity-semantics.md §3.16).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FrustumPlanes<T> {
     /// Left edge at the near plane.
@@ -478,8 +484,8 @@ pub struct FrustumPlanes<T> {
     pub z_far: T,
 }
 
-/// `Matrix4x4.decomposeProjection` (spec §3.16), UNVERIFIED model: the inverse of
-/// [`frustum`] for a perspective matrix (`zNear = m23/(m22−1)`, `zFar = m23/(m22+1)`,
+/// `Matrix4x4.decomposeProjection` (docs/unity-semantics.md §3.16), UNVERIFIED model: the
+/// inverse of [`frustum`] for a perspective matrix (`zNear = m23/(m22−1)`, `zFar = m23/(m22+1)`,
 /// `left = zNear(m02−1)/m00`, `right = zNear(m02+1)/m00`, and likewise bottom/top with
 /// m12, m11). When the last row is (0, 0, 0, 1) the matrix is taken as orthographic and
 /// the inverse of [`ortho`] is returned instead (`zNear = (m23+1)/m22`,
@@ -516,7 +522,7 @@ pub fn decompose_projection<T: Real>(m: &Mat4<T>) -> FrustumPlanes<T> {
     }
 }
 
-/// `Matrix4x4.LookAt(from, to, up)` (spec §3.17):
+/// `Matrix4x4.LookAt(from, to, up)` (docs/unity-semantics.md §3.17):
 /// `TRS(from, Quaternion.LookRotation(to − from, up), one)`, an object-to-world matrix with
 /// +Z toward the target (not a view matrix). Degenerate directions follow `look_rotation`.
 ///
@@ -531,7 +537,7 @@ pub fn look_at<T: Real>(from: Vec3<T>, to: Vec3<T>, up: Vec3<T>) -> Mat4<T> {
     trs(from, q, Vec3::splat(T::one()))
 }
 
-/// `Matrix4x4.TransformPlane(plane)` (spec §3.5) for a plane `n·p + d = 0`: the
+/// `Matrix4x4.TransformPlane(plane)` (docs/unity-semantics.md §3.5) for a plane `n·p + d = 0`: the
 /// coefficients `(n, d)` are dotted with the columns of `inverse(m)` and the normal is then
 /// normalised by `Vector3.Normalize` while `d` is kept (Unity's `Plane(normal, d)`
 /// constructor). Returns `(normal, distance)`.
@@ -561,7 +567,7 @@ mod tests {
 
     #[test]
     fn trs_spec_vectors() {
-        // §3.6 (G/M)
+        // docs/unity-semantics.md §3.6 (G/M)
         let m = trs(
             Vec3::new(1.0, 2.0, 3.0),
             euler(Vec3::new(10.0, 20.0, 30.0)),
@@ -578,7 +584,7 @@ mod tests {
             1e-5,
         );
         assert!((m.determinant() - 24.0).abs() < 1e-12);
-        // §3.12 (M)
+        // docs/unity-semantics.md §3.12 (M)
         let q = rotation(&m);
         let want = Quat::new(0.127679, 0.144878, 0.239298, 0.951549);
         assert!((q.dot(want).abs() - 1.0).abs() < 1e-6, "{q:?}");

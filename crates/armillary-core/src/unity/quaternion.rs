@@ -1,13 +1,14 @@
-//! Unity's `Quaternion` functions (spec §2), in degrees.
+//! Unity's `Quaternion` functions (docs/unity-semantics.md §2), in degrees.
 
 use crate::trig::sin;
 use crate::{clamp, deg_to_rad, rad_to_deg, Mat3, Quat, Real, Vec3};
 
-/// `Quaternion.kEpsilon` (spec §0.3): the tolerance of `==`.
+/// `Quaternion.kEpsilon` (docs/unity-semantics.md §0.3): the tolerance of `==`.
 pub const K_EPSILON: f64 = 1e-6;
 
-/// `Quaternion.Euler(x, y, z)` (spec §2.9): rotate `z` degrees about Z, then `x` about X, then
-/// `y` about Y, all about the fixed axes: `q = qy ⊗ qx ⊗ qz`, `R = Ry·Rx·Rz`. No wrapping.
+/// `Quaternion.Euler(x, y, z)` (docs/unity-semantics.md §2.9): rotate `z` degrees about Z, then `x`
+/// about X, then `y` about Y, all about the fixed axes: `q = qy ⊗ qx ⊗ qz`, `R = Ry·Rx·Rz`. No
+/// wrapping.
 ///
 /// # Examples
 /// ```
@@ -29,11 +30,12 @@ pub fn euler<T: Real>(deg: Vec3<T>) -> Quat<T> {
 }
 
 /// The raw ZXY extraction behind `eulerAngles`, in radians, before `make_positive`
-/// (spec §2.10): `x = asin(−m12)`, `y = atan2(m02, m22)`, `z = atan2(m10, m11)`.
+/// (docs/unity-semantics.md §2.10): `x = asin(−m12)`, `y = atan2(m02, m22)`, `z = atan2(m10, m11)`.
 ///
 /// `x` is computed as `atan2(−m12, hypot(m02, m22))`, which is accurate near ±90° where
 /// `asin` is not. At gimbal lock (`hypot(m02, m22)` below `1e-12` relative to the norm) only
-/// `y ∓ z` is determined; following the spec's model, `z = 0` and `y` takes the remainder.
+/// `y ∓ z` is determined; following the model of that section, `z = 0` and `y` takes the
+/// remainder.
 /// The input need not be unit: the matrix elements are divided by `|q|²`.
 pub fn to_euler_zxy_rad<T: Real>(q: Quat<T>) -> Vec3<T> {
     let n2 = q.norm_squared();
@@ -63,7 +65,7 @@ pub fn to_euler_zxy_rad<T: Real>(q: Quat<T>) -> Vec3<T> {
     Vec3::new(ax, m02.atan2(m22), m10.atan2(m11))
 }
 
-/// `Internal_MakePositive` (spec §2.10), per component in degrees: add 360 below
+/// `Internal_MakePositive` (docs/unity-semantics.md §2.10), per component in degrees: add 360 below
 /// `−0.005729578°`, subtract 360 above `359.99426°`, otherwise leave the value.
 pub fn make_positive<T: Real>(deg: Vec3<T>) -> Vec3<T> {
     let nf = T::lit(-0.0001) * rad_to_deg(T::one());
@@ -80,8 +82,8 @@ pub fn make_positive<T: Real>(deg: Vec3<T>) -> Vec3<T> {
     Vec3::new(f(deg.x), f(deg.y), f(deg.z))
 }
 
-/// `q.eulerAngles` (spec §2.10): the ZXY extraction, in degrees, made positive: each
-/// component in `[−0.0057°, 359.9943°]`.
+/// `q.eulerAngles` (docs/unity-semantics.md §2.10): the ZXY extraction, in degrees, made positive:
+/// each component in `[−0.0057°, 359.9943°]`.
 ///
 /// # Examples
 /// ```
@@ -94,7 +96,7 @@ pub fn euler_angles<T: Real>(q: Quat<T>) -> Vec3<T> {
     make_positive(Vec3::new(rad_to_deg(r.x), rad_to_deg(r.y), rad_to_deg(r.z)))
 }
 
-/// `Quaternion.AngleAxis(angle, axis)` (spec §2.7): `(â sin(h), cos(h))` with
+/// `Quaternion.AngleAxis(angle, axis)` (docs/unity-semantics.md §2.7): `(â sin(h), cos(h))` with
 /// `h = angle/2` in radians and `â = axis/|axis|`. Model (UNVERIFIED in Unity): a zero axis
 /// (`|axis| < 1e-6`) gives the identity. No angle wrapping.
 pub fn angle_axis<T: Real>(angle_deg: T, axis: Vec3<T>) -> Quat<T> {
@@ -104,8 +106,8 @@ pub fn angle_axis<T: Real>(angle_deg: T, axis: Vec3<T>) -> Quat<T> {
     }
 }
 
-/// `q.ToAngleAxis` (spec §2.8, model): angle `2·atan2(|v|, w)` in `[0°, 360°]` (equal to
-/// `2 acos(w)` for unit q, but accurate near 0° and 360°) and axis `v/|v|`; a (near) zero
+/// `q.ToAngleAxis` (docs/unity-semantics.md §2.8, model): angle `2·atan2(|v|, w)` in `[0°, 360°]`
+/// (equal to `2 acos(w)` for unit q, but accurate near 0° and 360°) and axis `v/|v|`; a (near) zero
 /// vector part gives angle 0 and axis (1, 0, 0).
 pub fn to_angle_axis<T: Real>(q: Quat<T>) -> (T, Vec3<T>) {
     let v = q.vector();
@@ -116,20 +118,20 @@ pub fn to_angle_axis<T: Real>(q: Quat<T>) -> (T, Vec3<T>) {
     (rad_to_deg(T::lit(2.0) * vn.atan2(q.w)), v / vn)
 }
 
-/// `Quaternion.Dot(a, b)` (spec §2.5).
+/// `Quaternion.Dot(a, b)` (docs/unity-semantics.md §2.5).
 #[inline]
 pub fn dot<T: Real>(a: Quat<T>, b: Quat<T>) -> T {
     a.dot(b)
 }
 
-/// `a == b` (spec §2.4): `Dot(a, b) > 1 − 1e-6`. Not sign-invariant (`q == −q` is false),
-/// scale-sensitive, false for NaN.
+/// `a == b` (docs/unity-semantics.md §2.4): `Dot(a, b) > 1 − 1e-6`. Not sign-invariant (`q == −q`
+/// is false), scale-sensitive, false for NaN.
 #[inline]
 pub fn approx_eq<T: Real>(a: Quat<T>, b: Quat<T>) -> bool {
     a.dot(b) > T::one() - T::lit(K_EPSILON)
 }
 
-/// `Quaternion.Angle(a, b)` in degrees (spec §2.6): `d = min(|Dot|, 1)`; 0 when
+/// `Quaternion.Angle(a, b)` in degrees (docs/unity-semantics.md §2.6): `d = min(|Dot|, 1)`; 0 when
 /// `d > 1 − 1e-6`, else `2 acos(d)`. Sign-invariant; range [0, 180].
 pub fn angle<T: Real>(a: Quat<T>, b: Quat<T>) -> T {
     let d = a.dot(b).abs().min(T::one());
@@ -140,8 +142,8 @@ pub fn angle<T: Real>(a: Quat<T>, b: Quat<T>) -> T {
     }
 }
 
-/// `Quaternion.Normalize(q)` (spec §2.17): `q/|q|`, or the identity when `|q|` is below the
-/// smallest positive normal number (Unity's `Mathf.Epsilon`) or not finite.
+/// `Quaternion.Normalize(q)` (docs/unity-semantics.md §2.17): `q/|q|`, or the identity when `|q|`
+/// is below the smallest positive normal number (Unity's `Mathf.Epsilon`) or not finite.
 pub fn normalize<T: Real>(q: Quat<T>) -> Quat<T> {
     let n = q.norm();
     if n < T::min_positive_value() || !n.is_finite() {
@@ -151,8 +153,8 @@ pub fn normalize<T: Real>(q: Quat<T>) -> Quat<T> {
     }
 }
 
-/// `Quaternion.Inverse(q)` (spec §2.16, model): the conjugate `(−x, −y, −z, w)`, the true
-/// inverse of a unit quaternion. For the algebraic inverse of any quaternion see
+/// `Quaternion.Inverse(q)` (docs/unity-semantics.md §2.16, model): the conjugate `(−x, −y, −z, w)`,
+/// the true inverse of a unit quaternion. For the algebraic inverse of any quaternion see
 /// [`Quat::try_inverse`].
 #[inline]
 pub fn inverse<T: Real>(q: Quat<T>) -> Quat<T> {
@@ -179,9 +181,9 @@ pub fn shortest_arc<T: Real>(a: Vec3<T>, b: Vec3<T>) -> Quat<T> {
     Quat::from_vs(c * (sh / s), ch)
 }
 
-/// `Quaternion.FromToRotation(from, to)` (spec §2.12): the shortest-arc rotation taking the
-/// direction of `from` onto the direction of `to`. Model for the UNVERIFIED edges: a zero
-/// vector (`|v| ≤ 1e-15`) gives the identity; opposite vectors give 180° about an axis ⟂
+/// `Quaternion.FromToRotation(from, to)` (docs/unity-semantics.md §2.12): the shortest-arc rotation
+/// taking the direction of `from` onto the direction of `to`. Model for the UNVERIFIED edges: a
+/// zero vector (`|v| ≤ 1e-15`) gives the identity; opposite vectors give 180° about an axis ⟂
 /// `from` (see [`shortest_arc`]).
 pub fn from_to_rotation<T: Real>(from: Vec3<T>, to: Vec3<T>) -> Quat<T> {
     match (
@@ -193,8 +195,8 @@ pub fn from_to_rotation<T: Real>(from: Vec3<T>, to: Vec3<T>) -> Quat<T> {
     }
 }
 
-/// `Quaternion.LookRotation(forward, upwards)` (spec §2.11): +Z along `forward`, +X along
-/// `upwards × forward`, +Y = Z × X. A zero `forward` (`|forward| < 1e-5`, model) gives the
+/// `Quaternion.LookRotation(forward, upwards)` (docs/unity-semantics.md §2.11): +Z along `forward`,
+/// +X along `upwards × forward`, +Y = Z × X. A zero `forward` (`|forward| < 1e-5`, model) gives the
 /// identity; `forward ∥ upwards`, or a zero `upwards`, gives `FromToRotation(+Z, forward)`.
 pub fn look_rotation<T: Real>(forward: Vec3<T>, upwards: Vec3<T>) -> Quat<T> {
     let z = match forward.try_normalize(T::lit(1e-5)) {
@@ -213,8 +215,8 @@ pub fn look_rotation<T: Real>(forward: Vec3<T>, upwards: Vec3<T>) -> Quat<T> {
     Quat::from_mat3(&Mat3::from_cols(x, y, z))
 }
 
-/// `Quaternion.SlerpUnclamped(a, b, t)` (spec §2.13): the great-arc interpolation, shortest
-/// path (b is negated when `Dot(a, b) < 0`), extrapolating outside [0, 1].
+/// `Quaternion.SlerpUnclamped(a, b, t)` (docs/unity-semantics.md §2.13): the great-arc
+/// interpolation, shortest path (b is negated when `Dot(a, b) < 0`), extrapolating outside [0, 1].
 ///
 /// The arc angle is `θ = 2 atan2(|a − b'|, |a + b'|)`, accurate for every angle (acos of the dot
 /// product is not, near 0). Below `θ = 1e-6` rad the normalised linear interpolation is used;
@@ -234,8 +236,8 @@ pub fn slerp<T: Real>(a: Quat<T>, b: Quat<T>, t: T) -> Quat<T> {
     slerp_unclamped(a, b, clamp(t, T::zero(), T::one()))
 }
 
-/// `Quaternion.LerpUnclamped(a, b, t)` (spec §2.14): `normalize(a + (b' − a) t)` with the
-/// shortest-path `b' = ±b`.
+/// `Quaternion.LerpUnclamped(a, b, t)` (docs/unity-semantics.md §2.14): `normalize(a + (b' − a) t)`
+/// with the shortest-path `b' = ±b`.
 pub fn lerp_unclamped<T: Real>(a: Quat<T>, b: Quat<T>, t: T) -> Quat<T> {
     let b = if a.dot(b) < T::zero() { -b } else { b };
     normalize(a + (b - a) * t)
@@ -246,9 +248,9 @@ pub fn lerp<T: Real>(a: Quat<T>, b: Quat<T>, t: T) -> Quat<T> {
     lerp_unclamped(a, b, clamp(t, T::zero(), T::one()))
 }
 
-/// `Quaternion.RotateTowards(from, to, maxDegreesDelta)` (spec §2.15): `to` when the
-/// `Angle` is 0, else `SlerpUnclamped(from, to, min(1, delta/angle))`. A negative delta
-/// moves away without limit, as Unity's code does.
+/// `Quaternion.RotateTowards(from, to, maxDegreesDelta)` (docs/unity-semantics.md §2.15): `to` when
+/// the `Angle` is 0, else `SlerpUnclamped(from, to, min(1, delta/angle))`. A negative delta moves
+/// away without limit, as Unity's code does.
 pub fn rotate_towards<T: Real>(from: Quat<T>, to: Quat<T>, max_degrees_delta: T) -> Quat<T> {
     let a = angle(from, to);
     if a == T::zero() {

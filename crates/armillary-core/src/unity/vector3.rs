@@ -1,27 +1,28 @@
-//! Unity's `Vector3` functions (spec §4), in degrees where Unity uses degrees.
+//! Unity's `Vector3` functions (docs/unity-semantics.md §4), in degrees where Unity uses degrees.
 
 use crate::{clamp, rad_to_deg, Quat, Real, Vec3};
 
-/// `Vector3.kEpsilon` (spec §0.3).
+/// `Vector3.kEpsilon` (docs/unity-semantics.md §0.3).
 pub const K_EPSILON: f64 = 1e-5;
-/// `Vector3.kEpsilonNormalSqrt` (spec §0.3).
+/// `Vector3.kEpsilonNormalSqrt` (docs/unity-semantics.md §0.3).
 pub const K_EPSILON_NORMAL_SQRT: f64 = 1e-15;
 
-/// `a == b` (spec §4.1): `|a − b|² < 1e-10`; false for NaN.
+/// `a == b` (docs/unity-semantics.md §4.1): `|a − b|² < 1e-10`; false for NaN.
 #[inline]
 pub fn approx_eq<T: Real>(a: Vec3<T>, b: Vec3<T>) -> bool {
     (a - b).length_squared() < T::lit(K_EPSILON * K_EPSILON)
 }
 
-/// `Vector3.Normalize(v)` (spec §4.4): `v/|v|` when `|v| > 1e-5`, otherwise (0, 0, 0).
+/// `Vector3.Normalize(v)` (docs/unity-semantics.md §4.4): `v/|v|` when `|v| > 1e-5`,
+/// otherwise (0, 0, 0).
 #[inline]
 pub fn normalize<T: Real>(v: Vec3<T>) -> Vec3<T> {
     v.try_normalize(T::lit(K_EPSILON))
         .unwrap_or_else(Vec3::zero)
 }
 
-/// `Vector3.Angle(from, to)` in degrees (spec §4.5): 0 when `sqrt(|a|²|b|²) < 1e-15`, else
-/// `acos(clamp(a·b / (|a||b|), −1, 1))`. Range [0, 180].
+/// `Vector3.Angle(from, to)` in degrees (docs/unity-semantics.md §4.5): 0 when
+/// `sqrt(|a|²|b|²) < 1e-15`, else `acos(clamp(a·b / (|a||b|), −1, 1))`. Range [0, 180].
 pub fn angle<T: Real>(from: Vec3<T>, to: Vec3<T>) -> T {
     let den = (from.length_squared() * to.length_squared()).sqrt();
     if den < T::lit(K_EPSILON_NORMAL_SQRT) {
@@ -30,7 +31,7 @@ pub fn angle<T: Real>(from: Vec3<T>, to: Vec3<T>) -> T {
     rad_to_deg(clamp(from.dot(to) / den, -T::one(), T::one()).acos())
 }
 
-/// `Mathf.Sign` (spec §7): +1 for `f ≥ 0` (so `Sign(0) = +1`), else −1.
+/// `Mathf.Sign` (docs/unity-semantics.md §7): +1 for `f ≥ 0` (so `Sign(0) = +1`), else −1.
 #[inline]
 pub fn sign<T: Real>(f: T) -> T {
     if f >= T::zero() {
@@ -40,19 +41,19 @@ pub fn sign<T: Real>(f: T) -> T {
     }
 }
 
-/// `Vector3.SignedAngle(from, to, axis)` (spec §4.6): `Angle(from, to)` with the sign of
-/// `axis · (from × to)` (`Sign(0) = +1`). `axis` only picks the sign; no projection.
+/// `Vector3.SignedAngle(from, to, axis)` (docs/unity-semantics.md §4.6): `Angle(from, to)` with the
+/// sign of `axis · (from × to)` (`Sign(0) = +1`). `axis` only picks the sign; no projection.
 pub fn signed_angle<T: Real>(from: Vec3<T>, to: Vec3<T>, axis: Vec3<T>) -> T {
     angle(from, to) * sign(axis.dot(from.cross(to)))
 }
 
-/// `Vector3.Lerp(a, b, t)` (spec §4.7): `a + (b − a)·clamp01(t)`.
+/// `Vector3.Lerp(a, b, t)` (docs/unity-semantics.md §4.7): `a + (b − a)·clamp01(t)`.
 #[inline]
 pub fn lerp<T: Real>(a: Vec3<T>, b: Vec3<T>, t: T) -> Vec3<T> {
     a.lerp(b, clamp(t, T::zero(), T::one()))
 }
 
-/// `Vector3.MoveTowards(current, target, maxDistanceDelta)` (spec §4.8).
+/// `Vector3.MoveTowards(current, target, maxDistanceDelta)` (docs/unity-semantics.md §4.8).
 pub fn move_towards<T: Real>(current: Vec3<T>, target: Vec3<T>, max_delta: T) -> Vec3<T> {
     let d = target - current;
     let sq = d.length_squared();
@@ -62,8 +63,8 @@ pub fn move_towards<T: Real>(current: Vec3<T>, target: Vec3<T>, max_delta: T) ->
     current + d / sq.sqrt() * max_delta
 }
 
-/// `Vector3.Project(v, onNormal)` (spec §4.11): zero when `|n|²` is below the smallest positive
-/// normal number (Unity's `Mathf.Epsilon`), else `n (v·n)/(n·n)`.
+/// `Vector3.Project(v, onNormal)` (docs/unity-semantics.md §4.11): zero when `|n|²` is below the
+/// smallest positive normal number (Unity's `Mathf.Epsilon`), else `n (v·n)/(n·n)`.
 pub fn project<T: Real>(v: Vec3<T>, on_normal: Vec3<T>) -> Vec3<T> {
     let s = on_normal.length_squared();
     if s < T::min_positive_value() {
@@ -72,8 +73,8 @@ pub fn project<T: Real>(v: Vec3<T>, on_normal: Vec3<T>) -> Vec3<T> {
     on_normal * (v.dot(on_normal) / s)
 }
 
-/// `Vector3.ProjectOnPlane(v, planeNormal)` (spec §4.12): `v` unchanged for a (near) zero
-/// normal, else `v − n (v·n)/(n·n)`.
+/// `Vector3.ProjectOnPlane(v, planeNormal)` (docs/unity-semantics.md §4.12): `v` unchanged for a
+/// (near) zero normal, else `v − n (v·n)/(n·n)`.
 pub fn project_on_plane<T: Real>(v: Vec3<T>, n: Vec3<T>) -> Vec3<T> {
     let s = n.length_squared();
     if s < T::min_positive_value() {
@@ -82,14 +83,14 @@ pub fn project_on_plane<T: Real>(v: Vec3<T>, n: Vec3<T>) -> Vec3<T> {
     v - n * (v.dot(n) / s)
 }
 
-/// `Vector3.Reflect(inDirection, inNormal)` (spec §4.13): `−2 (n·d) n + d`; the normal is
-/// used as given (it should be unit).
+/// `Vector3.Reflect(inDirection, inNormal)` (docs/unity-semantics.md §4.13): `−2 (n·d) n + d`; the
+/// normal is used as given (it should be unit).
 #[inline]
 pub fn reflect<T: Real>(dir: Vec3<T>, normal: Vec3<T>) -> Vec3<T> {
     normal * (T::lit(-2.0) * normal.dot(dir)) + dir
 }
 
-/// `Vector3.ClampMagnitude(v, maxLength)` (spec §4.1).
+/// `Vector3.ClampMagnitude(v, maxLength)` (docs/unity-semantics.md §4.1).
 pub fn clamp_magnitude<T: Real>(v: Vec3<T>, max_length: T) -> Vec3<T> {
     let sq = v.length_squared();
     if sq > max_length * max_length {
@@ -100,15 +101,15 @@ pub fn clamp_magnitude<T: Real>(v: Vec3<T>, max_length: T) -> Vec3<T> {
 }
 
 /// Rotation axis for turning `a` toward `b`: `normalize(a × b)`, or for (anti)parallel
-/// inputs some axis ⟂ `a` (model: UNVERIFIED in Unity, spec §4.9).
+/// inputs some axis ⟂ `a` (model: UNVERIFIED in Unity, docs/unity-semantics.md §4.9).
 fn turn_axis<T: Real>(a: Vec3<T>, b: Vec3<T>) -> Vec3<T> {
     a.cross(b)
         .try_normalize(T::lit(1e-15))
         .unwrap_or_else(|| a.any_orthonormal())
 }
 
-/// `Vector3.SlerpUnclamped(a, b, t)` (spec §4.9, model): the direction of `a` turned by
-/// `t · Angle(a, b)` about `a × b`, with the magnitude interpolated linearly. When either
+/// `Vector3.SlerpUnclamped(a, b, t)` (docs/unity-semantics.md §4.9, model): the direction of `a`
+/// turned by `t · Angle(a, b)` about `a × b`, with the magnitude interpolated linearly. When either
 /// vector is (near) zero (`|v| ≤ 1e-5`), or they are parallel, the plain linear interpolation.
 pub fn slerp_unclamped<T: Real>(a: Vec3<T>, b: Vec3<T>, t: T) -> Vec3<T> {
     let (la, lb) = (a.length(), b.length());
@@ -131,7 +132,7 @@ pub fn slerp<T: Real>(a: Vec3<T>, b: Vec3<T>, t: T) -> Vec3<T> {
     slerp_unclamped(a, b, clamp(t, T::zero(), T::one()))
 }
 
-/// `Mathf.MoveTowards(current, target, maxDelta)` (spec §7).
+/// `Mathf.MoveTowards(current, target, maxDelta)` (docs/unity-semantics.md §7).
 pub fn move_towards_scalar<T: Real>(current: T, target: T, max_delta: T) -> T {
     if (target - current).abs() <= max_delta {
         target
@@ -140,11 +141,11 @@ pub fn move_towards_scalar<T: Real>(current: T, target: T, max_delta: T) -> T {
     }
 }
 
-/// `Vector3.RotateTowards(current, target, maxRadiansDelta, maxMagnitudeDelta)` (spec §4.10,
-/// model): turn the direction of `current` toward `target` by at most `maxRadiansDelta`
-/// (**radians**) without overshoot — a negative delta turns away, stopping at the opposite
-/// direction — and move the magnitude toward `|target|` by at most `maxMagnitudeDelta`.
-/// Zero-length inputs fall back to `MoveTowards` on the vectors.
+/// `Vector3.RotateTowards(current, target, maxRadiansDelta, maxMagnitudeDelta)`
+/// (docs/unity-semantics.md §4.10, model): turn the direction of `current` toward `target` by at
+/// most `maxRadiansDelta` (**radians**) without overshoot — a negative delta turns away, stopping
+/// at the opposite direction — and move the magnitude toward `|target|` by at most
+/// `maxMagnitudeDelta`. Zero-length inputs fall back to `MoveTowards` on the vectors.
 pub fn rotate_towards<T: Real>(
     current: Vec3<T>,
     target: Vec3<T>,
@@ -169,9 +170,9 @@ pub fn rotate_towards<T: Real>(
     dir * move_towards_scalar(lc, lt, max_magnitude_delta)
 }
 
-/// `Vector3.OrthoNormalize(normal, tangent)` (spec §4.14, model): Gram–Schmidt that keeps each
-/// input's sign. A zero or parallel tangent is replaced by some unit vector ⟂ normal;
-/// a zero normal becomes +X (model; Unity's substitutes are UNVERIFIED).
+/// `Vector3.OrthoNormalize(normal, tangent)` (docs/unity-semantics.md §4.14, model): Gram–Schmidt
+/// that keeps each input's sign. A zero or parallel tangent is replaced by some unit vector ⟂
+/// normal; a zero normal becomes +X (model; Unity's substitutes are UNVERIFIED).
 pub fn ortho_normalize2<T: Real>(normal: Vec3<T>, tangent: Vec3<T>) -> (Vec3<T>, Vec3<T>) {
     let n = normal
         .try_normalize(T::lit(K_EPSILON))
