@@ -102,7 +102,8 @@ class ClientView:
 
     def aim(self, lab: Any | None = None) -> None:
         """Point this tab's camera at a lab's default view (:func:`default_camera`)."""
-        pos, look = default_camera(type(lab if lab is not None else self.labs[self.active]))
+        cls: Any = type(lab if lab is not None else self.labs[self.active])
+        pos, look = default_camera(cls)
         cam = self.client.camera
         cam.position = frames.point(pos)
         cam.look_at = frames.point(look)
@@ -116,7 +117,7 @@ class ClientView:
 
 
 @functools.cache
-def default_camera(lab_class: type) -> tuple[Any, Any]:
+def default_camera(lab_class: Any) -> tuple[Any, Any]:
     """``(position, look_at)`` in Unity coordinates of a lab's default view.
 
     The lab class names what must be seen (``view_points``, Unity coordinates) and where

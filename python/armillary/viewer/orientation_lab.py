@@ -60,11 +60,11 @@ def gimbal_axes(seq: str, angles: tuple[float, float, float]) -> list[tuple[int,
     """
     if seq == "unity":
         x, y, z = angles
-        letters, vals = "YXZ", (y, x, z)
+        letters, vals = "YXZ", [y, x, z]
     elif seq.isupper():
-        letters, vals = seq, tuple(angles)
+        letters, vals = seq, list(angles)
     else:
-        letters, vals = seq[::-1].upper(), tuple(angles)[::-1]
+        letters, vals = seq[::-1].upper(), list(angles)[::-1]
     return [("XYZ".index(c), float(a)) for c, a in zip(letters, vals)]
 
 
@@ -236,10 +236,11 @@ class OrientationLab:
         """Set the three slider angles (degrees, in the order of the sequence's letters;
         for ``"unity"``: x, y, z)."""
         with self.lock:
-            a = [float(x) for x in angles]
-            if len(a) != 3 or not all(np.isfinite(a)):
+            given = [float(x) for x in angles]
+            if len(given) != 3 or not all(np.isfinite(given)):
                 raise ValueError(f"angles must be three finite numbers, got {angles!r}")
-            self.angles = tuple(min(max(x, -180.0), 180.0) for x in a)  # type: ignore[assignment]
+            x, y, z = (min(max(x, -180.0), 180.0) for x in given)
+            self.angles = (x, y, z)
             for g, a in zip(self.g_angles, self.angles):
                 if float(g.value) != a:  # keep the sliders in step when set from Python
                     g.value = a

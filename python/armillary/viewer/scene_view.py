@@ -256,7 +256,8 @@ class SceneView:
                 put(self.labels[obj.name], "position", frames.point(np.add(t.position, offset)))
             for name, parts in self.link_parts.items():
                 t = self.object(name).transform
-                place_link(parts, t.parent.position, t.position, put)
+                if t.parent is not None:  # links exist for children only
+                    place_link(parts, t.parent.position, t.position, put)
             if force_readouts:
                 self.update_readouts()
 
