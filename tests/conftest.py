@@ -10,12 +10,16 @@ from __future__ import annotations
 
 import math
 import os
+from pathlib import Path
 
 import numpy as np
+import pytest
 from hypothesis import settings
 from hypothesis import strategies as st
 
 import armillary as am
+from armillary.viewer.screenshots import CHROMIUM, CHROMIUM_FLAGS
+from demo_pages import IN_CI, SHOTS, require
 
 # Developers explore new random examples on every run; CI (CI=true) replays a fixed set so
 # that a landing is never decided by the luck of the draw. Failures found while developing
@@ -50,3 +54,32 @@ def same_rotation(p, q, atol: float = 1e-9) -> bool:
     """True when quaternions p and q are the same rotation (q or -q)."""
     a, b = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
     return bool(np.allclose(a, b, atol=atol, rtol=0) or np.allclose(a, -b, atol=atol, rtol=0))
+
+
+# ---------------------------------------------------------------- the demo in a browser
+# (module-scoped: each browser-test module gets its own demo server and browser; the
+# helpers that drive the pages are in demo_pages.py)
+
+
+@pytest.fixture(scope="module")
+def demo():
+    pytest.importorskip("viser") if not IN_CI else None
+    from armillary.viewer.app import DemoApp
+
+    app = DemoApp(port=0)
+    yield app
+    app.stop()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    require(Path(CHROMIUM).exists(), f"{CHROMIUM} is not installed (apt-get install chromium)")
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        require(False, "the playwright client is not installed (pip install playwright)")
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS, headless=True)
+        yield b
+        b.close()

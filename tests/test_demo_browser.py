@@ -1,12 +1,7 @@
-"""``armillary demo`` in a real browser: Debian's Chromium driven by Playwright.
+"""``armillary demo`` in a real browser, one tab: every lab's readouts against the core.
 
-The demo runs in-process on a free port (its animation thread and viser's server threads);
-each page is a real viser client with its own demo (:class:`ClientView`), found on the
-server by the client id that appeared when the page connected. Screenshots go to
-``artifacts/screenshots/``.
-
-Skipped only when Chromium (or Playwright) is missing and ``CI`` is not set; in CI a
-missing browser fails.
+The fixtures and helpers (Chromium through Playwright, the demo in-process) are in
+``demo_pages.py``; the tests with several tabs at once are in ``test_demo_classroom.py``.
 """
 
 from __future__ import annotations
@@ -19,75 +14,30 @@ import subprocess
 import sys
 import time
 import urllib.request
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import armillary as am
 from armillary.convert import fmt, fmt_matrix, fmt_vec
-from armillary.viewer.screenshots import CHROMIUM, CHROMIUM_FLAGS, dismiss_notices, shoot_labs
+from armillary.viewer.screenshots import shoot_labs
+from demo_pages import (
+    SHOTS,
+    button_colour,
+    canvas_stats,
+    click_checkbox,
+    colour_pixels,
+    field,
+    open_tab,
+    poll,
+    read,
+    set_until,
+    shot,
+    show_lab,
+    until_reads,
+)
 
-SHOTS = Path(__file__).resolve().parent.parent / "artifacts" / "screenshots"
 IN_CI = bool(os.environ.get("CI"))
-
-
-def _require(ok: bool, reason: str) -> None:
-    if not ok:
-        if IN_CI:
-            pytest.fail(f"{reason} (CI is set: browser tests must run)")
-        pytest.skip(reason)
-
-
-def _poll(fn, timeout: float = 20.0, every: float = 0.2):
-    """Call ``fn`` until it returns a truthy value; return it (or fail with the last)."""
-    end = time.monotonic() + timeout
-    last = None
-    while time.monotonic() < end:
-        last = fn()
-        if last:
-            return last
-        time.sleep(every)
-    raise AssertionError(f"timed out after {timeout} s; last value {last!r}")
-
-
-@pytest.fixture(scope="module")
-def demo():
-    pytest.importorskip("viser") if not IN_CI else None
-    from armillary.viewer.app import DemoApp
-
-    app = DemoApp(port=0)
-    yield app
-    app.stop()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    _require(Path(CHROMIUM).exists(), f"{CHROMIUM} is not installed (apt-get install chromium)")
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError:
-        _require(False, "the playwright client is not installed (pip install playwright)")
-    SHOTS.mkdir(parents=True, exist_ok=True)
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS, headless=True)
-        yield b
-        b.close()
-
-
-def open_tab(browser, demo, width: int = 1280, height: int = 800):
-    """A new browser context (a student's own browser) on the demo: ``(context, page,
-    view)``, ``view`` being the :class:`ClientView` the server made for it."""
-    before = set(demo.views)
-    ctx = browser.new_context(viewport={"width": width, "height": height})
-    pg = ctx.new_page()
-    pg.set_default_timeout(30_000)
-    pg.goto(demo.url)
-    new = _poll(lambda: set(demo.views) - before, 60)  # the server built its demo
-    view = demo.views[max(new)]
-    _poll(lambda: _read(pg, "Active lab") == "Scene", 30)
-    dismiss_notices(pg)
-    return ctx, pg, view
 
 
 @pytest.fixture(scope="module")
@@ -107,105 +57,27 @@ def view(tab):
     return tab[1]
 
 
-def _field(page, label: str):
-    """The input in the GUI row labelled ``label`` (viser renders a <label> per row)."""
-    return page.locator(
-        f"xpath=//label[normalize-space(.)='{label}']"
-        "/ancestor::div[contains(@class,'mantine-Flex-root')][1]//input[not(@type='hidden')]"
-    ).first
-
-
-def _read(page, label: str) -> str:
-    return _field(page, label).input_value()
-
-
-def _set_number(page, label: str, value: float) -> None:
-    f = _field(page, label)
-    f.fill(str(value))
-    f.press("Enter")
-
-
-def _set_until(page, values: dict[str, float], done, timeout: float = 30.0) -> None:
-    """Set the number fields ``values`` and wait until ``done()``. They are set again on
-    every try: an Enter lost while the machine is busy, or a last animation frame, must
-    not leave a field elsewhere. On a timeout the fields' last values are in the message,
-    so that a failure on a loaded machine says where the page was."""
-
-    def attempt():
-        for label, value in values.items():
-            _set_number(page, label, value)
-        return done()
-
-    try:
-        _poll(attempt, timeout, every=0.5)
-    except AssertionError as e:
-        fields = {label: _read(page, label) for label in values}
-        raise AssertionError(f"{e}; fields now {fields}") from None
-
-
-def _until_reads(page, label: str, expected: str, timeout: float = 15.0) -> None:
-    _poll(lambda: _read(page, label) == expected, timeout)
-
-
-def _lab(page, name: str) -> None:
-    page.get_by_role("button", name=name, exact=True).click()
-    _until_reads(page, "Active lab", name)
-
-
-def _click_checkbox(page, label: str) -> None:
-    page.locator(
-        f"xpath=//label[normalize-space(.)='{label}']"
-        "/ancestor::div[contains(@class,'mantine-Flex-root')][1]//input"
-    ).first.click()
-
-
-def _canvas_stats(page) -> tuple[float, int]:
-    from PIL import Image
-
-    # a page screenshot (an element screenshot of a live WebGL canvas takes ~15 s here),
-    # cropped to the 3D view left of the control panel
-    png = page.screenshot()
-    a = np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.int32)
-    a = a[:, : int(a.shape[1] * 0.6)]
-    colours = len(np.unique(a.reshape(-1, 3) // 8, axis=0))
-    return float(a.std()), colours
-
-
-def _colour_pixels(page, rgb, tol: int = 40) -> int:
-    """How many pixels of the 3D view (left of the panel) are within ``tol`` of ``rgb``
-    in every channel (lit surfaces vary around their colour)."""
-    from PIL import Image
-
-    a = np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB"), dtype=np.int32)
-    a = a[:, : int(a.shape[1] * 0.6)]
-    return int((np.abs(a - np.asarray(rgb)).max(axis=2) <= tol).sum())
-
-
-def _shot(page, name: str) -> None:
-    page.screenshot(path=str(SHOTS / f"{name}.png"))
-
-
 def test_canvas_renders_the_scene(page):
     # the first frame can take ~10 s in software GL: poll the pixels
     def rendered():
-        std, colours = _canvas_stats(page)
+        std, colours = canvas_stats(page)
         return (std, colours) if std > 12 and colours > 60 else None
 
-    std, colours = _poll(rendered, 40)
-    _shot(page, "scene")
+    std, colours = poll(rendered, 40)
+    shot(page, "scene")
     assert std > 12 and colours > 60
 
 
 def test_cube_and_sphere_animate(page, view):
-    _lab(page, "Scene")
-    _until_reads(page, "Selected object", "Cube")
-    a = _poll(lambda: _read(page, "World position"))
-    b = _poll(lambda: (v := _read(page, "World position")) != a and v)
+    show_lab(page, "Scene")
+    until_reads(page, "Selected object", "Cube")
+    a = poll(lambda: read(page, "World position"))
+    b = poll(lambda: (v := read(page, "World position")) != a and v)
     assert a != b  # the Mover moved the Cube
     view.labs["Scene"].select("Sphere")
-    _until_reads(page, "Parent", "Cube")
-    s1 = _read(page, "World position")
-    s2 = _poll(lambda: (v := _read(page, "World position")) != s1 and v)
+    until_reads(page, "Parent", "Cube")
+    s1 = read(page, "World position")
+    s2 = poll(lambda: (v := read(page, "World position")) != s1 and v)
     assert s1 != s2  # the Orbit (and its parent) moved the Sphere
     # and the two objects are in different places
     cube = view.labs["Scene"].object("Cube").transform.position
@@ -214,13 +86,13 @@ def test_cube_and_sphere_animate(page, view):
 
 
 def test_selecting_a_node_shows_its_matrices(page, view):
-    _lab(page, "Scene")
-    _click_checkbox(page, "Playing")
-    _poll(lambda: not view.labs["Scene"].playing)
+    show_lab(page, "Scene")
+    click_checkbox(page, "Playing")
+    poll(lambda: not view.labs["Scene"].playing)
     # choose the Sphere in the dropdown, through the page
-    _field(page, "Selected object").click()
-    page.get_by_role("option", name="Sphere", exact=True).click()
-    _until_reads(page, "Selected object", "Sphere")
+    field(page, "Selected object").click(no_wait_after=True)
+    page.get_by_role("option", name="Sphere", exact=True).click(no_wait_after=True)
+    until_reads(page, "Selected object", "Sphere")
     sv = view.labs["Scene"]
     t = sv.object("Sphere").transform
 
@@ -228,7 +100,7 @@ def test_selecting_a_node_shows_its_matrices(page, view):
         txt = page.inner_text("body")
         return txt if "Sphere: world matrix" in txt else None
 
-    body = _poll(matrices_shown)
+    body = poll(matrices_shown)
 
     for m in (
         am.Matrix4x4.trs(t.local_position, t.local_rotation, t.local_scale),
@@ -236,29 +108,29 @@ def test_selecting_a_node_shows_its_matrices(page, view):
     ):
         for row in fmt_matrix(np.asarray(m), 4).splitlines():
             assert row in body
-    assert _read(page, "World position") == fmt_vec(t.position, 4)
-    assert _read(page, "Lossy scale") == fmt_vec(t.lossy_scale, 4)
-    _shot(page, "scene_selected")
+    assert read(page, "World position") == fmt_vec(t.position, 4)
+    assert read(page, "Lossy scale") == fmt_vec(t.lossy_scale, 4)
+    shot(page, "scene_selected")
 
 
 def test_orientation_sliders_drive_the_readouts(page, view):
-    _lab(page, "Orientation")
+    show_lab(page, "Orientation")
     q = am.Quaternion.euler(30, 60, 45)
-    _set_until(
+    set_until(
         page,
         {"Angle 1": 30.0, "Angle 2": 60.0, "Angle 3": 45.0},
-        lambda: _read(page, "Quaternion (x, y, z, w)") == fmt_vec(q, 6),
+        lambda: read(page, "Quaternion (x, y, z, w)") == fmt_vec(q, 6),
     )
     m = am.quat_to_matrix(q)
     for i in range(3):
-        assert _read(page, f"Matrix row {i + 1}") == fmt_vec(m[i], 6)
+        assert read(page, f"Matrix row {i + 1}") == fmt_vec(m[i], 6)
     axis, angle = am.quat_to_axis_angle(q)
-    assert _read(page, "Axis / angle (deg)") == f"{fmt_vec(axis, 6)}, {fmt(angle, 4)}"
-    assert _read(page, "Rotation vector (rad)") == fmt_vec(am.quat_to_rotvec(q), 6)
-    assert _read(page, "Gimbal lock").startswith("free")
-    _shot(page, "orientation")
+    assert read(page, "Axis / angle (deg)") == f"{fmt_vec(axis, 6)}, {fmt(angle, 4)}"
+    assert read(page, "Rotation vector (rad)") == fmt_vec(am.quat_to_rotvec(q), 6)
+    assert read(page, "Gimbal lock").startswith("free")
+    shot(page, "orientation")
     # x = 90 is Unity's gimbal lock (intrinsic YXZ, middle angle 90)
-    _set_until(page, {"Angle 1": 90}, lambda: _read(page, "Gimbal lock").startswith("LOCKED"), 20.0)
+    set_until(page, {"Angle 1": 90}, lambda: read(page, "Gimbal lock").startswith("LOCKED"), 20.0)
     body = page.inner_text("body")
     assert "Gimbal lock" in body
     assert am.gimbal_lock(am.Quaternion.euler(90, 60, 45), "YXZ").locked
@@ -270,229 +142,86 @@ def test_orientation_sliders_drive_the_readouts(page, view):
     assert "Read back from the rotation: (90.0, 15.0, 0.0)" in body
     assert "Angle 3 is set to 0 and Angle 2 carries" in body
     assert "magenta" in body and "orange" not in body
-    _shot(page, "orientation_gimbal_lock")
+    shot(page, "orientation_gimbal_lock")
     # the handedness switch
-    page.get_by_role("button", name="Right-handed", exact=True).click()
-    _until_reads(page, "Shown in", "Right-handed")
+    page.get_by_role("button", name="Right-handed", exact=True).click(no_wait_after=True)
+    until_reads(page, "Shown in", "Right-handed")
     assert view.labs["Orientation"].handed == "right"
     q = am.Quaternion.euler(90, 60, 45)
-    assert _read(page, "Right-handed quaternion") == fmt_vec(am.mirror_quat(q), 6)
+    assert read(page, "Right-handed quaternion") == fmt_vec(am.mirror_quat(q), 6)
     # the rings keep their colours in the right-handed view (they once turned grey):
     # at the lock two rings are magenta and the middle one is the x ring's red
-    _poll(lambda: _colour_pixels(page, (230, 40, 220)) > 300, 20)
-    _poll(lambda: _colour_pixels(page, (220, 50, 50)) > 300, 20)
-    _shot(page, "orientation_right_handed")
+    poll(lambda: colour_pixels(page, (230, 40, 220)) > 300, 20)
+    poll(lambda: colour_pixels(page, (220, 50, 50)) > 300, 20)
+    shot(page, "orientation_right_handed")
     view.labs["Orientation"].set_angles((30.0, 60.0, 45.0))
     for rgb in ((220, 50, 50), (40, 170, 60), (40, 90, 230)):  # x, y and z rings
-        _poll(lambda rgb=rgb: _colour_pixels(page, rgb) > 300, 20)
-    page.get_by_role("button", name="Left-handed (Unity)", exact=True).click()
-    _until_reads(page, "Shown in", "Left-handed (Unity)")
+        poll(lambda rgb=rgb: colour_pixels(page, rgb) > 300, 20)
+    page.get_by_role("button", name="Left-handed (Unity)", exact=True).click(no_wait_after=True)
+    until_reads(page, "Shown in", "Left-handed (Unity)")
 
 
 def test_interpolation_lab(page, view):
-    _lab(page, "Interpolation")
-    _click_checkbox(page, "Animate")
-    _poll(lambda: not view.labs["Interpolation"].playing)
+    show_lab(page, "Interpolation")
+    click_checkbox(page, "Animate")
+    poll(lambda: not view.labs["Interpolation"].playing)
     from armillary.viewer.interpolation_lab import KEYS, PITFALL
 
     a, b = (am.Quaternion.euler(*k) for k in KEYS[:2])
     expected = fmt_vec(am.slerp(a, b, 0.5), 6)
-    slerp_reads = lambda: _read(page, "Slerp (x, y, z, w)")  # noqa: E731
+    slerp_reads = lambda: read(page, "Slerp (x, y, z, w)")  # noqa: E731
     try:
-        _set_until(page, {"t": 0.5}, lambda: slerp_reads() == expected)
+        set_until(page, {"t": 0.5}, lambda: slerp_reads() == expected)
     except AssertionError as e:
         raise AssertionError(f"{e}; Slerp reads {slerp_reads()!r}, expected {expected!r}") from None
-    assert _read(page, "Lerp (x, y, z, w)") == fmt_vec(am.Quaternion.lerp(a, b, 0.5), 6)
+    assert read(page, "Lerp (x, y, z, w)") == fmt_vec(am.Quaternion.lerp(a, b, 0.5), 6)
     p = am.interpolation.euler_interpolation_pitfall(*PITFALL, t=0.25)
-    assert _read(page, "Pitfall disagreement (deg)") == fmt(p.disagreement, 4)
+    assert read(page, "Pitfall disagreement (deg)") == fmt(p.disagreement, 4)
     assert p.disagreement > 1  # the pitfall is visible
     # at t = 1 (the blend halfway): the slide's blended triple and, separately, the
     # read-back of the same orientation
-    _set_until(page, {"t": 1.0}, lambda: _read(page, "Euler blend from (180,0,180)") != "")
-    _poll(lambda: _read(page, "Euler blend from (180,0,180)") == "(90.00, 0.00, 90.00)")
+    set_until(page, {"t": 1.0}, lambda: read(page, "Euler blend from (180,0,180)") != "")
+    poll(lambda: read(page, "Euler blend from (180,0,180)") == "(90.00, 0.00, 90.00)")
     half = am.interpolation.euler_interpolation_pitfall(*PITFALL, t=0.5)
-    assert _read(page, "… read back (180,0,180 blend)") == fmt_vec(half.halfway_b.euler_angles, 2)
-    assert _read(page, "Euler blend from (0,180,0)") == "(0.00, 90.00, 0.00)"
-    _shot(page, "interpolation")
+    assert read(page, "… read back (180,0,180 blend)") == fmt_vec(half.halfway_b.euler_angles, 2)
+    assert read(page, "Euler blend from (0,180,0)") == "(0.00, 90.00, 0.00)"
+    shot(page, "interpolation")
 
 
 def test_path_lab(page, view):
-    _lab(page, "Path")
+    show_lab(page, "Path")
     from armillary.viewer.path_lab import CONTROL_POINTS
 
     curve = am.CatmullRom(CONTROL_POINTS, "centripetal")
-    _until_reads(page, "Path length", fmt(curve.length, 4))
-    d1 = _read(page, "Distance travelled")
-    _poll(lambda: _read(page, "Distance travelled") != d1)  # the follower moves
+    until_reads(page, "Path length", fmt(curve.length, 4))
+    d1 = read(page, "Distance travelled")
+    poll(lambda: read(page, "Distance travelled") != d1)  # the follower moves
     pts = np.array(CONTROL_POINTS)
     pts[2] = (0.0, 3.0, 0.0)
     view.labs["Path"].move_point(2, pts[2])  # what dragging the gizmo calls
-    _until_reads(page, "Path length", fmt(am.CatmullRom(pts, "centripetal").length, 4))
-    _shot(page, "path")
-
-
-# ---------------------------------------------------------------- a lab per browser tab
-
-
-def test_two_tabs_have_their_own_labs_and_a_reload_starts_fresh(browser, demo):
-    ctx_a, a, view_a = open_tab(browser, demo)
-    ctx_b, b, view_b = open_tab(browser, demo)
-    try:
-        assert view_a is not view_b and view_a.client.client_id != view_b.client.client_id
-        # switching lab in B leaves A on the Scene
-        _lab(b, "Orientation")
-        assert view_b.active == "Orientation" and view_a.active == "Scene"
-        time.sleep(1.0)
-        assert _read(a, "Active lab") == "Scene"
-        # a slider in B moves B's rotation only
-        _set_until(b, {"Angle 1": 25.0}, lambda: view_b.labs["Orientation"].angles[0] == 25.0)
-        _lab(a, "Orientation")
-        assert view_a.labs["Orientation"].angles == (0.0, 0.0, 0.0)
-        assert _read(a, "Angle 1") in ("0", "0.0")
-        # pausing the scene in A leaves B's scene playing
-        _lab(a, "Scene")
-        _lab(b, "Scene")
-        _click_checkbox(a, "Playing")
-        _poll(lambda: not view_a.labs["Scene"].playing)
-        t_b = view_b.labs["Scene"].scene.time
-        _poll(lambda: view_b.labs["Scene"].scene.time > t_b + 0.3)
-        t_a = view_a.labs["Scene"].scene.time
-        time.sleep(0.5)
-        assert view_a.labs["Scene"].scene.time == t_a  # still paused
-        # B goes to the Path lab and types 500 for Angle 1 first; a reload starts fresh
-        _lab(b, "Orientation")
-        _set_number(b, "Angle 1", 500)
-        _poll(lambda: _read(b, "Angle 1") == "180")  # clamped as the slider is
-        assert view_b.labs["Orientation"].angles[0] == 180.0
-        old = view_b.client.client_id
-        b.reload()
-        _poll(lambda: old not in demo.views)  # the old tab's demo is dropped
-        _poll(lambda: _read(b, "Active lab") == "Scene", 30)
-        fresh = demo.views[max(demo.views)]
-        assert fresh.client.client_id != old and fresh.active == "Scene"
-        assert "Orientation" not in fresh.labs  # built on first use only
-        _lab(b, "Orientation")
-        assert fresh.labs["Orientation"].angles == (0.0, 0.0, 0.0)
-        assert view_a.labs["Scene"].playing is False  # A untouched by B's reload
-    finally:
-        ctx_b.close()
-        ctx_a.close()
-    assert demo.errors == 0
-
-
-def test_a_tab_that_leaves_mid_update_leaves_the_others_running(browser, demo):
-    ctx_a, a, view_a = open_tab(browser, demo)
-    ctxs = [open_tab(browser, demo)]
-    try:
-        ids = [v.client.client_id for _, _, v in ctxs]
-        for _, pg, _ in ctxs:
-            _lab(pg, "Interpolation")  # animating labs, updated every frame
-        for ctx, _, _ in ctxs:
-            ctx.close()  # gone in the middle of the animation
-        _poll(lambda: not any(i in demo.views for i in ids))
-        t = view_a.labs["Scene"].scene.time
-        _poll(lambda: view_a.labs["Scene"].scene.time > t + 0.5)
-        w1 = _read(a, "World position")
-        _poll(lambda: _read(a, "World position") != w1)  # A's page still updates
-    finally:
-        ctx_a.close()
-    assert demo.errors == 0
-
-
-def test_rapid_clicks_between_labs_settle_on_the_last(browser, demo):
-    ctx, pg, view = open_tab(browser, demo)
-    try:
-        order = ["Orientation", "Path", "Transformations", "Interpolation", "Scene"] * 3
-        for name in order + ["Path"]:
-            pg.get_by_role("button", name=name, exact=True).click(delay=0)
-        _until_reads(pg, "Active lab", "Path")
-        assert view.active == "Path"
-        # every lab is built once and only the active one is visible
-        assert set(view.labs) == set(order)
-        assert [n for n, lab in view.labs.items() if lab.folder.visible] == ["Path"]
-        # bad typed values: a word and an empty field in a number box are refused
-        _lab(pg, "Orientation")
-        f = _field(pg, "Angle 2")
-        for bad in ("abc", ""):
-            f.fill(bad)
-            f.press("Enter")
-        _set_until(pg, {"Angle 2": 33.0}, lambda: view.labs["Orientation"].angles[1] == 33.0)
-    finally:
-        ctx.close()
-    assert demo.errors == 0
-
-
-# ---------------------------------------------------------------- what the viewer shows
-
-
-def _panel_rect(page) -> dict:
-    """The control panel's rectangle (viser's floating panel)."""
-    return page.evaluate(
-        "() => { const l = [...document.querySelectorAll('label')]"
-        ".find(x => x.textContent.trim() === 'Active lab');"
-        " const p = l.closest('.mantine-Paper-root'); const r = p.getBoundingClientRect();"
-        " return {left: r.left, top: r.top, right: r.right, bottom: r.bottom}; }"
-    )
-
-
-@pytest.mark.parametrize("size", [(1280, 800), (1920, 1080)])
-def test_default_views_keep_every_lab_clear_of_the_panel(browser, demo, size):
-    from armillary.viewer import frames
-    from armillary.viewer.client_view import FOV_DEGREES, LAB_CLASSES, default_camera
-    from armillary.viewer.framing import project
-
-    ctx, pg, view = open_tab(browser, demo, *size)
-    try:
-        for name, cls in LAB_CLASSES.items():
-            _lab(pg, name)
-            cam = view.client.camera
-            want = frames.point(default_camera(cls)[1])
-            # the camera the browser reports: aimed at the lab, with the demo's lens
-            _poll(lambda cam=cam, want=want: np.allclose(cam.look_at, want, atol=1e-3), 15)
-            assert abs(np.degrees(cam.fov) - FOV_DEGREES) < 0.5
-            panel = _panel_rect(pg)
-            w, h = size
-            pos = frames.point_from_viewer(cam.position)  # as the browser reports it
-            look = frames.point_from_viewer(cam.look_at)
-            px = project(cls.view_points, pos, look, np.degrees(cam.fov), w, h)
-            assert px[:, 0].min() > 0 and px[:, 1].min() > 0 and px[:, 1].max() < h, name
-            assert px[:, 0].max() < panel["left"] - 5, (name, px[:, 0].max(), panel)
-            _shot(pg, f"default_{name.lower()}_{w}x{h}")
-        # the selected lab's button looks selected, the others do not
-        colour = lambda n: _button_colour(pg, n)  # noqa: E731
-        selected, others = colour("Path"), {colour(n) for n in LAB_CLASSES if n != "Path"}
-        assert len(others) == 1 and selected not in others
-    finally:
-        ctx.close()
-
-
-def _button_colour(page, name: str) -> str:
-    """A button's background colour with the mouse away from it (hover darkens it)."""
-    page.mouse.move(5, 5)
-    return page.get_by_role("button", name=name, exact=True).evaluate(
-        "e => getComputedStyle(e).backgroundColor"
-    )
+    until_reads(page, "Path length", fmt(am.CatmullRom(pts, "centripetal").length, 4))
+    shot(page, "path")
 
 
 def test_frame_buttons_show_the_selected_frame(page, view):
-    _lab(page, "Orientation")
-    colour = lambda n: _button_colour(page, n)  # noqa: E731
+    show_lab(page, "Orientation")
+    colour = lambda n: button_colour(page, n)  # noqa: E731
     left, right = colour("Left-handed (Unity)"), colour("Right-handed")
     assert left != right and view.labs["Orientation"].handed == "left"
-    page.get_by_role("button", name="Right-handed", exact=True).click()
-    _until_reads(page, "Shown in", "Right-handed")
-    _poll(lambda: colour("Right-handed") == left and colour("Left-handed (Unity)") == right)
-    page.get_by_role("button", name="Left-handed (Unity)", exact=True).click()
-    _until_reads(page, "Shown in", "Left-handed (Unity)")
+    page.get_by_role("button", name="Right-handed", exact=True).click(no_wait_after=True)
+    until_reads(page, "Shown in", "Right-handed")
+    poll(lambda: colour("Right-handed") == left and colour("Left-handed (Unity)") == right)
+    page.get_by_role("button", name="Left-handed (Unity)", exact=True).click(no_wait_after=True)
+    until_reads(page, "Shown in", "Left-handed (Unity)")
 
 
 def test_gimbal_banner_names_the_rings_of_an_intrinsic_sequence(page, view):
-    _lab(page, "Orientation")
+    show_lab(page, "Orientation")
     lab = view.labs["Orientation"]
     lab.set_sequence("XYZ")
     lab.set_angles((30.0, 90.0, 45.0))
-    _poll(lambda: _read(page, "Gimbal lock").startswith("LOCKED"))
-    body = _poll(lambda: _body_with(page, "Read back"))
+    poll(lambda: read(page, "Gimbal lock").startswith("LOCKED"))
+    body = poll(lambda: _body_with(page, "Read back"))
     # intrinsic XYZ: the outer ring is X (Angle 1), the middle Y (Angle 2), inner Z (3)
     assert "The middle ring, Y ring (Angle 2), is at 90.0°" in body
     assert "the outer X ring (Angle 1) and the inner Z ring (Angle 3)" in body
@@ -500,7 +229,7 @@ def test_gimbal_banner_names_the_rings_of_an_intrinsic_sequence(page, view):
     assert f"({back[0]:.1f}, {back[1]:.1f}, {back[2] + 0.0:.1f})" == "(75.0, 90.0, 0.0)"
     assert "Read back from the rotation: (75.0, 90.0, 0.0)" in body
     assert "Angle 3 is set to 0 and Angle 1 carries" in body
-    _shot(page, "orientation_xyz_lock")
+    shot(page, "orientation_xyz_lock")
     lab.set_sequence("unity")
     lab.set_angles((0.0, 0.0, 0.0))
 
@@ -533,21 +262,21 @@ def _yellow_pixels_in_box(page, view, lo, hi) -> int:
 
 
 def test_selecting_from_the_dropdown_outlines_the_object(page, view):
-    _lab(page, "Scene")
+    show_lab(page, "Scene")
     sv = view.labs["Scene"]
     capsule = ((-0.6, 0.0, -0.6), (0.6, 2.1, 0.6))
-    _field(page, "Selected object").click()
-    page.get_by_role("option", name="Capsule", exact=True).click()
-    _until_reads(page, "Selected object", "Capsule")
-    _poll(lambda: sv.outlines["Capsule"].visible)
+    field(page, "Selected object").click(no_wait_after=True)
+    page.get_by_role("option", name="Capsule", exact=True).click(no_wait_after=True)
+    until_reads(page, "Selected object", "Capsule")
+    poll(lambda: sv.outlines["Capsule"].visible)
     assert [n for n, o in sv.outlines.items() if o.visible] == ["Capsule"]
     # the outline is drawn around the Capsule on screen, and gone when the Cube is chosen
-    _poll(lambda: _yellow_pixels_in_box(page, view, *capsule) > 150, 20)
-    _shot(page, "scene_capsule_selected")
-    _field(page, "Selected object").click()
-    page.get_by_role("option", name="Cube", exact=True).click()
-    _until_reads(page, "Selected object", "Cube")
-    _poll(lambda: _yellow_pixels_in_box(page, view, *capsule) < 30, 20)
+    poll(lambda: _yellow_pixels_in_box(page, view, *capsule) > 150, 20)
+    shot(page, "scene_capsule_selected")
+    field(page, "Selected object").click(no_wait_after=True)
+    page.get_by_role("option", name="Cube", exact=True).click(no_wait_after=True)
+    until_reads(page, "Selected object", "Cube")
+    poll(lambda: _yellow_pixels_in_box(page, view, *capsule) < 30, 20)
 
 
 # ---------------------------------------------------------------- the Transformations lab
@@ -570,14 +299,14 @@ def _shear_args(shear):
 def test_transformations_lab_readouts_equal_the_core_for_every_order(page, view):
     from armillary.viewer.transform_lab import ORDERS
 
-    _lab(page, "Transformations")
+    show_lab(page, "Transformations")
     lab = view.labs["Transformations"]
     # the lecture's worked example, through the page's preset control
-    _field(page, "Preset").click()
-    page.get_by_role("option", name="Lecture TRS example", exact=True).click()
-    page.get_by_role("button", name="Apply preset", exact=True).click()
-    _until_reads(page, "multiply_point(p)", "(1.7071, 2.0000, -3.7071)")
-    _shot(page, "transformations_lecture_trs")
+    field(page, "Preset").click(no_wait_after=True)
+    page.get_by_role("option", name="Lecture TRS example", exact=True).click(no_wait_after=True)
+    page.get_by_role("button", name="Apply preset", exact=True).click(no_wait_after=True)
+    until_reads(page, "multiply_point(p)", "(1.7071, 2.0000, -3.7071)")
+    shot(page, "transformations_lecture_trs")
     settings = [
         dict(translation=(1.0, 2.0, -3.0), rotation=(0.0, 0.0, 45.0), scale=(0.5, 2.0, 1.0)),
         dict(translation=(-2.0, 0.5, 1.0), rotation=(30.0, 60.0, 45.0), scale=(1.0, 1.0, 1.0)),
@@ -591,15 +320,15 @@ def test_transformations_lab_readouts_equal_the_core_for_every_order(page, view)
             for k in order.split("·"):
                 m = m * _factor(k, lab)
             p, d = am.Vector3(5, 0, 0), am.Vector3(0, 1, 1)
-            _until_reads(page, "multiply_point(p)", fmt_vec(m.multiply_point(p), 4))
-            assert _read(page, "multiply_point3x4(p)") == fmt_vec(m.multiply_point3x4(p), 4)
-            assert _read(page, "multiply_vector(d)") == fmt_vec(m.multiply_vector(d), 4)
-            assert _read(page, "det(M)") == fmt(m.determinant, 4)
+            until_reads(page, "multiply_point(p)", fmt_vec(m.multiply_point(p), 4))
+            assert read(page, "multiply_point3x4(p)") == fmt_vec(m.multiply_point3x4(p), 4)
+            assert read(page, "multiply_vector(d)") == fmt_vec(m.multiply_vector(d), 4)
+            assert read(page, "det(M)") == fmt(m.determinant, 4)
             body = page.inner_text("body")
             for mat in (m, m.inverse, *(_factor(k, lab) for k in "TRS")):
                 for row in fmt_matrix(np.asarray(mat), 4).splitlines():
                     assert row in body, (order, row)
-            assert _read(page, "M⁻¹·M = I").startswith("yes")
+            assert read(page, "M⁻¹·M = I").startswith("yes")
 
 
 def _body_with(page, text: str) -> str | None:
@@ -626,28 +355,28 @@ def _object_centroid(page, rgb, tol=45):
 def test_transformations_order_moves_the_object_and_reflections_render(page, view):
     from armillary.viewer.transform_lab import OBJECT_COLOUR
 
-    _lab(page, "Transformations")
+    show_lab(page, "Transformations")
     lab = view.labs["Transformations"]
     base = dict(translation=(3.0, 0.0, 0.0), rotation=(0.0, 0.0, 90.0), scale=(1.0, 1.0, 1.0))
     spots = {}
     for order in ("T·R·S", "R·T·S"):  # Rz(90) after T moves the object up to (0, 3, 0)
         lab.set_factors(**base, shear=(0.0, 0.0, 0.0), order=order)
         time.sleep(2.5)
-        spots[order] = _poll(lambda: _object_seen(page, OBJECT_COLOUR))
+        spots[order] = poll(lambda: _object_seen(page, OBJECT_COLOUR))
     (x1, y1, _), (x2, y2, _) = spots.values()
     assert np.hypot(x1 - x2, y1 - y2) > 40, spots  # a different place on the screen
-    _shot(page, "transformations_order")
+    shot(page, "transformations_order")
     # a reflection (det < 0): the object still renders, with as many pixels as unreflected
     lab.set_factors(scale=(1.0, 1.0, 1.0), order="T·R·S")
     time.sleep(2.5)
-    plain = _poll(lambda: _object_seen(page, OBJECT_COLOUR))
+    plain = poll(lambda: _object_seen(page, OBJECT_COLOUR))
     lab.set_factors(scale=(-1.0, 1.0, 1.0))
     assert lab.matrices()["M"].determinant < 0
     time.sleep(2.5)
-    mirrored = _poll(lambda: _object_seen(page, OBJECT_COLOUR))
+    mirrored = poll(lambda: _object_seen(page, OBJECT_COLOUR))
     assert mirrored[2] > 0.5 * plain[2], (plain, mirrored)
-    assert "flipped" in _read(page, "Handedness")
-    _shot(page, "transformations_reflected")
+    assert "flipped" in read(page, "Handedness")
+    shot(page, "transformations_reflected")
     lab.preset("Identity")
 
 
@@ -699,7 +428,7 @@ def test_demo_command_prints_url_serves_and_stops_on_interrupt():
         while not any("armillary demo: open" in ln for ln in lines) and len(lines) < 40:
             lines.append(proc.stdout.readline())  # viser prints its own banner too
         assert f"open http://127.0.0.1:{port} in a browser" in lines[-1]
-        html = _poll(lambda: _get(f"http://127.0.0.1:{port}/"), timeout=20)
+        html = poll(lambda: _get(f"http://127.0.0.1:{port}/"), timeout=20)
         assert "<html" in html.lower()
         proc.send_signal(signal.SIGINT)
         # communicate() drains both pipes (an undrained pipe can block the child's last

@@ -65,19 +65,19 @@ def dismiss_notices(page: Any, timeout: float = 5.0) -> int:
     """
     closed = 0
     end = time.monotonic() + timeout
+    notices = page.locator(".mantine-Notification-closeButton")
     while time.monotonic() < end:
-        n = page.evaluate(
-            "() => { const b = [...document.querySelectorAll("
-            "'.mantine-Notification-closeButton')]; b.forEach(x => x.click()); "
-            "return b.length; }"
-        )
-        closed += int(n)
+        n = notices.count()
+        for i in range(n):
+            try:  # a dispatched click needs no stable layout (the notice slides in)
+                notices.nth(i).dispatch_event("click", timeout=2000)
+                closed += 1
+            except Exception:  # gone meanwhile
+                pass
         if closed:
             # wait for the close animation, then make sure no second notice came
             time.sleep(0.6)
-            if not page.evaluate(
-                "() => document.querySelectorAll('.mantine-Notification-root').length"
-            ):
+            if not page.locator(".mantine-Notification-root").count():
                 return closed
         time.sleep(0.25)
     return closed
@@ -93,7 +93,7 @@ def shoot_labs(
     out.mkdir(parents=True, exist_ok=True)
     paths = []
     for stem, lab, setup in LAB_SHOTS:
-        page.get_by_role("button", name=lab, exact=True).click()
+        page.get_by_role("button", name=lab, exact=True).click(no_wait_after=True)
         end = time.monotonic() + 20.0
         while view.active != lab and time.monotonic() < end:
             time.sleep(0.1)
@@ -103,7 +103,7 @@ def shoot_labs(
         path = out / f"{stem}{suffix}.png"
         page.screenshot(path=str(path))
         paths.append(path)
-    page.get_by_role("button", name="Scene", exact=True).click()
+    page.get_by_role("button", name="Scene", exact=True).click(no_wait_after=True)
     return paths
 
 
