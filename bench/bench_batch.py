@@ -232,11 +232,11 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
     out9 = np.empty((n, 3, 3), dtype)
     # the two-input streaming ops: bytes moved per element, for streams_floor
     two_inputs = {"multiply": 12 * item, "rotate vectors": 10 * item}
-    a_e = B.quat_from_euler(ang, "xyz")
+    a_e = B.euler_to_quat(ang, "xyz")
     peers: dict[str, Callable[[], Any]] = {"numpy": lambda: np_euler_xyz(ang)}
     if f64:
         peers["scipy"] = lambda: SR.from_euler("xyz", ang).as_quat()
-    ops.append(("euler->quat", lambda: B.quat_from_euler(ang, "xyz"), lambda r: same_rot(r, a_e, tol), peers, None, out4))  # fmt: skip
+    ops.append(("euler->quat", lambda: B.euler_to_quat(ang, "xyz"), lambda r: same_rot(r, a_e, tol), peers, None, out4))  # fmt: skip
 
     a_m = B.quat_to_matrix(q)
     peers = {"numpy": lambda: np_to_matrix(q)}
@@ -313,7 +313,7 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
     peers = {"numpy": lambda: np_quat_to_euler_xyz(q)}
     if f64:
         peers["scipy"] = lambda: SR.from_quat(q).as_euler("xyz")
-    ops.append(("quat->euler", lambda: B.quat_to_euler(q, "xyz"), lambda r: same_rot(B.quat_from_euler(r, "xyz"), q, tol * 10), peers, None, out3))  # fmt: skip
+    ops.append(("quat->euler", lambda: B.quat_to_euler(q, "xyz"), lambda r: same_rot(B.euler_to_quat(r, "xyz"), q, tol * 10), peers, None, out3))  # fmt: skip
 
     a0, b0 = B.quat_slerp(q, p, 0.3), B.quat_slerp(q, p, 0.6)
     a_sq = B.quat_squad(q, p, a0, b0, t)
@@ -344,7 +344,7 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
     # the same calls writing into a preallocated output (the "out=" column)
     _OUT_CALLS.update(
         {
-            "euler->quat": lambda o: B.quat_from_euler(ang, "xyz", out=o),
+            "euler->quat": lambda o: B.euler_to_quat(ang, "xyz", out=o),
             "quat->matrix": lambda o: B.quat_to_matrix(q, out=o),
             "matrix->quat (validated)": lambda o: B.matrix_to_quat(m, out=o),
             "multiply": lambda o: B.quat_multiply(q, p, out=o),

@@ -1,7 +1,7 @@
 """Slides "Rotation Vectors and Axis/Angle": R = I cos + Symmetric (1 - cos) + Skew sin.
 The slide's expanded entry (1,3) has '- a_y sin'; it must be '+ a_y sin' (erratum E8).
 """
-# needs: axis_angle_to_matrix
+# needs: conversions
 
 import math
 
@@ -11,7 +11,7 @@ import armillary as am
 
 a = np.array([1.0, 2.0, 3.0]) / math.sqrt(14)
 th = math.radians(60)
-r = np.asarray(am.axis_angle_to_matrix(a, 60))
+r = np.asarray(am.conversions.axis_angle_to_matrix(a, 60, degrees=True))
 built = (
     np.eye(3) * math.cos(th)
     + np.asarray(am.symmetric(a)) * (1 - math.cos(th))

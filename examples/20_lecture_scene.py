@@ -8,7 +8,7 @@ import numpy as np
 
 import armillary as am
 
-scene = am.scenes.lecture()
+scene = am.scene.lecture()
 cube = scene.find("Cube")
 sphere = scene.find("Cube/Sphere")
 

@@ -213,7 +213,7 @@ def run(n: int = 400, seed: int = 20240607) -> list[tuple[str, str, str, float, 
     # Euler -> quaternion, Euler -> matrix, and quaternion -> Euler (rotation error)
     for cat, seq, angles in euler_inputs(rng, n):
         ref = m_euler_quat(angles, seq)
-        qa = ar.euler_to_quat(angles, seq, degrees=False)
+        qa = ar.conversions.euler_to_quat(angles, seq, degrees=False)
         rs = Rotation.from_euler(seq, angles)
         qs = rs.as_quat()
         measure(rows, "euler → quat", cat, "abs, ε", abs_quat_err(qa, ref), abs_quat_err(qs, ref))
@@ -232,13 +232,13 @@ def run(n: int = 400, seed: int = 20240607) -> list[tuple[str, str, str, float, 
             "euler → matrix",
             cat,
             "abs, ε",
-            abs_mat_err(ar.euler_to_matrix(angles, seq, degrees=False), mref),
+            abs_mat_err(ar.conversions.euler_to_matrix(angles, seq, degrees=False), mref),
             abs_mat_err(rs.as_matrix(), mref),
         )
         # quat -> euler on the float quaternion: how far is the rotation of the returned
         # angles (evaluated exactly) from the input rotation?
         qin = m_normalize([float(c) for c in qs])
-        ea = ar.quat_to_euler(qs, seq, degrees=False)
+        ea = ar.conversions.quat_to_euler(qs, seq, degrees=False)
         es = Rotation.from_quat(qs).as_euler(seq)
         measure(
             rows,
@@ -250,7 +250,7 @@ def run(n: int = 400, seed: int = 20240607) -> list[tuple[str, str, str, float, 
         )
         # matrix -> euler, from the rounded matrix of the exact rotation
         m = np.array([[float(e) for e in r] for r in mref])
-        ea = ar.matrix_to_euler(m, seq, degrees=False)
+        ea = ar.conversions.matrix_to_euler(m, seq, degrees=False)
         es = Rotation.from_matrix(m).as_euler(seq)
         measure(
             rows,
@@ -290,7 +290,7 @@ def run(n: int = 400, seed: int = 20240607) -> list[tuple[str, str, str, float, 
             rel_vec_err(list(ar.quat_to_rotvec(q)), ref),
             rel_vec_err(Rotation.from_quat(q).as_rotvec(), ref),
         )
-        axis, ang = ar.quat_to_axis_angle(q, degrees=False)
+        axis, ang = ar.conversions.quat_to_axis_angle(q, degrees=False)
         rv = [c * ang for c in axis]
         r = Rotation.from_quat(q)
         measure(
@@ -340,7 +340,7 @@ def run(n: int = 400, seed: int = 20240607) -> list[tuple[str, str, str, float, 
             "axis/angle → quat",
             cat,
             "abs, ε",
-            abs_quat_err(ar.axis_angle_to_quat(axis, theta, degrees=False), aref),
+            abs_quat_err(ar.conversions.axis_angle_to_quat(axis, theta, degrees=False), aref),
             abs_quat_err(Rotation.from_rotvec(axis * theta).as_quat(), aref),
         )
         measure(
@@ -348,7 +348,9 @@ def run(n: int = 400, seed: int = 20240607) -> list[tuple[str, str, str, float, 
             "axis/angle → matrix (Rodrigues)",
             cat,
             "abs, ε",
-            abs_mat_err(ar.axis_angle_to_matrix(axis, theta, degrees=False), m_matrix(aref)),
+            abs_mat_err(
+                ar.conversions.axis_angle_to_matrix(axis, theta, degrees=False), m_matrix(aref)
+            ),
             abs_mat_err(Rotation.from_rotvec(axis * theta).as_matrix(), m_matrix(aref)),
         )
     return [(c, i, m, a, s) for (c, i, m), (a, s) in rows.items()]

@@ -50,7 +50,9 @@ def test_symmetric_and_skew_known_values():
 @pytest.mark.parametrize("deg", [0.0, 30.0, -75.0, 180.0])
 def test_lecture_rodrigues_about_basis_axes_is_elementary(axis, elem, deg):
     c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-    assert np.allclose(ar.axis_angle_to_matrix(axis, deg), elem(c, s), rtol=0, atol=1e-15)
+    assert np.allclose(
+        ar.conversions.axis_angle_to_matrix(axis, deg, degrees=True), elem(c, s), rtol=0, atol=1e-15
+    )
 
 
 def test_lecture_rodrigues_sum_and_expanded_matrix_erratum():
@@ -60,7 +62,7 @@ def test_lecture_rodrigues_sum_and_expanded_matrix_erratum():
     a = np.array([2.0, -1.0, 2.0]) / 3.0
     t = math.radians(50)
     c, s = math.cos(t), math.sin(t)
-    r = ar.axis_angle_to_matrix(a, 50)
+    r = ar.conversions.axis_angle_to_matrix(a, 50, degrees=True)
     want = np.eye(3) * c + np.outer(a, a) * (1 - c) + ar.skew(a) * s
     assert np.allclose(r, want, rtol=0, atol=1e-15)
     assert r[0, 2] == pytest.approx(a[0] * a[2] * (1 - c) + a[1] * s, abs=1e-15)
@@ -70,7 +72,7 @@ def test_lecture_rodrigues_sum_and_expanded_matrix_erratum():
 
 
 def test_lecture_rotate_axis_angle_120_about_111():
-    v = ar.rotate_axis_angle((1, 0, 0), (1, 1, 1), 120)
+    v = ar.conversions.rotate_axis_angle((1, 0, 0), (1, 1, 1), 120, degrees=True)
     assert isinstance(v, Vector3)
     assert v.approx_equal(Vector3(0, 1, 0), atol=1e-15)
 
@@ -79,27 +81,37 @@ def test_golden_angle_axis_vectors():
     # docs/unity-semantics.md §2.7 (G): AngleAxis(90, up), AngleAxis(-90, right),
     # AngleAxis(120, (1,1,1)).
     h = math.sqrt(0.5)
-    assert ar.axis_angle_to_quat((0, 1, 0), 90).approx_equal(Quaternion(0, h, 0, h), 1e-15)
-    assert ar.axis_angle_to_quat((1, 0, 0), -90).approx_equal(Quaternion(-h, 0, 0, h), 1e-15)
-    q = ar.axis_angle_to_quat((1, 1, 1), 120)
+    assert ar.conversions.axis_angle_to_quat((0, 1, 0), 90, degrees=True).approx_equal(
+        Quaternion(0, h, 0, h), 1e-15
+    )
+    assert ar.conversions.axis_angle_to_quat((1, 0, 0), -90, degrees=True).approx_equal(
+        Quaternion(-h, 0, 0, h), 1e-15
+    )
+    q = ar.conversions.axis_angle_to_quat((1, 1, 1), 120, degrees=True)
     assert q.approx_equal(Quaternion(0.5, 0.5, 0.5, 0.5), 1e-15)
     # M: the axis is normalised
-    assert ar.axis_angle_to_quat((0, 2, 0), 90).approx_equal(Quaternion(0, h, 0, h), 1e-15)
+    assert ar.conversions.axis_angle_to_quat((0, 2, 0), 90, degrees=True).approx_equal(
+        Quaternion(0, h, 0, h), 1e-15
+    )
 
 
 def test_quat_to_axis_angle_range_differs_from_unity():
     h = math.sqrt(0.5)
     # docs/unity-semantics.md §2.8 (M): the raw result of Euler(0, 270, 0)
     raw = Quaternion(0, h, 0, -h)
-    axis, angle = ar.quat_to_axis_angle(raw)
+    axis, angle = ar.conversions.quat_to_axis_angle(raw, degrees=True)
     assert axis.approx_equal(Vector3(0, -1, 0), 1e-15) and angle == pytest.approx(90)
     u_angle, u_axis = raw.to_angle_axis()  # Unity: [0, 360]
     assert u_angle == pytest.approx(270, abs=1e-4) and u_axis.approx_equal(Vector3(0, 1, 0), 1e-6)
-    axis, angle = ar.quat_to_axis_angle(Quaternion.identity)
+    axis, angle = ar.conversions.quat_to_axis_angle(Quaternion.identity, degrees=True)
     assert axis.equals(Vector3(1, 0, 0)) and angle == 0.0
-    axis, angle = ar.quat_to_axis_angle(ar.axis_angle_to_quat((1, 1, 1), 120))
+    axis, angle = ar.conversions.quat_to_axis_angle(
+        ar.conversions.axis_angle_to_quat((1, 1, 1), 120, degrees=True), degrees=True
+    )
     assert np.allclose(list(axis), [1 / math.sqrt(3)] * 3) and angle == pytest.approx(120)
-    _, rad = ar.quat_to_axis_angle(ar.axis_angle_to_quat((1, 1, 1), 120), degrees=False)
+    _, rad = ar.conversions.quat_to_axis_angle(
+        ar.conversions.axis_angle_to_quat((1, 1, 1), 120, degrees=True), degrees=False
+    )
     assert rad == pytest.approx(2 * math.pi / 3, abs=1e-15)
 
 
@@ -112,7 +124,7 @@ def test_tiny_rotation_vectors_are_exact():
 
 
 def test_rotvec_is_shortest():
-    q = ar.axis_angle_to_quat((0, 0, 1), 270)
+    q = ar.conversions.axis_angle_to_quat((0, 0, 1), 270, degrees=True)
     rv = ar.quat_to_rotvec(q)
     assert rv.approx_equal(Vector3(0, 0, -math.pi / 2), 1e-15)
 
@@ -131,7 +143,7 @@ def test_rotvec_quat_matrix_round_trips(v):
     assert np.allclose(m, ar.quat_to_matrix(q), rtol=0, atol=1e-15)
     assert np.allclose(list(ar.matrix_to_rotvec(m)), v, rtol=0, atol=1e-13)
     assert rot_angle(ar.matrix_to_quat(m), q) < 1e-14
-    axis, ang = ar.matrix_to_axis_angle(m, degrees=False)
+    axis, ang = ar.conversions.matrix_to_axis_angle(m, degrees=False)
     assert np.allclose(np.array(list(axis)) * ang, v, rtol=0, atol=1e-13)
 
 
@@ -139,15 +151,15 @@ def test_rotvec_quat_matrix_round_trips(v):
 @given(vec, vec, st.floats(-720, 720, allow_nan=False))
 def test_three_rodrigues_forms_agree(x, axis, deg):
     assume(np.linalg.norm(axis) > 1e-6)
-    m = ar.axis_angle_to_matrix(axis, deg)
+    m = ar.conversions.axis_angle_to_matrix(axis, deg, degrees=True)
     assert ar.is_rotation_matrix(m, 1e-14)
-    v = ar.rotate_axis_angle(x, axis, deg)
+    v = ar.conversions.rotate_axis_angle(x, axis, deg, degrees=True)
     assert np.allclose(list(v), m @ np.array(x), rtol=0, atol=1e-13)
-    q = ar.axis_angle_to_quat(axis, deg)
+    q = ar.conversions.axis_angle_to_quat(axis, deg, degrees=True)
     assert np.allclose(ar.quat_to_matrix(q), m, rtol=0, atol=1e-14)
-    a2, d2 = ar.quat_to_axis_angle(q)
+    a2, d2 = ar.conversions.quat_to_axis_angle(q, degrees=True)
     assert 0 <= d2 <= 180
-    assert rot_angle(ar.axis_angle_to_quat(a2, d2), q) < 1e-13
+    assert rot_angle(ar.conversions.axis_angle_to_quat(a2, d2, degrees=True), q) < 1e-13
 
 
 @settings(max_examples=200)
@@ -165,7 +177,7 @@ def test_double_cover_and_normalisation(q):
 
 
 def test_orthonormalize_and_checks():
-    r = ar.axis_angle_to_matrix((1, 2, 3), 40)
+    r = ar.conversions.axis_angle_to_matrix((1, 2, 3), 40, degrees=True)
     noisy = r + 1e-3 * np.array([[1, 2, 0], [0, -1, 3], [1, 0, 2]])
     assert not ar.is_rotation_matrix(noisy)
     with pytest.raises(ValueError, match="m is not a rotation matrix: columns are not orthonormal"):
@@ -189,23 +201,23 @@ def test_orthonormalize_and_checks():
 
 def test_bad_inputs():
     with pytest.raises(ValueError, match="axis has zero length"):
-        ar.axis_angle_to_matrix((0, 0, 0), 10)
+        ar.conversions.axis_angle_to_matrix((0, 0, 0), 10, degrees=True)
     with pytest.raises(ValueError, match="axis has zero length"):
-        ar.axis_angle_to_quat((0, 0, 0), 10)
+        ar.conversions.axis_angle_to_quat((0, 0, 0), 10, degrees=True)
     with pytest.raises(ValueError, match="axis has zero length"):
-        ar.rotate_axis_angle((1, 0, 0), (0, 0, 0), 10)
+        ar.conversions.rotate_axis_angle((1, 0, 0), (0, 0, 0), 10, degrees=True)
     with pytest.raises(ValueError, match="angle must be finite"):
-        ar.axis_angle_to_quat((0, 0, 1), float("nan"))
+        ar.conversions.axis_angle_to_quat((0, 0, 1), float("nan"), degrees=True)
     with pytest.raises(ValueError, match="axis must be finite"):
-        ar.axis_angle_to_quat((0, float("inf"), 1), 3)
+        ar.conversions.axis_angle_to_quat((0, float("inf"), 1), 3, degrees=True)
     with pytest.raises(ValueError, match="v contains NaN"):
-        ar.rotate_axis_angle((float("nan"), 0, 0), (0, 0, 1), 3)
+        ar.conversions.rotate_axis_angle((float("nan"), 0, 0), (0, 0, 1), 3, degrees=True)
     with pytest.raises(ValueError, match="rotvec contains NaN"):
         ar.rotvec_to_quat((float("nan"), 0, 0))
     with pytest.raises(ValueError, match="rotvec must have exactly 3"):
         ar.rotvec_to_matrix((1, 2))
     with pytest.raises(ValueError, match="q has zero length"):
-        ar.quat_to_axis_angle((0, 0, 0, 0))
+        ar.conversions.quat_to_axis_angle((0, 0, 0, 0), degrees=True)
     with pytest.raises(ValueError, match="q has zero length"):
         ar.quat_to_matrix((0, 0, 0, 0))
     with pytest.raises(ValueError, match="m must be finite"):
@@ -215,11 +227,11 @@ def test_bad_inputs():
     with pytest.raises(ValueError, match=r"m\[1\] must have exactly 3"):
         ar.matrix_to_rotvec([[1, 0, 0], [0, 1], [0, 0, 1]])
     with pytest.raises(TypeError, match="axis"):
-        ar.axis_angle_to_quat(5, 10)
+        ar.conversions.axis_angle_to_quat(5, 10, degrees=True)
     with pytest.raises(TypeError, match="m must be a 3x3"):
         ar.matrix_to_quat(3.0)
     with pytest.raises(TypeError):
-        ar.axis_angle_to_quat((0, 0, 1), "ten")  # type: ignore[arg-type]
+        ar.conversions.axis_angle_to_quat((0, 0, 1), "ten", degrees=True)  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="tol"):
         ar.matrix_to_quat(np.eye(3), tol=-1)
 

@@ -69,7 +69,7 @@ def test_euler_to_quat_fast_rows_equal_checked_rows(dtype, seq):
         np.array([np.pi / 2, np.pi / 2, -np.pi / 2]),
     ]
     a = _with_specials(a, specials).astype(dtype)
-    _same_bits(B.quat_from_euler(a, seq), _rows_alone(lambda r: B.quat_from_euler(r, seq), a))
+    _same_bits(B.euler_to_quat(a, seq), _rows_alone(lambda r: B.euler_to_quat(r, seq), a))
 
 
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
@@ -154,7 +154,7 @@ def test_rotvec_and_euler_of_large_angles_match_the_c_library(dtype, angles, tol
     h = a.astype(np.float64) / 2
     want = np.stack([np.sin(h), np.zeros_like(h), np.zeros_like(h), np.cos(h)], axis=1)
     rv = np.stack([a, np.zeros_like(a), np.zeros_like(a)], axis=1)
-    for got in (B.rotvec_to_quat(rv), B.quat_from_euler(rv, "xyz")):
+    for got in (B.rotvec_to_quat(rv), B.euler_to_quat(rv, "xyz")):
         assert got.dtype == dtype
         np.testing.assert_allclose(got, want, rtol=0, atol=tol)
 

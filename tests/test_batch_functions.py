@@ -37,11 +37,11 @@ def same_rotation(p: np.ndarray, q: np.ndarray, atol: float) -> bool:
 
 
 @pytest.mark.parametrize("seq", SEQS)
-def test_quat_from_euler_all_conventions_vs_scipy(seq: str) -> None:
+def test_euler_to_quat_all_conventions_vs_scipy(seq: str) -> None:
     ang = np.random.default_rng(1).uniform(-np.pi, np.pi, (200, 3))
-    q = B.quat_from_euler(ang, seq)
+    q = B.euler_to_quat(ang, seq)
     assert np.allclose(q, SR.from_euler(seq, ang).as_quat(), atol=1e-15)
-    qd = B.quat_from_euler(np.rad2deg(ang), seq, degrees=True)
+    qd = B.euler_to_quat(np.rad2deg(ang), seq, degrees=True)
     assert np.allclose(qd, q, atol=1e-15)
 
 
@@ -50,7 +50,7 @@ def test_quat_to_euler_all_conventions_vs_scipy(seq: str) -> None:
     q = unit_quats(200, 2)
     a = B.quat_to_euler(q, seq)
     assert np.allclose(a, SR.from_quat(q).as_euler(seq), atol=1e-12)
-    back = B.quat_from_euler(a, seq)
+    back = B.euler_to_quat(a, seq)
     assert same_rotation(back, q, 1e-14)
 
 
@@ -174,8 +174,8 @@ def test_matrix_round_trip_property(v: list[float]) -> None:
 
 def test_float32_in_float32_out_and_close_to_float64() -> None:
     ang = np.random.default_rng(16).uniform(-3, 3, (100, 3))
-    q64 = B.quat_from_euler(ang, "ZYX")
-    q32 = B.quat_from_euler(ang.astype(np.float32), "ZYX")
+    q64 = B.euler_to_quat(ang, "ZYX")
+    q32 = B.euler_to_quat(ang.astype(np.float32), "ZYX")
     assert q32.dtype == np.float32 and q64.dtype == np.float64
     assert np.allclose(q32, q64, atol=1e-6)
     # Python scalars do not promote; arrays of float64 do
@@ -352,7 +352,7 @@ def test_wrong_shapes_name_the_argument() -> None:
     with pytest.raises(TypeError, match="out must have dtype"):
         B.quat_conjugate(np.ones((3, 4)), out=np.empty((3, 4), np.float32))
     with pytest.raises(ValueError, match="sequence"):
-        B.quat_from_euler(np.ones(3), "xyZ")
+        B.euler_to_quat(np.ones(3), "xyZ")
 
 
 def test_broadcasting_shapes() -> None:
@@ -407,7 +407,7 @@ def test_nan_propagates_degenerate_raises() -> None:
     assert np.isnan(m[2]).all() and not np.isnan(m[[0, 1, 3]]).any()
     a = B.quat_to_euler(q, "xyz")
     assert np.isnan(a[2]).all() and not np.isnan(a[[0, 1, 3]]).any()
-    e = B.quat_from_euler([[0.0, np.inf, 0.0], [0.1, 0.2, 0.3]], "xyz")
+    e = B.euler_to_quat([[0.0, np.inf, 0.0], [0.1, 0.2, 0.3]], "xyz")
     assert np.isnan(e[0]).all() and not np.isnan(e[1]).any()
     z = unit_quats(4, 22)
     z[3] = 0
@@ -467,7 +467,7 @@ def test_concurrent_threads_get_correct_results() -> None:
     for g, w in zip(got, want):
         assert np.array_equal(g, w)
     for e, q in zip(eul, qs):
-        assert same_rotation(B.quat_from_euler(e, "xyz"), q, 1e-14)
+        assert same_rotation(B.euler_to_quat(e, "xyz"), q, 1e-14)
 
 
 def test_axis_angle_batch_matches_the_scalar_functions():
@@ -478,7 +478,7 @@ def test_axis_angle_batch_matches_the_scalar_functions():
     q = rng.normal(size=(50, 4))
     aa = batch.quat_to_axis_angle(q, degrees=True)
     for row, qi in zip(aa, q):
-        axis, angle = am.quat_to_axis_angle(tuple(qi), degrees=True)
+        axis, angle = am.conversions.quat_to_axis_angle(tuple(qi), degrees=True)
         assert np.allclose(row[:3], list(axis), atol=1e-15) and abs(row[3] - angle) < 1e-12
     back = batch.axis_angle_to_quat(aa, degrees=True)
     for b, qi in zip(back, q):
@@ -492,10 +492,10 @@ def test_axis_angle_batch_matches_the_scalar_functions():
 @pytest.mark.parametrize(
     ("call", "message"),
     [
-        (lambda: B.quat_from_euler([1.0, 2.0, 3.0], 123), "seq must be a str"),
+        (lambda: B.euler_to_quat([1.0, 2.0, 3.0], 123), "seq must be a str"),
         (lambda: B.quat_to_euler([0.0, 0.0, 0.0, 1.0], ["x", "y", "z"]), "seq must be a str"),
         (
-            lambda: B.quat_from_euler([1.0, 2.0, 3.0], "xyz", degrees="yes"),
+            lambda: B.euler_to_quat([1.0, 2.0, 3.0], "xyz", degrees="yes"),
             "degrees must be a bool",
         ),
         (lambda: B.quat_to_rotvec([0.0, 0.0, 0.0, 1.0], degrees=None), "degrees must be a bool"),

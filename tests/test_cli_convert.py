@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import armillary as am
-from armillary import convert as cv
+from armillary import cli_convert as cv
 from armillary.cli import main
 
 Q = am.Quaternion.euler(30, 60, 45)  # a generic rotation
@@ -40,8 +40,8 @@ def check_all(rep: dict, q: am.Quaternion, seq: str = "unity") -> None:
     if seq == "unity":
         assert np.allclose(e, q.euler_angles, atol=1e-9)
     else:
-        assert np.allclose(e, am.quat_to_euler(q, seq), atol=1e-9)
-    axis, angle = am.quat_to_axis_angle(q)
+        assert np.allclose(e, am.conversions.quat_to_euler(q, seq, degrees=True), atol=1e-9)
+    axis, angle = am.conversions.quat_to_axis_angle(q, degrees=True)
     assert np.allclose(rep["axis-angle"]["axis"], axis) and rep["axis-angle"]["angle"] == angle
     assert np.allclose(rep["rotvec"], am.quat_to_rotvec(q))
     assert np.allclose(rep["matrix"], am.quat_to_matrix(q))
@@ -62,7 +62,7 @@ def test_unity_euler_in_everything_out(capsys):
 @pytest.mark.parametrize("seq", ["XYZ", "ZYX", "zxy", "ZXZ", "yxy"])
 def test_sequence_euler_in(capsys, seq):
     rep = as_json(capsys, "convert", "euler", "10", "20", "30", "--seq", seq)
-    check_all(rep, am.euler_to_quat((10, 20, 30), seq), seq)
+    check_all(rep, am.conversions.euler_to_quat((10, 20, 30), seq, degrees=True), seq)
     assert np.allclose(rep["euler"]["angles"], [10, 20, 30])
 
 
@@ -75,7 +75,7 @@ def test_quat_in_both_orders(capsys):
 
 
 def test_axis_angle_rotvec_matrix_in(capsys):
-    axis, angle = am.quat_to_axis_angle(Q)
+    axis, angle = am.conversions.quat_to_axis_angle(Q, degrees=True)
     check_all(as_json(capsys, "convert", "axis-angle", *_nums([*axis, angle])), Q)
     check_all(as_json(capsys, "convert", "rotvec", *_nums(am.quat_to_rotvec(Q))), Q)
     m = am.quat_to_matrix(Q)
@@ -97,8 +97,10 @@ def test_radians_and_out_seq(capsys):
         "--out-seq",
         "zyx",
     )
-    q = am.euler_to_quat((0.1, 0.2, 0.3), "XYZ", degrees=False)
-    assert np.allclose(rep["euler"]["angles"], am.quat_to_euler(q, "zyx", degrees=False))
+    q = am.conversions.euler_to_quat((0.1, 0.2, 0.3), "XYZ", degrees=False)
+    assert np.allclose(
+        rep["euler"]["angles"], am.conversions.quat_to_euler(q, "zyx", degrees=False)
+    )
     assert rep["euler"]["unit"] == "rad"
 
 
@@ -232,7 +234,7 @@ def test_convert_rows_matches_scalar_api():
     cols, res = cv.convert_rows("euler", rows, seq="XYZ", outputs=["quat"])
     assert cols == ["qx", "qy", "qz", "qw"]
     for r, a in zip(res, rows):
-        assert np.allclose(r, np.asarray(am.euler_to_quat(a, "XYZ")))
+        assert np.allclose(r, np.asarray(am.conversions.euler_to_quat(a, "XYZ", degrees=True)))
 
 
 def test_demo_without_viser_is_a_one_line_error(monkeypatch, capsys):

@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 
 import armillary as am
-from armillary.convert import fmt, fmt_matrix, fmt_vec
+from armillary.cli_convert import fmt, fmt_matrix, fmt_vec
 from armillary.viewer.screenshots import CHROMIUM, CHROMIUM_FLAGS, dismiss_notices, shoot_labs
 
 SHOTS = Path(__file__).resolve().parent.parent / "artifacts" / "screenshots"
@@ -252,7 +252,7 @@ def test_orientation_sliders_drive_the_readouts(page, view):
     m = am.quat_to_matrix(q)
     for i in range(3):
         assert _read(page, f"Matrix row {i + 1}") == fmt_vec(m[i], 6)
-    axis, angle = am.quat_to_axis_angle(q)
+    axis, angle = am.conversions.quat_to_axis_angle(q, degrees=True)
     assert _read(page, "Axis / angle (deg)") == f"{fmt_vec(axis, 6)}, {fmt(angle, 4)}"
     assert _read(page, "Rotation vector (rad)") == fmt_vec(am.quat_to_rotvec(q), 6)
     assert _read(page, "Gimbal lock").startswith("free")
@@ -496,7 +496,9 @@ def test_gimbal_banner_names_the_rings_of_an_intrinsic_sequence(page, view):
     # intrinsic XYZ: the outer ring is X (Angle 1), the middle Y (Angle 2), inner Z (3)
     assert "The middle ring, Y ring (Angle 2), is at 90.0°" in body
     assert "the outer X ring (Angle 1) and the inner Z ring (Angle 3)" in body
-    back = am.quat_to_euler(am.euler_to_quat((30, 90, 45), "XYZ"), "XYZ")
+    back = am.conversions.quat_to_euler(
+        am.conversions.euler_to_quat((30, 90, 45), "XYZ", degrees=True), "XYZ", degrees=True
+    )
     assert f"({back[0]:.1f}, {back[1]:.1f}, {back[2] + 0.0:.1f})" == "(75.0, 90.0, 0.0)"
     assert "Read back from the rotation: (75.0, 90.0, 0.0)" in body
     assert "Angle 3 is set to 0 and Angle 1 carries" in body

@@ -36,7 +36,12 @@ def test_example_runs(path: Path):
         [str(Path(armillary.__file__).resolve().parent.parent), env.get("PYTHONPATH", "")]
     )
     proc = subprocess.run(
-        [sys.executable, str(path)], capture_output=True, text=True, timeout=60, env=env
+        # -W: an example that uses a deprecated name fails (docs/conventions.md, "Names")
+        [sys.executable, "-W", "error::DeprecationWarning", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        env=env,
     )
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip(), f"{path.name} printed nothing"

@@ -56,7 +56,7 @@ def validate(*files: Path) -> list[dict]:
 
 
 def lecture_with_clip(seconds: float = 4.0, fps: float = 30.0) -> tuple[am.Scene, Clip]:
-    scene = am.scenes.lecture()
+    scene = am.scene.lecture()
     clip = bake(scene, seconds, fps, name="Lecture")
     return scene, clip
 
@@ -224,7 +224,7 @@ def test_lecture_round_trip(binary):
     for c0, c1 in zip(clip.channels, back.clips[0].channels):
         np.testing.assert_allclose(np.abs(c0.sample(ts)), np.abs(c1.sample(ts)), atol=2e-6)
     # replaying moves the sphere around the cube as the run did
-    fresh = am.scenes.lecture()
+    fresh = am.scene.lecture()
     run = fresh.run(4.0, 30.0)
     k = run.node("Sphere")
     for frame in (0, 17, 60, 120):
@@ -247,7 +247,7 @@ def test_bad_paths_for_write(tmp_path):
     other = am.Scene()
     clip = Clip("c", [Channel(other.create("X"), "translation", [0.0], [[0, 0, 0]])])
     with pytest.raises(ValueError, match="outside the scene"):
-        gltf.to_bytes(am.scenes.lecture(), [clip])
+        gltf.to_bytes(am.scene.lecture(), [clip])
 
 
 # ------------------------------------------------------------------ spec sampling

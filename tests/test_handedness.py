@@ -62,17 +62,22 @@ def test_mirror_twice_is_identity(q, p, axis):
 @settings(max_examples=150)
 @given(st.sampled_from(SEQS), st.sampled_from(AXES), angle, angle, angle)
 def test_mirror_euler_same_sequence(seq, axis, a, b, c):
-    m = ar.euler_to_matrix((a, b, c), seq)
-    mirrored = ar.mirror_euler((a, b, c), seq, axis)
-    assert np.allclose(ar.euler_to_matrix(mirrored, seq), S(axis) @ m @ S(axis), rtol=0, atol=1e-14)
-    assert ar.mirror_euler(mirrored, seq, axis) == (a, b, c)
-    rad = ar.mirror_euler(np.radians((a, b, c)), seq, axis, degrees=False)
+    m = ar.conversions.euler_to_matrix((a, b, c), seq, degrees=True)
+    mirrored = ar.conversions.mirror_euler((a, b, c), seq, axis, degrees=True)
+    assert np.allclose(
+        ar.conversions.euler_to_matrix(mirrored, seq, degrees=True),
+        S(axis) @ m @ S(axis),
+        rtol=0,
+        atol=1e-14,
+    )
+    assert ar.conversions.mirror_euler(mirrored, seq, axis, degrees=True) == (a, b, c)
+    rad = ar.conversions.mirror_euler(np.radians((a, b, c)), seq, axis, degrees=False)
     assert np.allclose(rad, np.radians(mirrored))
 
 
 def test_mirror_euler_known():
     # Unity order zxy (z, x, y), flipping z: roll kept, pitch and yaw reversed.
-    assert ar.mirror_euler((10, 20, 30), "zxy") == (10, -20, -30)
+    assert ar.conversions.mirror_euler((10, 20, 30), "zxy", degrees=True) == (10, -20, -30)
 
 
 def test_mirror_4x4():
@@ -104,6 +109,6 @@ def test_bad_axis_and_shapes():
     with pytest.raises(ValueError, match="q must have exactly 4"):
         ar.mirror_quat((1, 2, 3))
     with pytest.raises(ValueError, match="unknown sequence"):
-        ar.mirror_euler((1, 2, 3), "xyy")
+        ar.conversions.mirror_euler((1, 2, 3), "xyy", degrees=True)
     with pytest.raises(TypeError):
         ar.mirror_point(None)  # type: ignore[arg-type]

@@ -129,7 +129,7 @@ def test_interpolation_lab_pauses_at_the_t_its_field_shows():
     # to the field) would do nothing, and a readout of slerp(0.5) could not be reached.
     viser = pytest.importorskip("viser")
     import armillary as am
-    from armillary.convert import fmt_vec
+    from armillary.cli_convert import fmt_vec
     from armillary.viewer.app import _free_port
     from armillary.viewer.interpolation_lab import KEYS, InterpolationLab
 

@@ -248,16 +248,24 @@ def test_lecture_twelve_euler_orders():
 def test_golden_lecture_unity_euler_is_extrinsic_zxy():
     for e in [(30, 60, 45), (-50, 28, 39), (10, 20, 30)]:
         q = Q.euler(*e)
-        assert same_rotation(q, am.euler_to_quat((e[2], e[0], e[1]), "zxy"), atol=1e-12)
-        assert same_rotation(q, am.euler_to_quat((e[1], e[0], e[2]), "YXZ"), atol=1e-12)
+        assert same_rotation(
+            q, am.conversions.euler_to_quat((e[2], e[0], e[1]), "zxy", degrees=True), atol=1e-12
+        )
+        assert same_rotation(
+            q, am.conversions.euler_to_quat((e[1], e[0], e[2]), "YXZ", degrees=True), atol=1e-12
+        )
     # vehicle: roll (z), pitch (x), then yaw (y)
-    assert same_rotation(Q.euler(20, 30, 10), am.euler_to_quat((10, 20, 30), "zxy"), atol=1e-12)
+    assert same_rotation(
+        Q.euler(20, 30, 10),
+        am.conversions.euler_to_quat((10, 20, 30), "zxy", degrees=True),
+        atol=1e-12,
+    )
 
 
 def test_lecture_euler_fixed_axes_equal_local_axes_reversed():
     for seq in ("xyz", "zxy", "zxz", "yxy"):
-        a = am.euler_to_quat((30, 60, 45), seq)
-        b = am.euler_to_quat((45, 60, 30), seq[::-1].upper())
+        a = am.conversions.euler_to_quat((30, 60, 45), seq, degrees=True)
+        b = am.conversions.euler_to_quat((45, 60, 30), seq[::-1].upper(), degrees=True)
         assert same_rotation(a, b, atol=1e-12)
 
 
@@ -267,11 +275,13 @@ def test_lecture_all_orders_match_elementary_products():
         intrinsic = np.eye(3)
         for ax, a in zip(seq.lower(), e):
             intrinsic = intrinsic @ ELEMENTARY[ax](a)
-        assert close(am.euler_to_matrix(e, seq), intrinsic, atol=1e-12)
+        assert close(am.conversions.euler_to_matrix(e, seq, degrees=True), intrinsic, atol=1e-12)
         extrinsic = np.eye(3)
         for ax, a in zip(seq.lower(), e):
             extrinsic = ELEMENTARY[ax](a) @ extrinsic
-        assert close(am.euler_to_matrix(e, seq.lower()), extrinsic, atol=1e-12)
+        assert close(
+            am.conversions.euler_to_matrix(e, seq.lower(), degrees=True), extrinsic, atol=1e-12
+        )
 
 
 def test_erratum_E6_euler_matrix_slide_uses_transposed_factors():
@@ -301,13 +311,21 @@ def test_erratum_E6_euler_matrix_slide_uses_transposed_factors():
 
 def test_erratum_E6_with_api():
     slide_product = (rz(45) @ ry(60) @ rx(30)).T
-    assert close(am.euler_to_matrix((30, 60, 45), "XYZ"), rx(30) @ ry(60) @ rz(45), atol=1e-12)
-    assert close(am.euler_to_matrix((-30, -60, -45), "XYZ"), slide_product, atol=1e-12)
+    assert close(
+        am.conversions.euler_to_matrix((30, 60, 45), "XYZ", degrees=True),
+        rx(30) @ ry(60) @ rz(45),
+        atol=1e-12,
+    )
+    assert close(
+        am.conversions.euler_to_matrix((-30, -60, -45), "XYZ", degrees=True),
+        slide_product,
+        atol=1e-12,
+    )
 
 
 def test_lecture_zxz_line_of_nodes():
     alpha, beta, gamma = 40.0, 30.0, 20.0
-    r = arr(am.euler_to_matrix((alpha, beta, gamma), "ZXZ"))
+    r = arr(am.conversions.euler_to_matrix((alpha, beta, gamma), "ZXZ", degrees=True))
     z = r[:, 2]
     n = np.cross([0, 0, 1], z)
     n /= np.linalg.norm(n)
@@ -335,19 +353,25 @@ def test_erratum_E7_euler_non_uniqueness_example():
 
 def test_erratum_E7_with_api():
     for seq in ("zxy", "ZXY", "yxz", "YXZ", "xyz", "XYZ"):
-        pa = am.euler_to_quat([{"z": 90, "x": 45, "y": 45}[c] for c in seq.lower()], seq)
-        pb = am.euler_to_quat([{"z": 45, "x": 0, "y": -45}[c] for c in seq.lower()], seq)
+        pa = am.conversions.euler_to_quat(
+            [{"z": 90, "x": 45, "y": 45}[c] for c in seq.lower()], seq, degrees=True
+        )
+        pb = am.conversions.euler_to_quat(
+            [{"z": 45, "x": 0, "y": -45}[c] for c in seq.lower()], seq, degrees=True
+        )
         assert pa.angle(pb) > 62.7
 
 
 def test_lecture_gimbal_lock_30x_then_90y():
     # "Rotate 30 about X, then 90 about Y: the current Z axis is in line with X0."
-    q = am.euler_to_quat((30, 90, 0), "XYZ")
+    q = am.conversions.euler_to_quat((30, 90, 0), "XYZ", degrees=True)
     assert (q * V.forward).approx_equal(V.right, atol=1e-12)
     assert am.gimbal_lock(q, "XYZ").locked
-    assert not am.gimbal_lock(am.euler_to_quat((30, 60, 0), "XYZ"), "XYZ").locked
+    assert not am.gimbal_lock(
+        am.conversions.euler_to_quat((30, 60, 0), "XYZ", degrees=True), "XYZ"
+    ).locked
     # lost DOF: only x + z matters
-    assert q.angle(am.euler_to_quat((20, 90, 10), "XYZ")) == 0
+    assert q.angle(am.conversions.euler_to_quat((20, 90, 10), "XYZ", degrees=True)) == 0
 
 
 def test_lecture_gimbal_lock_numpy():
@@ -373,7 +397,7 @@ def test_lecture_euler_interpolation_problem():
 
 def test_lecture_rotation_vector_and_axis_angle():
     assert same_rotation(am.rotvec_to_quat((0, math.pi / 2, 0)), Q.angle_axis(90, V.up))
-    axis, angle = am.quat_to_axis_angle(Q.angle_axis(120, V(1, 1, 1)))
+    axis, angle = am.conversions.quat_to_axis_angle(Q.angle_axis(120, V(1, 1, 1)), degrees=True)
     assert close(axis, [1 / math.sqrt(3)] * 3) and math.isclose(angle, 120)
 
 
@@ -415,12 +439,14 @@ def test_erratum_E8_rodrigues_entry_1_3_sign():
 
 def test_erratum_E8_with_api():
     a = np.array([1.0, 2.0, 3.0]) / math.sqrt(14)
-    r = arr(am.axis_angle_to_matrix(a, 60))
+    r = arr(am.conversions.axis_angle_to_matrix(a, 60, degrees=True))
     assert close(am.symmetric(a), np.outer(a, a), atol=1e-15)
     assert close(arr(am.skew(a)) @ [4, 5, 6], np.cross(a, [4, 5, 6]), atol=1e-12)
     assert close(r, rodrigues_sum(a, math.radians(60)), atol=1e-12)
     assert not close(r, rodrigues_slide(a, math.radians(60)), atol=1e-3)
-    assert close(am.rotate_axis_angle((4, 5, 6), a, 60), r @ [4, 5, 6], atol=1e-12)
+    assert close(
+        am.conversions.rotate_axis_angle((4, 5, 6), a, 60, degrees=True), r @ [4, 5, 6], atol=1e-12
+    )
 
 
 def test_lecture_matrix_representation_orthonormal():

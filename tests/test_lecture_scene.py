@@ -1,4 +1,4 @@
-"""The lecture's scene (armillary.scenes.lecture): layout, behaviours, hierarchy."""
+"""The lecture's scene (armillary.scene.lecture): layout, behaviours, hierarchy."""
 
 from __future__ import annotations
 
@@ -7,7 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from armillary import Mover, Orbit, scenes
+from armillary import Mover, Orbit
+from armillary.scene import lecture
 from conftest import close
 
 
@@ -32,7 +33,7 @@ def local(t):
 
 
 def test_layout():
-    s = scenes.lecture()
+    s = lecture()
     names = [o.name for o in s.objects]
     assert names == ["Plane", "Capsule", "Cube", "Sphere"]
     kinds = [o.primitive for o in s.objects]
@@ -50,7 +51,7 @@ def test_layout():
 
 @pytest.mark.parametrize("seconds", [0.3, 1.0, 2.7])
 def test_sphere_world_is_cube_local_times_sphere_local(seconds):
-    s = scenes.lecture()
+    s = lecture()
     s.run(seconds, fps=60)
     cube, sphere = s.find("Cube").transform, s.find("Cube/Sphere").transform
     world = local(cube) @ local(sphere)
@@ -63,7 +64,7 @@ def test_closed_form_after_simulated_time(seconds):
     # Mover defaults: x = 5 + sin(2π t / 2); Orbit defaults: 90°/s about +y through the Cube,
     # so the offset (1, 0, 0) turns to (cos θ, 0, −sin θ) (left-handed,
     # docs/unity-semantics.md §1.2).
-    s = scenes.lecture()
+    s = lecture()
     r = s.run(seconds, fps=50)
     t = r.times[-1]
     cube_x = 5 + math.sin(2 * math.pi * t / 2)
@@ -75,7 +76,7 @@ def test_closed_form_after_simulated_time(seconds):
 
 
 def test_child_follows_parent():
-    s = scenes.lecture()
+    s = lecture()
     s.run(0.4, fps=30)
     cube, sphere = s.find("Cube").transform, s.find("Cube/Sphere").transform
     before = np.asarray(sphere.position) - np.asarray(cube.position)

@@ -63,6 +63,10 @@ def _callables():
                 f = getattr(sample, attr)
                 if callable(f) and not inspect.isclass(f):
                     out.append((f"{name}().{attr}", f))
+    # the conversions with angles are public in their module only (docs/conventions.md, "Names")
+    for name in am.conversions.__all__:
+        if name not in am.__all__:
+            out.append((f"conversions.{name}", getattr(am.conversions, name)))
     return out
 
 

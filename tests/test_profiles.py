@@ -131,7 +131,7 @@ def test_convert_euler_between_engines():
 
 
 def test_convert_scene_world_positions_follow_the_frame():
-    scene = am.scenes.lecture()
+    scene = am.scene.lecture()
     scene.find("Cube").transform.local_rotation = am.Quaternion.euler(0, 30, 0)
     for dst in NAMES:
         out = P.convert_scene(scene, "unity", dst)

@@ -14,7 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
 
-from armillary.rotation import Rotation as AR
+from armillary.scipy_transform import Rotation as AR
 
 POORLY = "Optimal rotation is not uniquely or poorly defined"
 X, Y, Z = np.eye(3)

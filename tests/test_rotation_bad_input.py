@@ -15,9 +15,9 @@ from scipy.spatial.transform import Rotation as SR
 from scipy.spatial.transform import RotationSpline as SSpline
 from scipy.spatial.transform import Slerp as SSlerp
 
-from armillary.rotation import Rotation as AR
-from armillary.rotation import RotationSpline as ASpline
-from armillary.rotation import Slerp as ASlerp
+from armillary.scipy_transform import Rotation as AR
+from armillary.scipy_transform import RotationSpline as ASpline
+from armillary.scipy_transform import Slerp as ASlerp
 
 QUATS = np.random.default_rng(11).normal(size=(6, 4))
 

@@ -16,7 +16,7 @@ from scipy.spatial.transform import Slerp as SSlerp
 from armillary import Rotation as AR
 from armillary import Slerp as ASlerp
 from armillary import batch as B
-from armillary.convert import SEQUENCES
+from armillary.cli_convert import SEQUENCES
 
 QUATS = np.random.default_rng(0).normal(size=(20, 4)) * 3  # non-unit on purpose
 

@@ -18,8 +18,8 @@ from scipy.spatial.transform import RotationSpline as SSpline
 
 import armillary
 from armillary import batch as B
-from armillary.rotation import Rotation as AR
-from armillary.rotation import RotationSpline as ASpline
+from armillary.scipy_transform import Rotation as AR
+from armillary.scipy_transform import RotationSpline as ASpline
 
 QUATS = np.random.default_rng(5).normal(size=(24, 4))
 

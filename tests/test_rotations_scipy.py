@@ -41,9 +41,11 @@ def scipy_margin_deg(seq, middle_deg) -> float:
 @given(st.sampled_from(SEQS), angle, angle, angle)
 def test_from_euler_all_conventions(seq, a, b, c):
     want = Rotation.from_euler(seq, [a, b, c], degrees=True).as_quat()
-    assert same_rotation(ar.euler_to_quat((a, b, c), seq), want)
+    assert same_rotation(ar.conversions.euler_to_quat((a, b, c), seq, degrees=True), want)
     m = Rotation.from_euler(seq, [a, b, c], degrees=True).as_matrix()
-    assert np.allclose(ar.euler_to_matrix((a, b, c), seq), m, rtol=0, atol=1e-14)
+    assert np.allclose(
+        ar.conversions.euler_to_matrix((a, b, c), seq, degrees=True), m, rtol=0, atol=1e-14
+    )
 
 
 @settings(max_examples=200)
@@ -52,11 +54,13 @@ def test_as_euler_all_conventions(seq, q):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
         want = Rotation.from_quat(q).as_euler(seq, degrees=True)
-    got = ar.quat_to_euler(q, seq)
+    got = ar.conversions.quat_to_euler(q, seq, degrees=True)
     if scipy_margin_deg(seq, want[1]) > 1e-4:
         assert wrapped_close(got, want, atol=1e-9)
     # whatever the angles, both describe the input
-    assert same_rotation(ar.euler_to_quat(got, seq), Rotation.from_quat(q).as_quat(), 1e-12)
+    assert same_rotation(
+        ar.conversions.euler_to_quat(got, seq, degrees=True), Rotation.from_quat(q).as_quat(), 1e-12
+    )
 
 
 @pytest.mark.parametrize("seq", SEQS)
@@ -70,7 +74,7 @@ def test_as_euler_gimbal_lock_inputs_agree_with_scipy(seq, first, third):
             want = r.as_euler(seq, degrees=True)
         with warnings.catch_warnings():
             warnings.simplefilter("error")  # armillary does not warn
-            got = ar.quat_to_euler(r.as_quat(), seq)
+            got = ar.conversions.quat_to_euler(r.as_quat(), seq, degrees=True)
         assert got[2] == 0.0 and want[2] == 0.0
         assert wrapped_close(got, want, atol=1e-9), (seq, mid, got, want)
 
@@ -84,7 +88,9 @@ def test_near_lock_band_is_more_accurate_than_scipy(seq):
     q = Rotation.from_euler(seq, [0.7, mid, 0.4]).as_quat()
     with pytest.warns(UserWarning):
         s = Rotation.from_euler(seq, Rotation.from_quat(q).as_euler(seq)).as_quat()
-    a = ar.euler_to_quat(ar.quat_to_euler(q, seq, degrees=False), seq, degrees=False)
+    a = ar.conversions.euler_to_quat(
+        ar.conversions.quat_to_euler(q, seq, degrees=False), seq, degrees=False
+    )
     assert not same_rotation(s, q, 1e-11)  # scipy lost ~1e-9
     assert same_rotation(a, q, 1e-15)
     assert not ar.gimbal_lock(q, seq, tol_degrees=1e-9).locked
@@ -113,7 +119,7 @@ def test_matrix_and_quat(q):
     r = Rotation.from_quat(q)
     assert np.allclose(ar.quat_to_matrix(q), r.as_matrix(), rtol=0, atol=1e-15)
     assert same_rotation(ar.matrix_to_quat(r.as_matrix()), r.as_quat(), 1e-15)
-    axis, ang = ar.quat_to_axis_angle(q, degrees=False)
+    axis, ang = ar.conversions.quat_to_axis_angle(q, degrees=False)
     assert np.allclose(np.array(list(axis)) * ang, r.as_rotvec(), rtol=0, atol=1e-14) or (
         abs(ang - math.pi) < 1e-9
     )
@@ -127,6 +133,6 @@ def test_matrix_to_euler(seq, a, b, c):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
         want = Rotation.from_matrix(m).as_euler(seq, degrees=True)
-    got = ar.matrix_to_euler(m, seq)
+    got = ar.conversions.matrix_to_euler(m, seq, degrees=True)
     if scipy_margin_deg(seq, want[1]) > 1e-4:
         assert wrapped_close(got, want, atol=1e-9)

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import armillary as am
-from armillary.convert import fmt, fmt_matrix, fmt_vec
+from armillary.cli_convert import fmt, fmt_matrix, fmt_vec
 
 viser = pytest.importorskip("viser")
 

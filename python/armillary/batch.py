@@ -16,7 +16,7 @@ parameter ``t``         ``(...)``          a number per batch element
 Conventions (column vectors, Hamilton product with ``q * p`` applying ``p`` first, active
 rotations, Euler sequence strings) are those of ``docs/conventions.md``. Each element is
 computed in Rust by the same core function as the scalar API (``Quaternion``,
-``Matrix4x4``, ``armillary.rotations``), without the GIL, on several threads for large
+``Matrix4x4``, ``armillary.conversions``), without the GIL, on several threads for large
 arrays.
 
 Rules common to every function
@@ -49,8 +49,11 @@ Rules common to every function
   a non-unit input gives the formula's value for it (a zero quaternion in
   :func:`quat_rotate` returns the vector unchanged, as Unity's ``q * v``). Normalise first
   with :func:`quat_normalize` (which raises on zero) when inputs may not be unit.
-- Angles are radians unless ``degrees=True``; ``degrees`` defaults to False here, as in
-  scipy (the scalar :mod:`armillary.rotations` functions default to degrees, as Unity).
+- Angles are radians unless ``degrees=True`` (``degrees`` defaults to False), as in scipy
+  and in :mod:`armillary.conversions`; only Unity's functions (:func:`unity_euler_to_quat`,
+  :func:`quat_to_unity_euler`) take degrees. Names are ``a_to_b``, the scalar conversions'
+  (docs/conventions.md, "Names"); ``quat_from_euler`` and ``quat_from_mrp`` still work,
+  deprecated.
 """
 
 from __future__ import annotations
@@ -62,7 +65,7 @@ from typing import Any, Union
 import numpy as np
 import numpy.typing as npt
 
-from armillary import _core
+from armillary import _core, _deprecated
 
 ArrayLike = Union[npt.ArrayLike, float]
 """Anything NumPy turns into a numeric array."""
@@ -72,14 +75,14 @@ FloatArray = npt.NDArray[np.floating[Any]]
 __all__ = [
     "affine_inverse",
     "axis_angle_to_quat",
+    "euler_to_quat",
     "from_to_rotation",
     "look_rotation",
     "matrix_to_quat",
+    "mrp_to_quat",
     "quat_conjugate",
     "quat_canonical",
     "quat_exp",
-    "quat_from_euler",
-    "quat_from_mrp",
     "quat_inverse",
     "quat_log",
     "quat_magnitude",
@@ -227,7 +230,7 @@ def _run(
 # ------------------------------------------------------------------ Euler angles
 
 
-def quat_from_euler(
+def euler_to_quat(
     angles: ArrayLike, seq: str, degrees: bool = False, *, out: np.ndarray | None = None
 ) -> FloatArray:
     """Quaternions of Euler angles in any of the 24 conventions.
@@ -269,7 +272,7 @@ def quat_to_euler(
     ----------
     q : array_like, shape (..., 4)
     seq : str
-        Sequence string, as for :func:`quat_from_euler`.
+        Sequence string, as for :func:`euler_to_quat`.
     degrees : bool, default False
     out : ndarray, shape (..., 3), optional
 
@@ -575,7 +578,8 @@ def quat_to_axis_angle(
     """Unit axes and angles of non-zero quaternions, as rows ``(ax, ay, az, angle)``.
 
     The angle is in [0, π] (or [0, 180] with ``degrees``); the identity gives axis (1, 0, 0)
-    and angle 0. The scalar form is :func:`armillary.quat_to_axis_angle`.
+    and angle 0. The scalar form is :func:`armillary.conversions.quat_to_axis_angle`, which
+    returns ``(Vector3, angle)`` (docs/conventions.md, "Names").
 
     Parameters
     ----------
@@ -650,7 +654,7 @@ def rotvec_to_quat(
     return r if r is not None else _run(k, [(rotvec, "rotvec", _V)], _Q, out)
 
 
-def quat_from_mrp(mrp: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+def mrp_to_quat(mrp: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     """Unit quaternions of modified Rodrigues parameters ``p = â tan(θ/4)``.
 
     ``q = (2 p, 1 − |p|²) / (1 + |p|²)``.
@@ -922,3 +926,12 @@ def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = Non
     k = _core.batch_from_to_rotation
     r = k(a, b, out)
     return r if r is not None else _run(k, [(a, "a", _V), (b, "b", _V)], _Q, out)
+
+
+__getattr__ = _deprecated.module_getattr(
+    __name__,
+    {
+        "quat_from_euler": ("armillary.batch.euler_to_quat", lambda: euler_to_quat),
+        "quat_from_mrp": ("armillary.batch.mrp_to_quat", lambda: mrp_to_quat),
+    },
+)

@@ -12,7 +12,7 @@ import json
 import sys
 from collections.abc import Sequence
 
-from armillary import convert as cv
+from armillary import cli_convert as cv
 
 __all__ = ["build_parser", "main"]
 
@@ -72,7 +72,7 @@ def _run_bvh_to_gltf(src: str, rest: list[str]) -> int:
 
     if len(rest) != 1 or not rest[0].lower().endswith((".glb", ".gltf")):
         raise cv.ConvertError("give one output file ending in .glb or .gltf: in.bvh out.glb")
-    bvh2gltf.convert(src, rest[0])
+    bvh2gltf.bvh_to_gltf(src, rest[0])
     print(f"wrote {rest[0]}")
     return 0
 

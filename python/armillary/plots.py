@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from armillary import rotations
+from armillary import conversions
 from armillary._core import Quaternion, Vector3
 from armillary.interpolation import CatmullRom, slerp
 
@@ -172,7 +172,7 @@ def path_frames_figure(points: Any = None, frames: int = 13, frame_size: float =
     ax = fig.add_axes((0.0, 0.53 - side / 2, 1.0, side), projection="3d")
     ax.plot(p[:, 0], p[:, 1], p[:, 2], color="k", lw=2, zorder=1)
     for o, q in zip(origins, curve.transport_frames(st)):
-        m = rotations.quat_to_matrix(q)
+        m = conversions.quat_to_matrix(q)
         for k in range(3):
             seg = _xzy(np.array([o, o + frame_size * m[:, k]]))
             tips.append(seg[1])
@@ -279,15 +279,15 @@ def gimbal_lock_figure(angles: Sequence[float] = (90.0, 30.0, 20.0)) -> Any:
 
     x, y, z = (float(a) for a in angles)
     q = Quaternion.euler(x, y, z)
-    g = rotations.gimbal_lock(q, "YXZ")
+    g = conversions.gimbal_lock(q, "YXZ")
     fig = plt.figure(figsize=(8.2, 5.0), dpi=DPI)
     ax = fig.add_axes((0.0, 0.05, 0.54, 0.81), projection="3d")
     rot = Quaternion.identity
     handles = []
     rings = gimbal_axes("unity", (x, y, z))
     for i, (axis, angle) in enumerate(rings):
-        rot = rot * rotations.axis_angle_to_quat(np.eye(3)[axis], angle)
-        m = rotations.quat_to_matrix(rot)
+        rot = rot * conversions.axis_angle_to_quat(np.eye(3)[axis], angle, degrees=True)
+        m = conversions.quat_to_matrix(rot)
         segs = circle(axis, (2.0, 1.72, 1.44)[i]) @ m.T
         ring = _xzy(np.vstack([segs[:, 0], segs[-1:, 1]]))
         style: dict[str, Any] = {"color": _AXIS_COLOURS[axis], "ls": _RING_STYLES[i], "lw": 3}

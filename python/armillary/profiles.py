@@ -188,7 +188,7 @@ def euler_to_quat(angles: npt.ArrayLike, p: str | Profile, degrees: bool = True)
     if not np.isfinite(a).all():
         raise ValueError("angles must be finite")
     seq_angles = a[..., list(pr.euler_order)] * np.asarray(pr.euler_signs)
-    return batch.quat_from_euler(seq_angles, pr.euler_seq, degrees)
+    return batch.euler_to_quat(seq_angles, pr.euler_seq, degrees)
 
 
 def quat_to_euler_in(q: Sequence[float], p: str | Profile, degrees: bool = True) -> Any:

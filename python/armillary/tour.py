@@ -297,17 +297,19 @@ def euler_orders() -> list[Row]:
     rows: list[Row] = [
         (
             "Quaternion.euler(30, 60, 45) == euler_to_quat((45,30,60), 'zxy')",
-            am.Quaternion.euler(30, 60, 45) == am.euler_to_quat((45, 30, 60), "zxy"),
+            am.Quaternion.euler(30, 60, 45)
+            == am.conversions.euler_to_quat((45, 30, 60), "zxy", degrees=True),
             "Unity: z, then x, then y (world axes)",
         ),
         (
             "... == euler_to_quat((60,30,45), 'YXZ')",
-            am.Quaternion.euler(30, 60, 45) == am.euler_to_quat((60, 30, 45), "YXZ"),
+            am.Quaternion.euler(30, 60, 45)
+            == am.conversions.euler_to_quat((60, 30, 45), "YXZ", degrees=True),
             "= Y, local X, local Z",
         ),
     ]
     for seq in SEQUENCES:
-        q = am.euler_to_quat((30, 60, 45), seq)
+        q = am.conversions.euler_to_quat((30, 60, 45), seq, degrees=True)
         rows.append((f"euler_to_quat((30,60,45), '{seq}')", q, f"order {seq}"))
     return rows
 
@@ -324,21 +326,28 @@ def euler_to_matrix() -> list[Row]:
             [cx * sy * cz + sx * sz, cx * sy * sz - sx * cz, cx * cy],
         ]
     )
-    active = np.asarray(am.euler_to_matrix((a, b, c), "XYZ"))
+    active = np.asarray(am.conversions.euler_to_matrix((a, b, c), "XYZ", degrees=True))
     return [
         ("euler_to_matrix((30,60,45), 'XYZ') = Rx Ry Rz", active, "active, column vectors"),
         ("slide's printed product at (30,60,45)", slide, "transposed (passive) -- erratum E6"),
         (
             "allclose(slide, euler_to_matrix((-30,-60,-45), 'XYZ'))",
-            bool(np.allclose(slide, np.asarray(am.euler_to_matrix((-30, -60, -45), "XYZ")))),
+            bool(
+                np.allclose(
+                    slide,
+                    np.asarray(
+                        am.conversions.euler_to_matrix((-30, -60, -45), "XYZ", degrees=True)
+                    ),
+                )
+            ),
             "slide = (Rz Ry Rx)^T",
         ),
     ]
 
 
 def euler_order() -> list[Row]:
-    ext = am.euler_to_quat((30, 60, 45), "xyz")
-    intr = am.euler_to_quat((45, 60, 30), "ZYX")
+    ext = am.conversions.euler_to_quat((30, 60, 45), "xyz", degrees=True)
+    intr = am.conversions.euler_to_quat((45, 60, 30), "ZYX", degrees=True)
     return [
         (
             "euler_to_quat((30,60,45), 'xyz') == euler_to_quat((45,60,30), 'ZYX')",
@@ -350,10 +359,10 @@ def euler_order() -> list[Row]:
 
 def zxz() -> list[Row]:
     alpha, beta, gamma = 40.0, 30.0, 20.0
-    r = np.asarray(am.euler_to_matrix((alpha, beta, gamma), "ZXZ"))
+    r = np.asarray(am.conversions.euler_to_matrix((alpha, beta, gamma), "ZXZ", degrees=True))
     z0, z = np.array([0.0, 0.0, 1.0]), r[:, 2]
     n = np.cross(z0, z) / np.linalg.norm(np.cross(z0, z))
-    rz = np.asarray(am.euler_to_matrix((alpha, 0, 0), "ZXZ"))
+    rz = np.asarray(am.conversions.euler_to_matrix((alpha, 0, 0), "ZXZ", degrees=True))
     return [
         ("line of nodes N = z0 x z / |z0 x z|", n, "X axis after the first Z rotation"),
         ("Rz(alpha) x0", rz[:, 0], "same as N"),
@@ -366,7 +375,8 @@ def vehicle() -> list[Row]:
     return [
         (
             "Quaternion.euler(pitch, yaw, roll) == euler_to_quat((roll, pitch, yaw), 'zxy')",
-            am.Quaternion.euler(pitch, yaw, roll) == am.euler_to_quat((roll, pitch, yaw), "zxy"),
+            am.Quaternion.euler(pitch, yaw, roll)
+            == am.conversions.euler_to_quat((roll, pitch, yaw), "zxy", degrees=True),
             "roll (z), pitch (x), then yaw (y)",
         ),
     ]
@@ -374,8 +384,8 @@ def vehicle() -> list[Row]:
 
 def non_uniqueness() -> list[Row]:
     e = am.Quaternion.euler
-    slide_a = am.euler_to_quat((90, 45, 45), "zxy")
-    slide_b = am.euler_to_quat((45, 0, -45), "zxy")
+    slide_a = am.conversions.euler_to_quat((90, 45, 45), "zxy", degrees=True)
+    slide_b = am.conversions.euler_to_quat((45, 0, -45), "zxy", degrees=True)
     return [
         (
             "angle(euler(0,180,0), euler(180,0,180))",
@@ -392,10 +402,10 @@ def non_uniqueness() -> list[Row]:
 
 
 def gimbal_lock() -> list[Row]:
-    q = am.euler_to_quat((30, 90, 0), "XYZ")
+    q = am.conversions.euler_to_quat((30, 90, 0), "XYZ", degrees=True)
     z_axis = q * am.Vector3.forward
     lock = am.gimbal_lock(q, "XYZ")
-    q2 = am.euler_to_quat((20, 90, 10), "XYZ")
+    q2 = am.conversions.euler_to_quat((20, 90, 10), "XYZ", degrees=True)
     return [
         ("euler_to_quat((30,90,0),'XYZ') * Vector3.forward", z_axis, "current Z = X0 axis"),
         ("gimbal_lock(q, 'XYZ').locked", lock.locked, "True"),
@@ -438,7 +448,9 @@ def rotation_vectors() -> list[Row]:
         ),
         (
             "quat_to_axis_angle(angle_axis(120,(1,1,1)))",
-            am.quat_to_axis_angle(am.Quaternion.angle_axis(120, _v(1, 1, 1))),
+            am.conversions.quat_to_axis_angle(
+                am.Quaternion.angle_axis(120, _v(1, 1, 1)), degrees=True
+            ),
             "(0.5774, 0.5774, 0.5774), 120",
         ),
     ]
@@ -448,7 +460,7 @@ def rodrigues() -> list[Row]:
     a = np.array([1.0, 2.0, 3.0]) / math.sqrt(14.0)
     th = math.radians(60.0)
     c, s = math.cos(th), math.sin(th)
-    r = np.asarray(am.axis_angle_to_matrix(a, 60.0))
+    r = np.asarray(am.conversions.axis_angle_to_matrix(a, 60.0, degrees=True))
     built = np.eye(3) * c + np.asarray(am.symmetric(a)) * (1 - c) + np.asarray(am.skew(a)) * s
     return [
         ("axis_angle_to_matrix(a=(1,2,3)/|.|, 60)", r, "I cos + Sym (1-cos) + Skew sin"),
@@ -638,7 +650,7 @@ def catmull_rom_and_paths() -> list[Row]:
 
 
 def hierarchical_scene() -> list[Row]:
-    scene = am.scenes.lecture()
+    scene = am.scene.lecture()
     cube, sphere = scene.find("Cube"), scene.find("Cube/Sphere")
     rows: list[Row] = [
         ("Cube.position at t = 0", cube.transform.position, "(5, 1, 0)"),
@@ -678,16 +690,16 @@ SECTIONS: list[Section] = [
     ("Composing; order matters (RT, TR, TRS, SRT)", ("Matrix4x4",), composition_order),
     ("TRS example", ("Matrix4x4",), trs_example),
     ("MultiplyPoint / MultiplyPoint3x4 / MultiplyVector", ("Matrix4x4",), multiply_point),
-    ("Euler angles and their 12 orders", ("euler_to_quat",), euler_orders),
-    ("Euler angles to matrix", ("euler_to_matrix",), euler_to_matrix),
-    ("Euler angle order (fixed vs local axes)", ("euler_to_quat",), euler_order),
-    ("ZXZ convention", ("euler_to_matrix",), zxz),
-    ("Vehicle roll / pitch / yaw", ("euler_to_quat",), vehicle),
-    ("Euler angles are not unique", ("euler_to_quat",), non_uniqueness),
-    ("Gimbal lock", ("euler_to_quat", "gimbal_lock"), gimbal_lock),
+    ("Euler angles and their 12 orders", ("conversions",), euler_orders),
+    ("Euler angles to matrix", ("conversions",), euler_to_matrix),
+    ("Euler angle order (fixed vs local axes)", ("conversions",), euler_order),
+    ("ZXZ convention", ("conversions",), zxz),
+    ("Vehicle roll / pitch / yaw", ("conversions",), vehicle),
+    ("Euler angles are not unique", ("conversions",), non_uniqueness),
+    ("Gimbal lock", ("conversions",), gimbal_lock),
     ("Interpolating Euler angles", ("Quaternion",), euler_interpolation),
-    ("Rotation vectors and axis/angle", ("rotvec_to_quat", "quat_to_axis_angle"), rotation_vectors),
-    ("Rodrigues: I cos + Symmetric (1 - cos) + Skew sin", ("axis_angle_to_matrix",), rodrigues),
+    ("Rotation vectors and axis/angle", ("conversions",), rotation_vectors),
+    ("Rodrigues: I cos + Symmetric (1 - cos) + Skew sin", ("conversions",), rodrigues),
     ("Matrix representation", ("quat_to_matrix", "is_rotation_matrix"), matrix_representation),
     ("Quaternions: ijk, identity, unit, as rotations", ("Quaternion",), quaternion_algebra),
     (
@@ -738,6 +750,7 @@ def main() -> None:
     """Print the tour (``python -m armillary.tour``)."""
     print("armillary tour of 'Transformation & Representing Orientations'")
     print("(errata E1..E16 are explained in docs/lecture.md)")
+    print("(euler_to_quat & co. are armillary.conversions', called with degrees=True)")
     print(render())
 
 

@@ -12,7 +12,7 @@ Examples
 --------
 >>> import armillary as am, tempfile, os
 >>> from armillary.interop import bake, gltf
->>> scene = am.scenes.lecture()
+>>> scene = am.scene.lecture()
 >>> clip = bake(scene, seconds=1.0, fps=10)
 >>> path = os.path.join(tempfile.mkdtemp(), "lecture.glb")
 >>> gltf.write(path, scene, [clip])

@@ -16,7 +16,7 @@ reading of the format (e.g. the CMU captures shipped with assimp's test models):
 
 World positions come from the core's batch forward kinematics
 (:func:`armillary.forward_kinematics`); Euler → quaternion from the core's batch kernel
-(:func:`armillary.batch.quat_from_euler`). Malformed files raise
+(:func:`armillary.batch.euler_to_quat`). Malformed files raise
 :class:`~armillary.interop.FormatError` with the line number; the frame count is checked
 against the lines actually present (a lying count allocates nothing).
 """
@@ -127,7 +127,7 @@ class Bvh:
                 else:
                     ang[:, seq.index(c[0])] = self.motion[:, col]
             if any(c.endswith("rotation") for c in j.channels) and f:
-                rots[:, ji] = batch.quat_from_euler(ang, seq, degrees=True)
+                rots[:, ji] = batch.euler_to_quat(ang, seq, degrees=True)
         return trans, rots
 
     def world_positions(self) -> npt.NDArray[np.float64]:

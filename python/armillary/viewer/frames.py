@@ -33,7 +33,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import numpy.typing as npt
 
-from armillary import rotations
+from armillary import conversions
 from armillary._core import Matrix4x4, Quaternion
 from armillary.primitives import Mesh
 
@@ -54,7 +54,7 @@ __all__ = [
 MIRROR = "z"
 
 # The mirror S as a matrix, built once from the core (columns are S e_i).
-_S = np.column_stack([np.asarray(rotations.mirror_point(e, MIRROR)) for e in np.eye(3)])
+_S = np.column_stack([np.asarray(conversions.mirror_point(e, MIRROR)) for e in np.eye(3)])
 
 
 class Pose(NamedTuple):
@@ -78,12 +78,12 @@ def point(p: Any, handed: str = "left") -> npt.NDArray[np.float64]:
     _check(handed)
     if handed == "right":
         return np.asarray(p, dtype=float).reshape(3).copy()
-    return np.asarray(rotations.mirror_point(p, MIRROR), dtype=float)
+    return np.asarray(conversions.mirror_point(p, MIRROR), dtype=float)
 
 
 def point_from_viewer(p: Any) -> npt.NDArray[np.float64]:
     """A viewer point back in Unity coordinates, shape (3,) (the mirror is an involution)."""
-    return np.asarray(rotations.mirror_point(np.asarray(p, dtype=float), MIRROR), dtype=float)
+    return np.asarray(conversions.mirror_point(np.asarray(p, dtype=float), MIRROR), dtype=float)
 
 
 def points(ps: npt.ArrayLike, handed: str = "left") -> npt.NDArray[np.float64]:
@@ -97,21 +97,21 @@ def wxyz(q: Any, handed: str = "left") -> npt.NDArray[np.float64]:
     """A Unity rotation as the viewer's scalar-first quaternion ``(w, x, y, z)``, shape (4,)."""
     _check(handed)
     u = Quaternion(*np.asarray(q, dtype=float)) if handed == "right" else None
-    x, y, z, w = (u if u is not None else rotations.mirror_quat(q, MIRROR)).normalized
+    x, y, z, w = (u if u is not None else conversions.mirror_quat(q, MIRROR)).normalized
     return np.array([w, x, y, z])
 
 
 def quat_from_viewer(wxyz_: Any) -> Quaternion:
     """A viewer quaternion ``(w, x, y, z)`` back as a Unity rotation ``(x, y, z, w)``."""
     w, x, y, z = (float(c) for c in wxyz_)
-    return rotations.mirror_quat((x, y, z, w), MIRROR)
+    return conversions.mirror_quat((x, y, z, w), MIRROR)
 
 
 def matrix(m: Matrix4x4 | npt.ArrayLike) -> npt.NDArray[np.float64]:
     """A Unity 3x3 or 4x4 matrix as the viewer's matrix ``S M S`` (rows), float64 array."""
     if isinstance(m, Matrix4x4):
-        return np.asarray(rotations.mirror_matrix(m, MIRROR), dtype=float)
-    return np.asarray(rotations.mirror_matrix(np.asarray(m, dtype=float), MIRROR), dtype=float)
+        return np.asarray(conversions.mirror_matrix(m, MIRROR), dtype=float)
+    return np.asarray(conversions.mirror_matrix(np.asarray(m, dtype=float), MIRROR), dtype=float)
 
 
 def pose(world: Matrix4x4, handed: str = "left") -> Pose:

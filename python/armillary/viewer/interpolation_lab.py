@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from armillary._core import Quaternion, Vector3
-from armillary.convert import fmt, fmt_vec
+from armillary.cli_convert import fmt, fmt_vec
 from armillary.interpolation import SquadSpline, euler_interpolation_pitfall, slerp
 from armillary.viewer import _widgets, frames
 

@@ -23,9 +23,9 @@ from typing import Any
 
 import numpy as np
 
-from armillary import primitives, rotations
+from armillary import conversions, primitives
 from armillary._core import Quaternion
-from armillary.convert import SEQUENCES, fmt, fmt_vec
+from armillary.cli_convert import SEQUENCES, fmt, fmt_vec
 from armillary.primitives import Mesh
 from armillary.viewer import _widgets, frames
 
@@ -84,13 +84,13 @@ def read_back(q: Quaternion, seq: str) -> tuple[float, float, float]:
     """The three angles the core reads back from ``q`` (degrees, slider order).
 
     ``"unity"``: :attr:`Quaternion.euler_angles` (x, y, z); otherwise
-    :func:`armillary.quat_to_euler` in the letters' order. At gimbal lock both set the
+    :func:`armillary.conversions.quat_to_euler` in the letters' order. At gimbal lock both set the
     third value (z for Unity, the last letter otherwise) to 0 and let the first of the
     two aligned angles carry the whole turn.
     """
     if seq == "unity":
         return tuple(float(c) for c in q.euler_angles)  # type: ignore[return-value]
-    return tuple(float(c) for c in rotations.quat_to_euler(q, seq))  # type: ignore[return-value]
+    return tuple(float(c) for c in conversions.quat_to_euler(q, seq, degrees=True))  # type: ignore[return-value]
 
 
 def lock_banner(seq: str, angles: tuple[float, float, float], q: Quaternion) -> str:
@@ -258,14 +258,14 @@ class OrientationLab:
         """The rotation of the current angles, from the core."""
         if self.seq == "unity":
             return Quaternion.euler(*self.angles)
-        return rotations.euler_to_quat(self.angles, self.seq)
+        return conversions.euler_to_quat(self.angles, self.seq, degrees=True)
 
     def ring_rotations(self) -> list[Quaternion]:
         """``G_1, G_2, G_3``: each ring's rotation, outer first (``G_3`` is the object's)."""
         g = Quaternion.identity
         out = []
         for axis, angle in gimbal_axes(self.seq, self.angles):
-            g = g * rotations.axis_angle_to_quat(np.eye(3)[axis], angle)
+            g = g * conversions.axis_angle_to_quat(np.eye(3)[axis], angle, degrees=True)
             out.append(g)
         return out
 
@@ -324,7 +324,7 @@ class OrientationLab:
         """Recompute everything from the angles and redraw."""
         with self.lock, self.target.atomic():
             q = self.rotation()
-            gl = rotations.gimbal_lock(q, "YXZ" if self.seq == "unity" else self.seq)
+            gl = conversions.gimbal_lock(q, "YXZ" if self.seq == "unity" else self.seq)
             for handed, v in self.views.items():
                 v["node"].visible = handed == self.handed
             v = self.views[self.handed]
@@ -345,13 +345,13 @@ class OrientationLab:
                 self.g_lock.value = f"free (margin {fmt(gl.margin_degrees, 3)} deg)"
                 self.g_lock_banner.content = ""
             self.g_quat.value = fmt_vec(q, 6)
-            m = rotations.quat_to_matrix(q)
+            m = conversions.quat_to_matrix(q)
             for i, g in enumerate(self.g_rows):
                 g.value = fmt_vec(m[i], 6)
-            axis, angle = rotations.quat_to_axis_angle(q)
+            axis, angle = conversions.quat_to_axis_angle(q, degrees=True)
             self.g_axis_angle.value = f"{fmt_vec(axis, 6)}, {fmt(angle, 4)}"
-            self.g_rotvec.value = fmt_vec(rotations.quat_to_rotvec(q), 6)
-            self.g_mirror.value = fmt_vec(rotations.mirror_quat(q, frames.MIRROR), 6)
+            self.g_rotvec.value = fmt_vec(conversions.quat_to_rotvec(q), 6)
+            self.g_mirror.value = fmt_vec(conversions.mirror_quat(q, frames.MIRROR), 6)
 
     def set_visible(self, visible: bool) -> None:
         """Show or hide the lab (its 3D root and its GUI folder)."""

@@ -15,9 +15,9 @@ from typing import Any
 import numpy as np
 
 from armillary._core import Quaternion
-from armillary.convert import fmt, fmt_vec
+from armillary.cli_convert import fmt, fmt_vec
+from armillary.conversions import quat_to_matrix
 from armillary.interpolation import CatmullRom, PathMotion
-from armillary.rotations import quat_to_matrix
 from armillary.viewer import _widgets, frames
 
 __all__ = ["CONTROL_POINTS", "PathLab"]

@@ -1,4 +1,4 @@
-"""The Scene lab: the lecture's scene (:func:`armillary.scenes.lecture`), animated live.
+"""The Scene lab: the lecture's scene (:func:`armillary.scene.lecture`), animated live.
 
 The Mover moves the Cube, the Orbit turns the Sphere around it, and the Sphere follows its
 parent. Every frame the world matrices come from the core's scene graph and are placed
@@ -17,10 +17,10 @@ from typing import Any
 
 import numpy as np
 
-from armillary import primitives, scenes
+from armillary import primitives
 from armillary._core import Matrix4x4
-from armillary.convert import fmt_matrix, fmt_vec
-from armillary.scene import GameObject, Scene
+from armillary.cli_convert import fmt_matrix, fmt_vec
+from armillary.scene import GameObject, Scene, lecture
 from armillary.viewer import _widgets, frames
 
 __all__ = ["COLOURS", "LABEL_OFFSETS", "LINK_HEIGHT", "SceneView"]
@@ -82,7 +82,7 @@ class SceneView:
         self.lock = threading.RLock()
         self.playing = True
         self.speed = 1.0
-        self.scene: Scene = scenes.lecture()
+        self.scene: Scene = lecture()
         self.selected = "Cube"
         self._readout_clock = 0.0
         self._sent = _widgets.PoseCache()
@@ -221,7 +221,7 @@ class SceneView:
     def reset(self) -> None:
         """Back to the scene at time 0."""
         with self.lock:
-            self.scene = scenes.lecture()
+            self.scene = lecture()
             self.update_view(force_readouts=True)
 
     def tick(self, dt: float) -> None:

@@ -30,7 +30,7 @@ import numpy.typing as npt
 
 from armillary import batch
 from armillary._core import Matrix4x4, Quaternion, Vector4
-from armillary.convert import fmt, fmt_matrix, fmt_vec
+from armillary.cli_convert import fmt, fmt_matrix, fmt_vec
 from armillary.primitives import Mesh
 from armillary.viewer import _widgets, frames
 

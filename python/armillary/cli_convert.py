@@ -1,0 +1,560 @@
+"""Parse and format rotation representations (the ``armillary convert`` command).
+
+No math lives here: every conversion is one of the core's (:mod:`armillary.conversions`,
+:class:`armillary.Quaternion`); this module reads numbers, checks their count, picks the
+core function, and formats the results. Conventions (``(x, y, z, w)`` quaternions, rows of
+matrices, Euler sequence strings, degrees) are in docs/conventions.md.
+
+Representations (``kind``) and the numbers each takes:
+
+==============  =======  =======================================================
+kind            numbers  meaning
+==============  =======  =======================================================
+``euler``       3        angles in the order of the sequence's letters
+                         (``unity``: Unity's ``Quaternion.Euler(x, y, z)``)
+``quat``        4        ``x y z w`` (``order="xyzw"``) or ``w x y z``; normalised
+``axis-angle``  4        ``ax ay az angle`` (the axis need not be unit)
+``rotvec``      3        rotation vector, radians (its length is the angle)
+``matrix``      9 or 16  a 3x3 rotation or a 4x4 rotation (no translation), by rows
+==============  =======  =======================================================
+
+Every representation goes to the quaternion first (the hub) and from there to all the
+others. Errors are :class:`ConvertError` (a ``ValueError``) with a one-line message.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import sys
+from collections.abc import Callable, Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from armillary import batch, conversions
+from armillary._core import Matrix4x4, Quaternion
+
+__all__ = [
+    "KINDS",
+    "OUTPUTS",
+    "SEQUENCES",
+    "ConvertError",
+    "check_sequence",
+    "convert_rows",
+    "fmt",
+    "fmt_matrix",
+    "fmt_vec",
+    "parse_numbers",
+    "read_rows",
+    "representations",
+    "row_columns",
+    "text_report",
+    "to_quat",
+    "write_rows",
+]
+
+KINDS = ("euler", "quat", "axis-angle", "rotvec", "matrix")
+"""The input representations."""
+
+OUTPUTS = ("quat", "euler", "axis-angle", "rotvec", "matrix", "matrix4")
+"""The output representations (``matrix4`` is the 4x4 homogeneous form of ``matrix``)."""
+
+_TB = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX")
+_PROPER = ("XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ")
+SEQUENCES = ("unity", *_TB, *_PROPER, *(s.lower() for s in _TB + _PROPER))
+"""``"unity"`` (Unity's ``Quaternion.Euler(x, y, z)``, degrees) and the 24 scipy strings."""
+
+_COUNTS = {"euler": (3,), "quat": (4,), "axis-angle": (4,), "rotvec": (3,), "matrix": (9, 16)}
+
+
+class ConvertError(ValueError):
+    """Bad input to the converter; the message is one line naming the problem."""
+
+
+# ------------------------------------------------------------------ formatting
+
+
+def fmt(x: float, digits: int = 6) -> str:
+    """A number with ``digits`` decimals, without ``-0``."""
+    s = f"{float(x):.{digits}f}"
+    return s[1:] if s.startswith("-") and float(s) == 0 else s
+
+
+def fmt_vec(v: Iterable[float], digits: int = 6) -> str:
+    """``(a, b, c)`` with :func:`fmt` components."""
+    return "(" + ", ".join(fmt(c, digits) for c in v) + ")"
+
+
+def fmt_matrix(m: npt.ArrayLike, digits: int = 6) -> str:
+    """Rows of a matrix, one per line, columns aligned."""
+    a = np.asarray(m, dtype=float)
+    cells = [[fmt(c, digits) for c in row] for row in a]
+    w = max(len(c) for row in cells for c in row)
+    return "\n".join("[" + "  ".join(c.rjust(w) for c in row) + "]" for row in cells)
+
+
+# -------------------------------------------------------------------- parsing
+
+
+def parse_numbers(tokens: Sequence[str], what: str = "input") -> list[float]:
+    """Floats from text tokens (commas and spaces separate numbers too).
+
+    Raises
+    ------
+    ConvertError
+        A token is not a number, or is NaN / infinite.
+    """
+    out: list[float] = []
+    for tok in tokens:
+        for part in (p for p in re.split(r"[,;\s]+", tok.strip().strip("()[]")) if p):
+            try:
+                x = float(part)
+            except ValueError:
+                raise ConvertError(f"{what}: {part!r} is not a number") from None
+            if not np.isfinite(x):
+                raise ConvertError(f"{what}: {part!r} is not a finite number")
+            out.append(x)
+    return out
+
+
+def check_sequence(seq: str) -> str:
+    if seq not in SEQUENCES:
+        raise ConvertError(
+            f"unknown Euler sequence {seq!r}: use 'unity' or three letters of xyz "
+            "(UPPERCASE intrinsic, lowercase extrinsic, adjacent letters different), e.g. ZYX"
+        )
+    return seq
+
+
+def _check_kind(kind: str) -> str:
+    if kind not in KINDS:
+        raise ConvertError(f"unknown representation {kind!r}: use one of {', '.join(KINDS)}")
+    return kind
+
+
+def row_columns(kind: str) -> tuple[int, ...]:
+    """The allowed counts of numbers for ``kind``."""
+    return _COUNTS[_check_kind(kind)]
+
+
+def to_quat(
+    kind: str,
+    values: Sequence[float],
+    *,
+    seq: str = "unity",
+    order: str = "xyzw",
+    degrees: bool = True,
+) -> Quaternion:
+    """The unit quaternion of one representation.
+
+    Parameters
+    ----------
+    kind : {"euler", "quat", "axis-angle", "rotvec", "matrix"}
+    values : sequence of float
+        The numbers (see the module table for their count and meaning).
+    seq : str, default "unity"
+        Euler sequence for ``kind="euler"`` (:data:`SEQUENCES`).
+    order : {"xyzw", "wxyz"}, default "xyzw"
+        Component order of ``kind="quat"``.
+    degrees : bool, default True
+        Unit of Euler and axis/angle angles (rotation vectors are always radians).
+
+    Raises
+    ------
+    ConvertError
+        Wrong count of numbers, unknown sequence, zero quaternion or axis, a matrix that is
+        not a rotation.
+    """
+    _check_kind(kind)
+    vals = [float(v) for v in values]
+    if len(vals) not in _COUNTS[kind]:
+        want = " or ".join(str(n) for n in _COUNTS[kind])
+        raise ConvertError(f"{kind} needs {want} numbers, got {len(vals)}")
+    try:
+        if kind == "euler":
+            check_sequence(seq)
+            if seq == "unity":
+                if not degrees:
+                    raise ConvertError(
+                        "the 'unity' sequence is in degrees (Unity's API); for radians use "
+                        "--seq zxy with the angles (z, x, y)"
+                    )
+                return Quaternion.euler(*vals)
+            return conversions.euler_to_quat(vals, seq, degrees)
+        if kind == "quat":
+            if order not in ("xyzw", "wxyz"):
+                raise ConvertError(f"quaternion order must be xyzw or wxyz, got {order!r}")
+            x, y, z, w = vals if order == "xyzw" else (*vals[1:], vals[0])
+            q = Quaternion(x, y, z, w)
+            if q.norm() == 0:
+                raise ConvertError("quat: the zero quaternion is not a rotation")
+            return q.normalized
+        if kind == "axis-angle":
+            return conversions.axis_angle_to_quat(vals[:3], vals[3], degrees)
+        if kind == "rotvec":
+            return conversions.rotvec_to_quat(vals)
+        m = np.array(vals).reshape(3, 3) if len(vals) == 9 else np.array(vals).reshape(4, 4)
+        if m.shape == (4, 4):
+            if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
+                raise ConvertError(f"matrix: a 4x4 rotation has last row 0 0 0 1, got {m[3]}")
+            if np.any(m[:3, 3] != 0):
+                raise ConvertError(
+                    f"matrix: a 4x4 rotation has no translation, got {fmt_vec(m[:3, 3], 4)}"
+                )
+            m = m[:3, :3]
+        return conversions.matrix_to_quat(m)
+    except ConvertError:
+        raise
+    except ValueError as e:
+        raise ConvertError(f"{kind}: {e}") from None
+
+
+# ------------------------------------------------------------------ results
+
+
+def _euler_of(q: Quaternion, seq: str, degrees: bool) -> tuple[list[float], Any]:
+    if seq == "unity":
+        return list(q.euler_angles), conversions.gimbal_lock(q, "YXZ")
+    return list(conversions.quat_to_euler(q, seq, degrees)), conversions.gimbal_lock(q, seq)
+
+
+def representations(
+    q: Quaternion,
+    *,
+    seq: str = "unity",
+    degrees: bool = True,
+    outputs: Sequence[str] = OUTPUTS,
+) -> dict[str, Any]:
+    """Every representation of a rotation, as plain Python data (JSON-ready).
+
+    Keys: ``quat`` (``{"xyzw": [...], "wxyz": [...]}``), ``euler`` (``sequence``,
+    ``angles``, ``unit``, ``gimbal_lock``, ``margin_degrees``, ``note``), ``axis-angle``
+    (``axis``, ``angle``, ``unit``), ``rotvec`` (radians), ``matrix`` (3 rows) and
+    ``matrix4`` (4 rows); only those in ``outputs``.
+    """
+    check_sequence(seq)
+    unit = "deg" if degrees else "rad"
+    if seq == "unity" and not degrees:
+        raise ConvertError("the 'unity' sequence is in degrees (Unity's API)")
+    out: dict[str, Any] = {}
+    for name in outputs:
+        if name == "quat":
+            x, y, z, w = (float(c) for c in q)
+            out["quat"] = {"xyzw": [x, y, z, w], "wxyz": [w, x, y, z]}
+        elif name == "euler":
+            angles, g = _euler_of(q, seq, degrees)
+            out["euler"] = {
+                "sequence": seq,
+                "angles": [float(a) for a in angles],
+                "unit": unit,
+                "gimbal_lock": bool(g.locked),
+                "margin_degrees": float(g.margin_degrees),
+                "note": g.assumption,
+            }
+        elif name == "axis-angle":
+            axis, angle = conversions.quat_to_axis_angle(q, degrees)
+            out["axis-angle"] = {"axis": [float(c) for c in axis], "angle": angle, "unit": unit}
+        elif name == "rotvec":
+            out["rotvec"] = [float(c) for c in conversions.quat_to_rotvec(q)]
+        elif name == "matrix":
+            out["matrix"] = conversions.quat_to_matrix(q).tolist()
+        elif name == "matrix4":
+            out["matrix4"] = np.asarray(Matrix4x4.rotate(q), dtype=float).tolist()
+        else:
+            raise ConvertError(f"unknown output {name!r}: use one of {', '.join(OUTPUTS)}")
+    return out
+
+
+def text_report(rep: dict[str, Any], digits: int = 6) -> str:
+    """Human-readable lines for :func:`representations` output."""
+    lines: list[str] = []
+    if "quat" in rep:
+        lines.append(f"quaternion (x, y, z, w): {fmt_vec(rep['quat']['xyzw'], digits)}")
+        lines.append(f"quaternion (w, x, y, z): {fmt_vec(rep['quat']['wxyz'], digits)}")
+    if "euler" in rep:
+        e = rep["euler"]
+        name = "Unity Euler (x, y, z)" if e["sequence"] == "unity" else f"Euler {e['sequence']}"
+        lines.append(f"{name} [{e['unit']}]: {fmt_vec(e['angles'], digits)}")
+        if e["gimbal_lock"]:
+            lines.append(f"  gimbal lock (margin {fmt(e['margin_degrees'], 4)} deg): {e['note']}")
+    if "axis-angle" in rep:
+        a = rep["axis-angle"]
+        lines.append(
+            f"axis/angle [{a['unit']}]: axis {fmt_vec(a['axis'], digits)}, "
+            f"angle {fmt(a['angle'], digits)}"
+        )
+    if "rotvec" in rep:
+        lines.append(f"rotation vector [rad]: {fmt_vec(rep['rotvec'], digits)}")
+    for key, title in (("matrix", "rotation matrix (rows)"), ("matrix4", "4x4 matrix (rows)")):
+        if key in rep:
+            lines.append(f"{title}:")
+            lines += ["  " + r for r in fmt_matrix(rep[key], digits).splitlines()]
+    return "\n".join(lines)
+
+
+# ------------------------------------------------------------------ files (batch)
+
+_HEADER = re.compile(r"^[A-Za-z_][A-Za-z0-9_ ]*$")
+
+
+def read_rows(path: str | Path, kind: str) -> tuple[npt.NDArray[np.float64], list[int]]:
+    """Rows of numbers from a CSV/text file (``,``, ``;`` or whitespace separated) or an
+    ``.npy`` file, each with the count ``kind`` needs.
+
+    CSV: blank lines and lines starting with ``#`` are skipped, and so is a first line of
+    column names (such as the header :func:`write_rows` writes). NPY: shape ``(n, k)``,
+    or ``(n, 3, 3)`` / ``(n, 4, 4)`` for matrices.
+
+    Returns
+    -------
+    rows : ndarray, shape (n, k)
+    lines : list of int
+        The 1-based line number of each row (for NPY: the 1-based row number).
+
+    Raises
+    ------
+    ConvertError
+        Naming the file, the line and the problem.
+    """
+    path = Path(path)
+    counts = row_columns(kind)
+    if not path.exists():
+        raise ConvertError(f"{path}: no such file")
+    if path.suffix.lower() == ".npy":
+        try:
+            a = np.load(path, allow_pickle=False)
+        except (ValueError, OSError) as e:
+            raise ConvertError(f"{path}: not a readable .npy file ({e})") from None
+        if not np.issubdtype(a.dtype, np.number):
+            raise ConvertError(f"{path}: the array holds {a.dtype}, not numbers")
+        a = np.asarray(a, dtype=float)
+        if a.ndim == 3:
+            a = a.reshape(len(a), -1)
+        if a.ndim != 2 or a.shape[1] not in counts:
+            want = " or ".join(str(n) for n in counts)
+            raise ConvertError(f"{path}: {kind} rows need {want} columns, array has {a.shape}")
+        bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
+        if bad.size:
+            raise ConvertError(f"{path}: row {bad[0] + 1}: not a finite number")
+        return a, list(range(1, len(a) + 1))
+    rows: list[list[float]] = []
+    lines: list[int] = []
+    width: int | None = None
+    header_allowed = True
+    with path.open(encoding="utf-8") as f:
+        for n, line in enumerate(f, 1):
+            s = line.strip()
+            if not s or s.startswith("#"):
+                continue
+            fields = [p for p in re.split(r"[,;\s]+", s) if p]
+            if header_allowed and all(_HEADER.match(p) for p in fields):
+                header_allowed = False  # a first line of column names
+                continue
+            header_allowed = False
+            try:
+                vals = parse_numbers(fields, what="value")
+            except ConvertError as e:
+                raise ConvertError(f"{path}: line {n}: {e}") from None
+            if len(vals) not in counts or (width is not None and len(vals) != width):
+                want = width if width is not None else " or ".join(str(c) for c in counts)
+                raise ConvertError(
+                    f"{path}: line {n}: {kind} needs {want} numbers, got {len(vals)}"
+                )
+            width = len(vals)
+            rows.append(vals)
+            lines.append(n)
+    if not rows:
+        raise ConvertError(f"{path}: no rows of numbers")
+    return np.asarray(rows, dtype=float), lines
+
+
+def _columns(outputs: Sequence[str], seq: str) -> list[str]:
+    cols: list[str] = []
+    for name in outputs:
+        if name == "quat":
+            cols += ["qx", "qy", "qz", "qw"]
+        elif name == "euler":
+            letters = "xyz" if seq == "unity" else seq
+            cols += [f"e{i + 1}_{c}" for i, c in enumerate(letters)]
+        elif name == "axis-angle":
+            cols += ["ax", "ay", "az", "angle"]
+        elif name == "rotvec":
+            cols += ["rx", "ry", "rz"]
+        elif name == "matrix":
+            cols += [f"m{r}{c}" for r in range(3) for c in range(3)]
+        elif name == "matrix4":
+            cols += [f"m4_{r}{c}" for r in range(4) for c in range(4)]
+        else:
+            raise ConvertError(f"unknown output {name!r}: use one of {', '.join(OUTPUTS)}")
+    return cols
+
+
+def _flat(rep: dict[str, Any], outputs: Sequence[str]) -> list[float]:
+    out: list[float] = []
+    for name in outputs:
+        v = rep[name]
+        if name == "quat":
+            out += v["xyzw"]
+        elif name == "euler":
+            out += v["angles"]
+        elif name == "axis-angle":
+            out += [*v["axis"], v["angle"]]
+        elif name == "rotvec":
+            out += v
+        else:
+            out += [c for row in v for c in row]
+    return out
+
+
+def _batch_quats(kind: str, a: npt.NDArray[np.float64], seq: str, order: str, degrees: bool):
+    """Unit quaternions (n, 4) of rows ``a`` of one ``kind``, by the batch kernels."""
+    if kind == "euler":
+        if seq == "unity":
+            if not degrees:
+                raise ConvertError("the 'unity' sequence is in degrees (Unity's API)")
+            return batch.unity_euler_to_quat(a)
+        return batch.euler_to_quat(a, seq, degrees=degrees)
+    if kind == "quat":
+        if order not in ("xyzw", "wxyz"):
+            raise ConvertError(f"quaternion order must be xyzw or wxyz, got {order!r}")
+        q = a if order == "xyzw" else a[:, [1, 2, 3, 0]]
+        zero = np.flatnonzero(~q.any(axis=1))
+        if zero.size:
+            raise _RowError(int(zero[0]), "quat: the zero quaternion is not a rotation")
+        return batch.quat_normalize(q)
+    if kind == "axis-angle":
+        return batch.axis_angle_to_quat(a, degrees)
+    if kind == "rotvec":
+        return batch.rotvec_to_quat(a)
+    if a.shape[1] == 16:
+        m4 = a.reshape(-1, 4, 4)
+        for i in range(len(m4)):  # the same checks, and messages, as a single 4x4
+            if not np.array_equal(m4[i, 3], [0.0, 0.0, 0.0, 1.0]):
+                raise _RowError(i, f"matrix: a 4x4 rotation has last row 0 0 0 1, got {m4[i, 3]}")
+            if np.any(m4[i, :3, 3] != 0):
+                raise _RowError(
+                    i, f"matrix: a 4x4 rotation has no translation, got {fmt_vec(m4[i, :3, 3], 4)}"
+                )
+        m3 = np.ascontiguousarray(m4[:, :3, :3])
+    else:
+        m3 = a.reshape(-1, 3, 3)
+    return batch.matrix_to_quat(m3)
+
+
+def _batch_outputs(
+    q: npt.NDArray[np.float64], outputs: Sequence[str], seq: str, degrees: bool
+) -> list[npt.NDArray[np.float64]]:
+    """The output columns (each (n, k)) of quaternions ``q``, by the batch kernels."""
+    n = len(q)
+    cols: list[npt.NDArray[np.float64]] = []
+    for name in outputs:
+        if name == "quat":
+            cols.append(q)
+        elif name == "euler":
+            if seq == "unity":
+                if not degrees:
+                    raise ConvertError("the 'unity' sequence is in degrees (Unity's API)")
+                cols.append(batch.quat_to_unity_euler(q))
+            else:
+                cols.append(batch.quat_to_euler(q, seq, degrees=degrees))
+        elif name == "axis-angle":
+            cols.append(batch.quat_to_axis_angle(q, degrees))
+        elif name == "rotvec":
+            cols.append(batch.quat_to_rotvec(q))
+        elif name == "matrix":
+            cols.append(batch.quat_to_matrix(q).reshape(n, 9))
+        elif name == "matrix4":
+            m4 = np.zeros((n, 4, 4))
+            m4[:, :3, :3] = batch.quat_to_matrix(q)
+            m4[:, 3, 3] = 1.0
+            cols.append(m4.reshape(n, 16))
+        else:
+            raise ConvertError(f"unknown output {name!r}: use one of {', '.join(OUTPUTS)}")
+    return cols
+
+
+class _RowError(ConvertError):
+    """A conversion error of row ``index`` (0-based within the chunk)."""
+
+    def __init__(self, index: int, message: str) -> None:
+        super().__init__(message)
+        self.index = index
+
+
+_FLAT_INDEX = re.compile(r"\s*\(at flat index (\d+)\)")
+
+
+def convert_rows(
+    kind: str,
+    rows: npt.ArrayLike,
+    *,
+    lines: Sequence[int] | None = None,
+    seq: str = "unity",
+    out_seq: str | None = None,
+    order: str = "xyzw",
+    degrees: bool = True,
+    outputs: Sequence[str] = OUTPUTS,
+    progress: Callable[[int, int], None] | None = None,
+    chunk: int = 65536,
+) -> tuple[list[str], npt.NDArray[np.float64]]:
+    """Convert many rows: ``(column names, array (n, n_columns))``.
+
+    Each chunk of ``chunk`` rows goes through the batch array kernels of
+    :mod:`armillary.batch` (the same formulas as the scalar API, in Rust, without the GIL);
+    ``progress(done, total)`` is called after each chunk. A row that fails raises
+    :class:`ConvertError` naming its line (``lines[i]``, default the 1-based row number).
+    """
+    _check_kind(kind)
+    a = np.asarray(rows, dtype=float)
+    if a.ndim != 2:
+        raise ConvertError(f"rows must be a 2-D array, got shape {a.shape}")
+    if a.shape[1] not in _COUNTS[kind]:
+        want = " or ".join(str(n) for n in _COUNTS[kind])
+        raise ConvertError(f"{kind} needs {want} numbers, got {a.shape[1]}")
+    check_sequence(seq)
+    out_seq = seq if out_seq is None else out_seq
+    check_sequence(out_seq)
+    cols = _columns(outputs, out_seq)
+    lines = list(lines) if lines is not None else list(range(1, len(a) + 1))
+    bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
+    if bad.size:
+        raise ConvertError(f"line {lines[int(bad[0])]}: {kind} must be finite (NaN or infinity)")
+    res = np.empty((len(a), len(cols)))
+    for start in range(0, len(a), chunk):
+        part = a[start : start + chunk]
+        try:
+            q = _batch_quats(kind, part, seq, order, degrees)
+            res[start : start + len(part)] = np.hstack(_batch_outputs(q, outputs, out_seq, degrees))
+        except _RowError as e:
+            raise ConvertError(f"line {lines[start + e.index]}: {e}") from None
+        except ValueError as e:
+            m = _FLAT_INDEX.search(str(e))
+            if m is None:
+                raise ConvertError(f"{kind}: {e}") from None
+            line = lines[start + int(m.group(1))]
+            raise ConvertError(f"line {line}: {kind}: {_FLAT_INDEX.sub('', str(e))}") from None
+        if progress is not None:
+            progress(min(start + chunk, len(a)), len(a))
+    return cols, res
+
+
+def write_rows(
+    cols: Sequence[str], res: npt.NDArray[np.float64], dest: str | Path | None, as_json: bool
+) -> None:
+    """Write converted rows: JSON (a list of objects), ``.npy`` or CSV (with a header) to
+    ``dest``, or to standard output when ``dest`` is None."""
+    if dest is not None and Path(dest).suffix.lower() == ".npy":
+        np.save(dest, res)
+        return
+    if as_json:
+        text = json.dumps([dict(zip(cols, map(float, r))) for r in res]) + "\n"
+    else:
+        body = "\n".join(",".join(repr(float(x)) for x in r) for r in res)
+        text = ",".join(cols) + "\n" + body + "\n"
+    if dest is None:
+        sys.stdout.write(text)
+    else:
+        Path(dest).write_text(text, encoding="utf-8")
