@@ -254,7 +254,7 @@ def euler_to_quat(
     _options(seq, degrees)
 
     def k(a, o):
-        return _core.batch_quat_from_euler(a, seq, degrees, o)
+        return _core.batch_euler_to_quat(a, seq, degrees, o)
 
     r = k(angles, out)
     return r if r is not None else _run(k, [(angles, "angles", _V)], _Q, out)
@@ -668,7 +668,7 @@ def mrp_to_quat(mrp: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_from_mrp
+    k = _core.batch_mrp_to_quat
     r = k(mrp, out)
     return r if r is not None else _run(k, [(mrp, "mrp", _V)], _Q, out)
 
@@ -685,7 +685,7 @@ def quat_to_mrp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 3)
     """
-    k = _core.batch_quat_as_mrp
+    k = _core.batch_quat_to_mrp
     r = k(q, out)
     return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
 

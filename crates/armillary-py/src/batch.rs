@@ -295,8 +295,8 @@ simple!(batch_quat_squad, bi::quat_squad, [q0: Q, q1: Q, a0: Q, b0: Q, t: NUM] -
 simple!(batch_trs_matrix, bt::trs_matrix, [t: V, q: Q, s: V] -> M4);
 simple!(batch_transform_vectors, bt::transform_vectors, [m: M4, v: V] -> V);
 simple!(batch_affine_inverse, bt::affine_inverse, [m: M4] -> M4);
-simple!(batch_quat_from_mrp, br::quat_from_mrp, [mrp: V] -> Q);
-simple!(batch_quat_as_mrp, br::quat_as_mrp, [q: Q] -> V);
+simple!(batch_mrp_to_quat, br::mrp_to_quat, [mrp: V] -> Q);
+simple!(batch_quat_to_mrp, br::quat_to_mrp, [q: Q] -> V);
 simple!(batch_quat_magnitude, br::quat_magnitude, [q: Q] -> NUM);
 simple!(batch_quat_canonical, br::quat_canonical, [q: Q] -> Q);
 /// Declares a `batch_<name>(inputs..., out)` pyfunction over a grouped kernel (taking the
@@ -334,7 +334,7 @@ fn batch_quat_to_davenport(
 
 #[pyfunction]
 #[pyo3(signature = (angles, seq, degrees, out = None))]
-fn batch_quat_from_euler<'py>(
+fn batch_euler_to_quat<'py>(
     py: Python<'py>,
     angles: Bound<'py, PyAny>,
     seq: &str,
@@ -342,7 +342,7 @@ fn batch_quat_from_euler<'py>(
     out: Option<Bound<'py, PyAny>>,
 ) -> Fast<'py> {
     let s = seq_arg(seq)?;
-    dispatch!(py, [angles: V], out.as_ref(), Q, |x, o| br::quat_from_euler(
+    dispatch!(py, [angles: V], out.as_ref(), Q, |x, o| br::euler_to_quat(
         x[0], s, degrees, o
     ))
 }
@@ -445,7 +445,7 @@ fn batch_axis_angle_to_quat<'py>(
 
 /// Adds the `batch_*` kernels to the extension module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(batch_quat_from_euler, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_euler_to_quat, m)?)?;
     m.add_function(wrap_pyfunction!(batch_quat_to_euler, m)?)?;
     m.add_function(wrap_pyfunction!(batch_unity_euler_to_quat, m)?)?;
     m.add_function(wrap_pyfunction!(batch_quat_to_unity_euler, m)?)?;
@@ -471,8 +471,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(batch_affine_inverse, m)?)?;
     m.add_function(wrap_pyfunction!(batch_from_to_rotation, m)?)?;
     m.add_function(wrap_pyfunction!(batch_look_rotation, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_from_mrp, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_as_mrp, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_mrp_to_quat, m)?)?;
+    m.add_function(wrap_pyfunction!(batch_quat_to_mrp, m)?)?;
     m.add_function(wrap_pyfunction!(batch_quat_magnitude, m)?)?;
     m.add_function(wrap_pyfunction!(batch_quat_canonical, m)?)?;
     m.add_function(wrap_pyfunction!(batch_quat_mean, m)?)?;

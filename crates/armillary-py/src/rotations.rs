@@ -110,7 +110,7 @@ fn tuple3(a: [f64; 3], degrees: bool) -> (f64, f64, f64) {
 
 /// Quaternion of Euler angles in sequence `seq`.
 #[pyfunction]
-#[pyo3(signature = (angles, seq, degrees = true))]
+#[pyo3(signature = (angles, seq, degrees = false))]
 fn euler_to_quat(angles: &Bound<'_, PyAny>, seq: &str, degrees: bool) -> PyResult<PyQuaternion> {
     let s = seq_arg(seq)?;
     let a = angles_arg(angles, degrees)?;
@@ -119,7 +119,7 @@ fn euler_to_quat(angles: &Bound<'_, PyAny>, seq: &str, degrees: bool) -> PyResul
 
 /// Euler angles of a quaternion in sequence `seq`.
 #[pyfunction]
-#[pyo3(signature = (q, seq, degrees = true))]
+#[pyo3(signature = (q, seq, degrees = false))]
 fn quat_to_euler(q: &Bound<'_, PyAny>, seq: &str, degrees: bool) -> PyResult<(f64, f64, f64)> {
     let s = seq_arg(seq)?;
     let q = finite_quat(q, "q")?;
@@ -131,7 +131,7 @@ fn quat_to_euler(q: &Bound<'_, PyAny>, seq: &str, degrees: bool) -> PyResult<(f6
 
 /// Rotation matrix of Euler angles in sequence `seq`.
 #[pyfunction]
-#[pyo3(signature = (angles, seq, degrees = true))]
+#[pyo3(signature = (angles, seq, degrees = false))]
 fn euler_to_matrix<'py>(
     py: Python<'py>,
     angles: &Bound<'py, PyAny>,
@@ -145,7 +145,7 @@ fn euler_to_matrix<'py>(
 
 /// Euler angles of a rotation matrix in sequence `seq`.
 #[pyfunction]
-#[pyo3(signature = (m, seq, degrees = true, tol = 1e-6))]
+#[pyo3(signature = (m, seq, degrees = false, tol = 1e-6))]
 fn matrix_to_euler(
     m: &Bound<'_, PyAny>,
     seq: &str,
@@ -240,7 +240,7 @@ fn skew<'py>(py: Python<'py>, a: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAr
 
 /// Rodrigues' matrix of `angle` about `axis`.
 #[pyfunction]
-#[pyo3(signature = (axis, angle, degrees = true))]
+#[pyo3(signature = (axis, angle, degrees = false))]
 fn axis_angle_to_matrix<'py>(
     py: Python<'py>,
     axis: &Bound<'py, PyAny>,
@@ -254,7 +254,7 @@ fn axis_angle_to_matrix<'py>(
 
 /// `v` rotated by `angle` about `axis` (vector form of Rodrigues' formula).
 #[pyfunction]
-#[pyo3(signature = (v, axis, angle, degrees = true))]
+#[pyo3(signature = (v, axis, angle, degrees = false))]
 fn rotate_axis_angle(
     v: &Bound<'_, PyAny>,
     axis: &Bound<'_, PyAny>,
@@ -269,7 +269,7 @@ fn rotate_axis_angle(
 
 /// Quaternion of `angle` about `axis`.
 #[pyfunction]
-#[pyo3(signature = (axis, angle, degrees = true))]
+#[pyo3(signature = (axis, angle, degrees = false))]
 fn axis_angle_to_quat(
     axis: &Bound<'_, PyAny>,
     angle: f64,
@@ -280,9 +280,9 @@ fn axis_angle_to_quat(
     Ok(q_out(aa::axis_angle_to_quat(a, t).or_value_error()?))
 }
 
-/// Unit axis and angle in [0, 180] degrees of a quaternion.
+/// Unit axis and angle in [0, π] (or [0, 180] degrees) of a quaternion.
 #[pyfunction]
-#[pyo3(signature = (q, degrees = true))]
+#[pyo3(signature = (q, degrees = false))]
 fn quat_to_axis_angle(q: &Bound<'_, PyAny>, degrees: bool) -> PyResult<(PyVector3, f64)> {
     let q = finite_quat(q, "q")?;
     let (a, t) = aa::quat_to_axis_angle(q).or_value_error()?;
@@ -291,7 +291,7 @@ fn quat_to_axis_angle(q: &Bound<'_, PyAny>, degrees: bool) -> PyResult<(PyVector
 
 /// Unit axis and angle of a rotation matrix.
 #[pyfunction]
-#[pyo3(signature = (m, degrees = true, tol = 1e-6))]
+#[pyo3(signature = (m, degrees = false, tol = 1e-6))]
 fn matrix_to_axis_angle(
     m: &Bound<'_, PyAny>,
     degrees: bool,
@@ -453,7 +453,7 @@ fn mirror_matrix<'py>(
 
 /// Euler angles of the mirrored rotation, same sequence.
 #[pyfunction]
-#[pyo3(signature = (angles, seq, axis = "z", degrees = true))]
+#[pyo3(signature = (angles, seq, axis = "z", degrees = false))]
 fn mirror_euler(
     angles: &Bound<'_, PyAny>,
     seq: &str,

@@ -7,7 +7,7 @@
 
 use super::{map1, map2, map_rows, Arg, BatchResult, RowKernel};
 use crate::rotation::euler::EulerSequence;
-use crate::rotation::{axis_angle, euler};
+use crate::rotation::{axis_angle, euler, mrp};
 use crate::{deg_to_rad, rad_to_deg, unity, Error, Mat3, Quat, Real, Vec3};
 
 #[inline(always)]
@@ -40,12 +40,12 @@ pub(crate) fn mat3_to_row<T: Real>(m: &Mat3<T>) -> [T; 9] {
 ///
 /// # Examples
 /// ```
-/// use armillary_core::batch::rotation::quat_from_euler;
+/// use armillary_core::batch::rotation::euler_to_quat;
 /// let mut q = [0.0_f32; 4];
-/// quat_from_euler(&[0.0, 0.0, 90.0], "xyz".parse().unwrap(), true, &mut q).unwrap();
+/// euler_to_quat(&[0.0, 0.0, 90.0], "xyz".parse().unwrap(), true, &mut q).unwrap();
 /// assert!((q[2] - 0.5f32.sqrt()).abs() < 1e-7 && (q[3] - 0.5f32.sqrt()).abs() < 1e-7);
 /// ```
-pub fn quat_from_euler<T: Real>(
+pub fn euler_to_quat<T: Real>(
     angles: &[T],
     seq: EulerSequence,
     degrees: bool,
@@ -56,6 +56,17 @@ pub fn quat_from_euler<T: Real>(
         out,
         EulerToQuat { seq, degrees },
     )
+}
+
+/// The former name of [`euler_to_quat`] (docs/conventions.md, "Names").
+#[deprecated(note = "use `euler_to_quat` (conversions are named `a_to_b`)")]
+pub fn quat_from_euler<T: Real>(
+    angles: &[T],
+    seq: EulerSequence,
+    degrees: bool,
+    out: &mut [T],
+) -> BatchResult {
+    euler_to_quat(angles, seq, degrees, out)
 }
 
 /// Quaternions (any non-zero norm) to Euler angles in `seq`, by [`euler::quat_to_euler`]
@@ -192,43 +203,6 @@ fn finite<T: Real>(a: [T; 3], arg: &'static str) -> crate::Result<Vec3<T>> {
     }
 }
 
-/// Quaternion of the modified Rodrigues parameters `p = â tan(θ/4)`:
-/// `q = (2 p, 1 − |p|²) / (1 + |p|²)` (Shuster 1993, "A survey of attitude
-/// representations", eq. 253; scipy's `from_mrp`). Unit for every finite `p`.
-///
-/// # Examples
-/// ```
-/// use armillary_core::batch::rotation::{mrp_to_quat, quat_to_mrp};
-/// let q = mrp_to_quat([0.0, 0.0, 1.0_f64]); // tan(θ/4) = 1: 180° about z
-/// assert!((q[2] - 1.0).abs() < 1e-15 && q[3].abs() < 1e-15);
-/// assert!((quat_to_mrp(q)[2] - 1.0).abs() < 1e-15);
-/// ```
-#[inline(always)]
-pub fn mrp_to_quat<T: Real>(p: [T; 3]) -> [T; 4] {
-    let two = T::lit(2.0);
-    let s = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + T::one();
-    [
-        two * p[0] / s,
-        two * p[1] / s,
-        two * p[2] / s,
-        (two - s) / s,
-    ]
-}
-
-/// Modified Rodrigues parameters of a unit quaternion, of the representative with `w ≥ 0`
-/// (so `|p| ≤ 1`, θ ≤ π): `p = s v / (1 + s w)` with `s = sign(w)` (`s = 1` at `w = 0`),
-/// as scipy's `as_mrp`.
-#[inline(always)]
-pub fn quat_to_mrp<T: Real>(q: [T; 4]) -> [T; 3] {
-    let s = if q[3] < T::zero() {
-        -T::one()
-    } else {
-        T::one()
-    };
-    let d = T::one() + s * q[3];
-    [s * q[0] / d, s * q[1] / d, s * q[2] / d]
-}
-
 /// Rotation angle in `[0, π]` of a unit quaternion: `2 atan2(|v|, |w|)` (accurate for
 /// small and for near-π angles, unlike `2 acos(w)`).
 #[inline(always)]
@@ -237,14 +211,37 @@ pub fn quat_angle<T: Real>(q: [T; 4]) -> T {
     T::lit(2.0) * v.atan2(q[3].abs())
 }
 
-/// Batch [`mrp_to_quat`].
-pub fn quat_from_mrp<T: Real>(p: &[T], out: &mut [T]) -> BatchResult {
-    map1(p, "mrp", out, move |a: [T; 3]| Ok(mrp_to_quat(a)))
+/// Modified Rodrigues parameters to unit quaternions, by [`mrp::mrp_to_quat`].
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::rotation::{mrp_to_quat, quat_to_mrp};
+/// let mut q = [0.0_f64; 4];
+/// mrp_to_quat(&[0.0, 0.0, 1.0], &mut q).unwrap(); // tan(θ/4) = 1: 180° about z
+/// assert!((q[2] - 1.0).abs() < 1e-15 && q[3].abs() < 1e-15);
+/// let mut p = [0.0_f64; 3];
+/// quat_to_mrp(&q, &mut p).unwrap();
+/// assert!((p[2] - 1.0).abs() < 1e-15);
+/// ```
+pub fn mrp_to_quat<T: Real>(p: &[T], out: &mut [T]) -> BatchResult {
+    map1(p, "mrp", out, move |a: [T; 3]| Ok(mrp::mrp_to_quat(a)))
 }
 
-/// Batch [`quat_to_mrp`].
+/// Unit quaternions to modified Rodrigues parameters (`|p| ≤ 1`), by [`mrp::quat_to_mrp`].
+pub fn quat_to_mrp<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
+    map1(q, "q", out, move |a: [T; 4]| Ok(mrp::quat_to_mrp(a)))
+}
+
+/// The former name of [`mrp_to_quat`] (docs/conventions.md, "Names").
+#[deprecated(note = "use `mrp_to_quat` (conversions are named `a_to_b`)")]
+pub fn quat_from_mrp<T: Real>(p: &[T], out: &mut [T]) -> BatchResult {
+    mrp_to_quat(p, out)
+}
+
+/// The former name of [`quat_to_mrp`] (docs/conventions.md, "Names").
+#[deprecated(note = "use `quat_to_mrp` (conversions are named `a_to_b`)")]
 pub fn quat_as_mrp<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
-    map1(q, "q", out, move |a: [T; 4]| Ok(quat_to_mrp(a)))
+    quat_to_mrp(q, out)
 }
 
 /// Batch [`quat_angle`] (one number per row).
@@ -371,7 +368,7 @@ impl<T: Real> RowKernel<[T; 9], T, 4> for MatrixToQuat<T> {
     }
 }
 
-/// The row function of [`quat_from_euler`].
+/// The row function of [`euler_to_quat`].
 struct EulerToQuat {
     seq: EulerSequence,
     degrees: bool,
@@ -459,7 +456,7 @@ mod tests {
         let seq: EulerSequence = "ZXZ".parse().unwrap();
         let angles = [0.3, -1.2, 2.0, 1.0, 0.5, -0.25_f64];
         let mut q = [0.0; 8];
-        quat_from_euler(&angles, seq, false, &mut q).unwrap();
+        euler_to_quat(&angles, seq, false, &mut q).unwrap();
         for i in 0..2 {
             let a = [angles[3 * i], angles[3 * i + 1], angles[3 * i + 2]];
             let s = euler::euler_to_quat(a, seq).unwrap().to_array();
@@ -507,14 +504,37 @@ mod tests {
     use super::super::row;
 
     #[test]
+    #[allow(deprecated)]
+    fn deprecated_names_are_the_new_functions() {
+        let (p, e) = ([0.1, -0.2, 0.3_f64, 0.0, 0.5, -1.0], [0.1, 0.2, 0.3_f64]);
+        let (mut a, mut b) = ([0.0; 8], [0.0; 8]);
+        mrp_to_quat(&p, &mut a).unwrap();
+        quat_from_mrp(&p, &mut b).unwrap();
+        assert_eq!(a, b);
+        let (mut c, mut d) = ([0.0; 6], [0.0; 6]);
+        quat_to_mrp(&a, &mut c).unwrap();
+        quat_as_mrp(&a, &mut d).unwrap();
+        assert_eq!(c, d);
+        let seq: EulerSequence = "ZXY".parse().unwrap();
+        let (mut f, mut g) = ([0.0; 4], [0.0; 4]);
+        euler_to_quat(&e, seq, false, &mut f).unwrap();
+        quat_from_euler(&e, seq, false, &mut g).unwrap();
+        assert_eq!(f, g);
+    }
+
+    #[test]
     fn mrp_magnitude_canonical() {
         let q = axis_angle::rotvec_to_quat(Vec3::new(0.3, -0.2, 0.9_f64))
             .unwrap()
             .to_array();
-        let back = mrp_to_quat(quat_to_mrp(q));
+        let (mut p, mut back) = ([0.0; 3], [0.0; 4]);
+        quat_to_mrp(&q, &mut p).unwrap();
+        mrp_to_quat(&p, &mut back).unwrap();
         assert!(q.iter().zip(back).all(|(a, b)| (a - b).abs() < 1e-15));
         let neg = q.map(|c| -c);
-        assert_eq!(quat_to_mrp(neg), quat_to_mrp(q));
+        let mut pn = [0.0; 3];
+        quat_to_mrp(&neg, &mut pn).unwrap();
+        assert_eq!(pn, p);
         let angle = (0.3_f64 * 0.3 + 0.2 * 0.2 + 0.9 * 0.9).sqrt();
         assert!((quat_angle(neg) - angle).abs() < 1e-15);
         let mut c = [0.0; 4];

@@ -1,11 +1,14 @@
 //! Orientation representations and every conversion between them: Euler angles (all
 //! twelve axis sequences, intrinsic and extrinsic), axis/angle and rotation vectors
-//! (Rodrigues), rotation matrices and quaternions; changes of handedness, and
-//! frame changes between engines (signed permutations and a unit scale).
+//! (Rodrigues), modified Rodrigues parameters, rotation matrices and quaternions; changes
+//! of handedness, and frame changes between engines (signed permutations and a unit scale).
 //!
 //! Angles are radians here. The Unity-style API (degrees) lives in [`crate::unity`].
+//! Conversions are named `a_to_b`, source first (docs/conventions.md, "Names"); the batch
+//! kernels of [`crate::batch`] have the names of the element functions they apply.
 
 pub mod axis_angle;
 pub mod euler;
 pub mod frames;
 pub mod handedness;
+pub mod mrp;
