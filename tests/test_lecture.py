@@ -712,11 +712,3 @@ def test_golden_lecture_unity_quaternion_api():
     assert Q.from_to_rotation(V.up, V.forward).approx_equal((s, 0, 0, s), atol=1e-9)
     assert I.slerp(Q.euler(0, 90, 0), 0.5).approx_equal((0, 0.382683, 0, 0.923880), atol=1e-6)
     assert I.lerp(Q.euler(0, 90, 0), 0.25).approx_equal((0, 0.187366, 0, 0.982290), atol=1e-6)
-
-
-def test_tour_renders_every_section():
-    from armillary import tour
-
-    text = tour.render()
-    assert text.count("\n== ") == len(tour.SECTIONS)
-    assert "(0.5, 0.5, -0.5, 0.5)" in text  # a quaternion section always runs

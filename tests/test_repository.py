@@ -153,3 +153,34 @@ def test_unity_semantics_citations_name_sections_of_the_page() -> None:
             missing.append(f"{SEMANTICS}:{_line(page, m.start())[0]}: §{m.group(1)}")
     assert count > 100, f"only {count} citations found: is the pattern still right?"
     assert not missing, f"sections cited but not in {SEMANTICS}:\n" + "\n".join(missing)
+
+
+# Modules whose tests live under another module's name: the old names (deprecated aliases,
+# tested with the table they come from) and the package itself.
+_TESTED_AS = {
+    "__init__": "init",
+    "_deprecated": "deprecated",
+    "rotations": "deprecated",
+    "rotation": "deprecated",
+    "scenes": "deprecated",
+    "convert": "deprecated",
+}
+
+
+def test_test_files_mirror_the_modules() -> None:
+    """Each module of the package has its test file: ``tests/test_<module>.py``, or
+    ``tests/test_<module>_<aspect>.py`` when one file would be too long; a subpackage's
+    modules are ``test_<package>_<module>*`` (``test_interop_gltf.py``)."""
+    package = ROOT / "python" / "armillary"
+    if not package.is_dir():
+        pytest.skip("not a source checkout")
+    tests = {p.stem for p in (ROOT / "tests").glob("test_*.py")}
+    missing = []
+    for path in sorted(package.glob("*.py")):
+        name = _TESTED_AS.get(path.stem, path.stem)
+        if not any(t == f"test_{name}" or t.startswith(f"test_{name}_") for t in tests):
+            missing.append(f"python/armillary/{path.name}: no tests/test_{name}*.py")
+    for sub in ("interop", "viewer"):
+        if not any(t.startswith(f"test_{sub}_") for t in tests):
+            missing.append(f"python/armillary/{sub}/: no tests/test_{sub}_*.py")
+    assert not missing, "\n".join(missing)

@@ -303,7 +303,7 @@ def _scipy_lock_angles(
     for an intrinsic sequence the extrinsic order is the reverse). The accurate angles of
     ``armillary.batch.quat_to_euler`` are the same rotation; this matches scipy's numbers
     (all 24 sequences: 9e-16 rad measured near both locks; the test,
-    tests/test_rotation_scipy_dropin.py, asserts 1e-13)."""
+    tests/test_scipy_transform.py, asserts 1e-13)."""
     s = seq.lower()
     sigma = 1.0
     if s[0] != s[2]:

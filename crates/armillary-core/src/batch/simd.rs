@@ -9,7 +9,7 @@
 //! square root, which round the same in every instruction set, and Rust never fuses a
 //! multiply and an add into an FMA on its own. The batch results therefore stay bit-equal
 //! to the scalar API's (tested by `rows_equal_scalar_functions_bit_for_bit` and in Python by
-//! `tests/test_batch_functions.py`).
+//! `tests/test_batch.py`).
 
 /// A loop to be compiled once per instruction set: `run` must be `#[inline(always)]`, so
 /// that it (and the per-row closure it calls once) is compiled inside each wrapper below.

@@ -180,7 +180,7 @@ def test_real_bvh_to_gltf_to_import_agrees_with_fk(name, tmp_path):
     src = real_file(BVH_DIR / name)
     out = tmp_path / "capture.glb"
     assert bvh2gltf.main([str(src), str(out)]) == 0
-    from test_gltf import validate
+    from test_interop_gltf import validate
 
     (report,) = validate(out)
     assert report["errors"] == 0, report["messages"]

@@ -383,7 +383,7 @@ def test_align_vectors_exact_fit_and_errors_vs_scipy() -> None:
         lambda R: R.align_vectors(b, b[:5]),
     ):
         raises_same(call, AR, SR)
-    # sensitivity and infinite weights are implemented now (tests/test_rotation_align.py)
+    # sensitivity and infinite weights are implemented now (tests/test_scipy_transform_align.py)
     _, _, sens = AR.align_vectors(rot.apply(b), b, return_sensitivity=True)
     _, _, sens_s = SR.align_vectors(rot.apply(b), b, return_sensitivity=True)
     close(sens, sens_s, 1e-12)
