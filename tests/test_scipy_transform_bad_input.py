@@ -1,4 +1,4 @@
-"""armillary.rotation on bad and extreme input, against scipy (``*_vs_scipy``: the same
+"""armillary.scipy_transform on bad and extreme input, against scipy (``*_vs_scipy``: the same
 calls on both classes). Where armillary deliberately deviates (it raises where scipy returns
 garbage, or is right where scipy overflows), the test says so and the docstring documents it.
 """

@@ -1,4 +1,4 @@
-"""armillary.rotation as a scipy drop-in, part 2: RotationSpline, Davenport angles, reduce,
+"""armillary.scipy_transform as a scipy drop-in, part 2: RotationSpline, Davenport angles, reduce,
 create_group, mean(axis=), __setitem__, the gimbal-lock warning, and the Rust kernels behind
 from_mrp/as_mrp, magnitude, canonical, mean and align_vectors (``*_vs_scipy``: the same
 calls on both classes, the same results to rounding and the same exception types)."""

@@ -750,7 +750,7 @@ def main() -> None:
     """Print the tour (``python -m armillary.tour``)."""
     print("armillary tour of 'Transformation & Representing Orientations'")
     print("(errata E1..E16 are explained in docs/lecture.md)")
-    print("(euler_to_quat & co. are armillary.conversions', called with degrees=True)")
+    print("(euler_to_quat and the other conversions below: armillary.conversions, degrees=True)")
     print(render())
 
 
