@@ -1,4 +1,4 @@
-"""armillary.rotation on bad and extreme input, against scipy (``*_vs_scipy``: the same
+"""armillary.scipy_transform on bad and extreme input, against scipy (``*_vs_scipy``: the same
 calls on both classes). Where armillary deliberately deviates (it raises where scipy returns
 garbage, or is right where scipy overflows), the test says so and the docstring documents it.
 """
@@ -15,9 +15,9 @@ from scipy.spatial.transform import Rotation as SR
 from scipy.spatial.transform import RotationSpline as SSpline
 from scipy.spatial.transform import Slerp as SSlerp
 
-from armillary.rotation import Rotation as AR
-from armillary.rotation import RotationSpline as ASpline
-from armillary.rotation import Slerp as ASlerp
+from armillary.scipy_transform import Rotation as AR
+from armillary.scipy_transform import RotationSpline as ASpline
+from armillary.scipy_transform import Slerp as ASlerp
 
 QUATS = np.random.default_rng(11).normal(size=(6, 4))
 

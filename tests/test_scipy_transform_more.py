@@ -1,4 +1,4 @@
-"""armillary.rotation as a scipy drop-in, part 2: RotationSpline, Davenport angles, reduce,
+"""armillary.scipy_transform as a scipy drop-in, part 2: RotationSpline, Davenport angles, reduce,
 create_group, mean(axis=), __setitem__, the gimbal-lock warning, and the Rust kernels behind
 from_mrp/as_mrp, magnitude, canonical, mean and align_vectors (``*_vs_scipy``: the same
 calls on both classes, the same results to rounding and the same exception types)."""
@@ -18,8 +18,8 @@ from scipy.spatial.transform import RotationSpline as SSpline
 
 import armillary
 from armillary import batch as B
-from armillary.rotation import Rotation as AR
-from armillary.rotation import RotationSpline as ASpline
+from armillary.scipy_transform import Rotation as AR
+from armillary.scipy_transform import RotationSpline as ASpline
 
 QUATS = np.random.default_rng(5).normal(size=(24, 4))
 
@@ -383,7 +383,7 @@ def test_align_vectors_exact_fit_and_errors_vs_scipy() -> None:
         lambda R: R.align_vectors(b, b[:5]),
     ):
         raises_same(call, AR, SR)
-    # sensitivity and infinite weights are implemented now (tests/test_rotation_align.py)
+    # sensitivity and infinite weights are implemented now (tests/test_scipy_transform_align.py)
     _, _, sens = AR.align_vectors(rot.apply(b), b, return_sensitivity=True)
     _, _, sens_s = SR.align_vectors(rot.apply(b), b, return_sensitivity=True)
     close(sens, sens_s, 1e-12)
