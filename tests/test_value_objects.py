@@ -7,9 +7,14 @@ stay correct through collections, and that their memory and type references are 
 ``Quaternion * Quaternion`` and ``Quaternion * Vector3`` run in a C-API slot that writes the
 result into the object itself (crates/armillary-py/src/raw_slots.rs); the tests below pin that it
 is installed and that it gives the same objects as PyO3's slot, which ``Quaternion.__mul__``
-still calls."""
+still calls.
+
+With ``ARMILLARY_SAFE_SLOTS=1`` in the environment neither fast path is installed (PyO3's own
+allocation and slots: docs/fast-paths.md); ``scripts/test`` runs this file and the value types'
+tests a second time so, and the tests below expect each mode's flags."""
 
 import gc
+import os
 import platform
 import struct
 import sys
@@ -21,6 +26,15 @@ import pytest
 
 import armillary._core as core
 from armillary import Matrix4x4, Quaternion, Vector3, Vector4
+
+# The rule of crates/armillary-py/src/value.rs, `safe_slots`: set, and neither "" nor "0".
+SAFE_SLOTS = os.environ.get("ARMILLARY_SAFE_SLOTS", "") not in ("", "0")
+
+
+def test_safe_slots_flag_follows_the_environment() -> None:
+    assert core._safe_slots is SAFE_SLOTS
+    if SAFE_SLOTS:
+        assert core._raw_multiply is False and core._own_gc_head is False
 
 
 def fresh_values() -> list[object]:
@@ -47,20 +61,23 @@ def fresh_values() -> list[object]:
 
 
 def test_value_objects_are_untracked() -> None:
-    tracked = [type(o).__name__ for o in fresh_values() if gc.is_tracked(o)]
-    assert tracked == []
+    """In the safe mode the objects are PyO3's, ordinary tracked GC objects: that they are
+    shows that `value_alloc` is really not installed."""
+    values = fresh_values()
+    tracked = [type(o).__name__ for o in values if gc.is_tracked(o)]
+    assert tracked == ([type(o).__name__ for o in values] if SAFE_SLOTS else [])
 
 
 def test_own_gc_head_on_this_cpython() -> None:
     """The layout check at import passes on CPython with the GIL (3.8–3.14); elsewhere the
     objects come from `PyObject_GC_New`. False here means the check failed on a CPython where
-    it should hold, and every value object is about 8 ns slower."""
+    it should hold, and every value object is about 8 ns slower. False in the safe mode."""
     cpython_with_gil = (
         platform.python_implementation() == "CPython"
         and not sysconfig.get_config_var("Py_GIL_DISABLED")
         and sys.version_info < (3, 15)
     )
-    assert core._own_gc_head is cpython_with_gil
+    assert core._own_gc_head is (cpython_with_gil and not SAFE_SLOTS)
 
 
 def test_value_objects_do_not_count_toward_collections() -> None:
@@ -132,8 +149,9 @@ def test_value_objects_survive_collections() -> None:
 
 def test_raw_multiply_is_installed() -> None:
     """Installed only when the object layout measured at import is the expected one: False
-    here means a PyO3 upgrade changed it, and `q * q` is back on PyO3's slower slot."""
-    assert core._raw_multiply is True
+    here means a PyO3 upgrade changed it, and `q * q` is back on PyO3's slower slot. False in
+    the safe mode."""
+    assert core._raw_multiply is (not SAFE_SLOTS)
 
 
 def _bits(obj: object) -> bytes:

@@ -17,11 +17,15 @@ _Vec3Like = Union["Vector3", Sequence[float], npt.NDArray[Any]]
 _Vec4Like = Union["Vector4", Sequence[float], npt.NDArray[Any]]
 _QuatLike = Union["Quaternion", Sequence[float], npt.NDArray[Any]]
 
+# Whether ARMILLARY_SAFE_SLOTS (set, and neither "" nor "0", at import) turned the two
+# fast paths below off (docs/fast-paths.md).
+_safe_slots: bool
 # Whether ``Quaternion * Quaternion`` / ``* Vector3`` run in the C-API slot
-# (crates/armillary-py/src/raw_slots.rs); False only if the object layout check failed.
+# (crates/armillary-py/src/raw_slots.rs); False if the object layout check failed, or in the
+# safe mode.
 _raw_multiply: bool
 # Whether value objects get their GC head from the extension (value_alloc.rs); False where the
-# import-time layout check fails (free-threaded CPython, PyPy).
+# import-time layout check fails (free-threaded CPython, PyPy), or in the safe mode.
 _own_gc_head: bool
 
 @final

@@ -331,6 +331,8 @@ impl PyQuaternion {
 /// Registers Quaternion (after Vector3: its `*` fast path needs both types).
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     crate::value::add_value_class::<PyQuaternion>(m)?;
-    m.add("_raw_multiply", crate::raw_slots::install(m.py())?)?;
+    let safe = crate::value::safe_slots();
+    m.add("_safe_slots", safe)?;
+    m.add("_raw_multiply", !safe && crate::raw_slots::install(m.py())?)?;
     m.add("_own_gc_head", crate::value_alloc::own_gc_head())
 }

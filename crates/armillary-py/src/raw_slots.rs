@@ -18,6 +18,10 @@
 //! (a borrow flag, a thread id), the check fails, the slot is not installed and PyO3's
 //! own slot stays; `tests/test_value_objects.py` asserts that the slot is installed, so
 //! such an upgrade is seen as a test failure, not as a silent slowdown.
+//!
+//! `ARMILLARY_SAFE_SLOTS=1` keeps PyO3's slot without measuring anything
+//! (`value::safe_slots`); docs/fast-paths.md lists what this file assumes, which tests
+//! guard it, and what to check when upgrading PyO3 or CPython.
 
 use core::marker::PhantomData;
 use std::sync::OnceLock;

@@ -1,5 +1,8 @@
 //! The Python value-type protocol shared by every pyclass (`==`/`!=`, iteration, NumPy
-//! conversion, registration with the allocation of `value_alloc`), written once.
+//! conversion, registration with the allocation of `value_alloc`), written once; and the
+//! switch that turns the two unsafe fast paths (`value_alloc`, `raw_slots`) off.
+
+use std::sync::OnceLock;
 
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::basic::CompareOp;
@@ -7,8 +10,22 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyTuple};
 use pyo3::PyClass;
 
+/// The environment variable that turns both unsafe fast paths off (docs/fast-paths.md).
+pub const SAFE_SLOTS_VAR: &str = "ARMILLARY_SAFE_SLOTS";
+
+/// Whether the fast paths are off: [`SAFE_SLOTS_VAR`] is set to anything but `""` or `"0"`
+/// in the environment of the process when the extension is imported (read once; exposed
+/// as `_core._safe_slots`). Then no value class gets `value_alloc`'s allocation and
+/// Quaternion keeps PyO3's own `nb_multiply`: every object is made, freed and multiplied
+/// by PyO3's generated code alone, the reference the fast paths are tested against.
+pub fn safe_slots() -> bool {
+    static SAFE: OnceLock<bool> = OnceLock::new();
+    *SAFE
+        .get_or_init(|| std::env::var_os(SAFE_SLOTS_VAR).is_some_and(|v| !v.is_empty() && v != "0"))
+}
+
 /// Adds the value class `T` (Vector3, Quaternion, …) to `m`, its objects allocated and
-/// freed outside the cycle collector (`value_alloc`).
+/// freed outside the cycle collector (`value_alloc`), unless [`safe_slots`].
 ///
 /// `T` must hold no `Py<…>` (it could then be in a cycle), nothing to drop (checked at
 /// compile time) and must not be subclassable (a Python subclass instance has a
@@ -17,6 +34,9 @@ use pyo3::PyClass;
 pub fn add_value_class<T: PyClass>(m: &Bound<'_, PyModule>) -> PyResult<()> {
     const { assert!(!core::mem::needs_drop::<T>()) };
     m.add_class::<T>()?;
+    if safe_slots() {
+        return Ok(());
+    }
     let ty = m.py().get_type::<T>();
     // SAFETY: `T`'s contract above; the type was just added, so no instance has been made
     // by its `tp_alloc` yet.

@@ -24,6 +24,10 @@
 //! allocated by `PyObject_GC_New` and freed by `PyObject_GC_Del`, untracked still, which
 //! is correct on any CPython and 8 ns slower per object here.
 //! `tests/test_value_objects.py` asserts which way this build went.
+//!
+//! With `ARMILLARY_SAFE_SLOTS=1` nothing here is installed (`value::safe_slots`): the
+//! objects are PyO3's own, tracked GC objects. docs/fast-paths.md lists what this file
+//! assumes, which tests guard it, and what to check when upgrading PyO3 or CPython.
 
 use std::sync::OnceLock;
 
