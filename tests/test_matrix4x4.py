@@ -524,8 +524,36 @@ def test_pickle_repr_str():
 
 def test_immutable():
     m = Matrix4x4.identity
-    with pytest.raises(AttributeError):
+    with pytest.raises(AttributeError, match="'m00' is read-only .Matrix4x4 is immutable"):
         m.m00 = 2  # type: ignore[misc]
+    with pytest.raises(TypeError):
+        hash(m)
+
+
+def test_format_applies_the_spec_to_each_element():
+    m = Matrix4x4.translate((1.25, 2, 3))
+    assert f"{m:.1f}".splitlines()[0] == "1.0\t0.0\t0.0\t1.2"
+    assert f"{m:.2f}".splitlines() == [
+        "1.00\t0.00\t0.00\t1.25",
+        "0.00\t1.00\t0.00\t2.00",
+        "0.00\t0.00\t1.00\t3.00",
+        "0.00\t0.00\t0.00\t1.00",
+    ]
+    assert f"{m:.2f}".endswith("\n") and f"{m}" == format(m, "") == str(m)
+    with pytest.raises(ValueError, match="Unknown format code"):
+        format(m, "d")
+
+
+def test_sequences_as_vector4_operands():
+    m = Matrix4x4.translate((1, 2, 3))
+    assert type(m * (1, 1, 1, 1)) is Vector4 and (m * (1, 1, 1, 1)).equals((2, 3, 4, 1))
+    assert (m @ [1, 1, 1, 0]).equals((1, 1, 1, 0))
+    with pytest.raises(ValueError, match="other must have exactly 4 components, got 3"):
+        m * (1, 1, 1)  # noqa: B018
+    with pytest.raises(ValueError, match="other contains NaN"):
+        m * (1, 1, math.nan, 1)  # noqa: B018
+    with pytest.raises(TypeError):
+        m * {1, 2, 3, 4}  # type: ignore[operator]  # noqa: B018
 
 
 # ---------------------------------------- bad input

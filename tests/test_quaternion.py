@@ -448,3 +448,67 @@ def test_from_to_nearly_opposite_is_accurate(eps):
     q = Q.from_to_rotation(a, V.left)
     assert (q * a).approx_equal(V.left, atol=1e-15)
     assert (Q.from_to_rotation(V.left, a) * V.left).approx_equal(a, atol=1e-15)
+
+
+# ---------------------------------------------------------------- Python conveniences
+
+
+def test_format_applies_the_spec_to_each_component():
+    q = Q.euler(0, 90, 0)
+    assert f"{q:.3f}" == "Quaternion(0.000, 0.707, 0.000, 0.707)"
+    assert f"{I:>5.1f}" == "Quaternion(  0.0,   0.0,   0.0,   1.0)"
+    assert f"{q}" == format(q, "") == str(q) == repr(q)
+    with pytest.raises(ValueError, match="Unknown format code"):
+        format(q, "x")
+
+
+def test_sequences_as_vector_and_quaternion_operands():
+    assert type(RY90 * (0, 0, 1)) is V
+    assert (RY90 * (0, 0, 1)).equals(RY90 * V.forward)
+    assert (RY90 * [0, 0, 1]).approx_equal((1, 0, 0), atol=1e-15)
+    p = Q.euler(10, 20, 30)
+    assert type(RY90 * tuple(p)) is Q and (RY90 * tuple(p)).equals(RY90 * p)
+    assert (list(p) * RY90).equals(p * RY90) and type(list(p) * RY90) is Q
+    assert (RY90 + (0, 0, 0, 1)).equals((RY90.x, RY90.y, RY90.z, RY90.w + 1))
+    assert ((0, 0, 0, 1) + RY90).equals(RY90 + I)
+    assert (RY90 - [0, 0, 0, 1]).equals(RY90 - I) and ([0, 0, 0, 1] - RY90).equals(I - RY90)
+    assert (2 * RY90).equals(RY90 * 2.0)
+
+
+@given(unit_quats(), vec3s)
+def test_sequence_operands_equal_typed_operands_property(q, v):
+    assert (q * v).equals(q * V(*v)) and (q * list(v)).equals(q * V(*v))
+    assert (q * tuple(q)).equals(q * q) and (list(q) * q).equals(q * q)
+
+
+def test_bad_sequence_operands():
+    with pytest.raises(ValueError, match=r"other must have 3 components .* or 4 .*got 2"):
+        RY90 * (1, 2)  # noqa: B018
+    with pytest.raises(ValueError, match="got 5"):
+        [1, 2, 3, 4, 5] * RY90  # noqa: B018
+    with pytest.raises(ValueError, match="other contains NaN"):
+        RY90 * (math.nan, 0, 0)  # noqa: B018
+    with pytest.raises(ValueError, match="other contains NaN"):
+        (0, 0, 0, math.nan) * RY90  # noqa: B018
+    with pytest.raises(ValueError, match="other must have exactly 4 components, got 3"):
+        RY90 + (0, 0, 1)  # noqa: B018
+    with pytest.raises(TypeError):
+        (0, 0, 1) * RY90  # noqa: B018  (a vector times a quaternion is not defined)
+    for bad in ({0, 1, 2}, {0: 0.0, 1: 0.0, 2: 1.0}, "abc", iter((0, 0, 1))):
+        with pytest.raises(TypeError):
+            RY90 * bad  # noqa: B018
+        with pytest.raises(TypeError):
+            RY90 - bad  # noqa: B018
+
+
+def test_with_component_copies():
+    q = Q(1, 2, 3, 4)
+    assert q.with_x(0).equals((0, 2, 3, 4)) and q.with_y(0).equals((1, 0, 3, 4))
+    assert q.with_z(0).equals((1, 2, 0, 4)) and q.with_w(0).equals((1, 2, 3, 0))
+    assert q.equals((1, 2, 3, 4)) and type(q.with_w(1)) is Q
+    with pytest.raises(ValueError, match="Quaternion: w is NaN"):
+        q.with_w(math.nan)
+    with pytest.raises(AttributeError, match=r"Quaternion is immutable\): use q = q\.with_w\(1\)"):
+        q.w = 1  # type: ignore[misc]
+    with pytest.raises(AttributeError, match="'euler_angles' is read-only"):
+        q.euler_angles = V.zero  # type: ignore[misc]

@@ -98,6 +98,20 @@ def test_vector_arguments_must_be_sequences(bad) -> None:  # type: ignore[no-unt
         V.dot(bad)
 
 
+@pytest.mark.parametrize(
+    "bad",
+    [{3.0, 2.0, 1.0, 0.0}, {0: 1.0, 1: 2.0, 2: 3.0, 3: 4.0}, iter([1.0, 2.0, 3.0, 4.0])],
+    ids=["set", "dict", "iterator"],
+)
+@pytest.mark.parametrize("value", [V, W, Q], ids=["Vector3", "Vector4", "Quaternion"])
+def test_operands_must_be_tuples_lists_or_values(value, bad) -> None:  # type: ignore[no-untyped-def]
+    """Operators take a tuple or list where they take a vector or quaternion; not a set,
+    dict or iterator, whose order is not the components'."""
+    for op in (lambda: value + bad, lambda: bad + value, lambda: value - bad, lambda: value * bad):
+        with pytest.raises(TypeError, match="unsupported operand"):
+            op()
+
+
 def test_vector_arguments_of_every_sequence_kind() -> None:
     for ok in (
         [1, 2, 3],
@@ -119,6 +133,18 @@ def test_vector_arguments_of_every_sequence_kind() -> None:
         lambda: W.dot((0, 0, 0, NAN)),
         lambda: Q.dot((NAN, 0, 0, 1)),
         lambda: Q.angle((NAN, 0, 0, 1)),
+        # operands of + - * (tuples and lists are vector and quaternion operands)
+        lambda: V + (NAN, 0, 0),
+        lambda: [0, NAN, 0] + V,
+        lambda: V - (0, 0, NAN),
+        lambda: (NAN, 0, 0) - V,
+        lambda: W + (0, 0, 0, NAN),
+        lambda: [NAN, 0, 0, 0] - W,
+        lambda: Q * (NAN, 0, 0),
+        lambda: Q * [0, 0, 0, NAN],
+        lambda: (0, NAN, 0, 1) * Q,
+        lambda: Q + (NAN, 0, 0, 1),
+        lambda: (0, 0, NAN, 1) - Q,
     ],
 )
 def test_nan_components_in_arguments_are_refused(call) -> None:  # type: ignore[no-untyped-def]

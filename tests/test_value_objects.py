@@ -179,11 +179,19 @@ def test_raw_multiply_passes_other_operands_on() -> None:
     assert tuple(2.0 * q) == (2.0, 4.0, 6.0, 8.0)
     assert tuple(q * 2) == (2.0, 4.0, 6.0, 8.0)
     assert tuple(q * np.float64(0.5)) == (0.5, 1.0, 1.5, 2.0)
-    for bad in ("x", None, Vector4(1.0, 2.0, 3.0, 4.0), (1.0, 2.0, 3.0)):
+    for bad in ("x", None, Vector4(1.0, 2.0, 3.0, 4.0), {1.0, 2.0, 3.0}):
         with pytest.raises(TypeError):
             q * bad  # noqa: B018
     with pytest.raises(TypeError):
         Vector3(1.0, 2.0, 3.0) * q  # noqa: B018
+    # tuples and lists reach PyO3's slot, and so `__mul__`: a 3-sequence is rotated, a
+    # 4-sequence multiplied as a quaternion, on either side
+    v, p = Vector3(1.0, 2.0, 3.0), Quaternion(0.5, -0.5, 0.5, 0.5)
+    assert _bits(q * (1.0, 2.0, 3.0)) == _bits(q * v) == _bits(q * [1, 2, 3])
+    assert type(q * (1.0, 2.0, 3.0)) is Vector3
+    assert _bits(q * tuple(p)) == _bits(q * p) == _bits(q * list(p))
+    assert _bits(tuple(p) * q) == _bits(p * q) == _bits(list(p) * q)
+    assert type(tuple(p) * q) is Quaternion
 
 
 @pytest.mark.parametrize(

@@ -146,6 +146,85 @@ def test_immutable_and_unhashable():
         v.x = 5  # type: ignore[misc]
     with pytest.raises(TypeError):
         hash(v)
+    # why unhashable: == is tolerant, so equal vectors would need equal hashes
+    assert V(1, 2, 3) == V(1, 2, 3.000009) and not V(1, 2, 3).equals((1, 2, 3.000009))
+
+
+# ---------------------------------------- Python conveniences: format, operands, names
+
+
+def test_format_applies_the_spec_to_each_component():
+    v = V(1.2345, 2, 3)
+    assert f"{v:.2f}" == "Vector3(1.23, 2.00, 3.00)"
+    assert format(v, "+.1e") == "Vector3(+1.2e+00, +2.0e+00, +3.0e+00)"
+    assert f"{V(-1, 2, 3):6.1f}" == "Vector3(  -1.0,    2.0,    3.0)"
+    assert f"{v}" == format(v, "") == str(v) == "Vector3(1.2345, 2.0, 3.0)"
+    assert f"{V.positive_infinity:.1f}" == "Vector3(inf, inf, inf)"
+    with pytest.raises(ValueError, match="Unknown format code 'd'"):
+        format(v, "d")
+
+
+def test_tuples_and_lists_are_vector_operands():
+    v = V(1, 2, 3)
+    for other in ((1, 1, 1), [1, 1, 1], (1.0, 1, np.float64(1.0))):
+        assert type(v + other) is V and (v + other).equals((2, 3, 4))
+        assert type(other + v) is V and (other + v).equals((2, 3, 4))
+        assert (v - other).equals((0, 1, 2)) and (other - v).equals((0, -1, -2))
+    assert (v - [1, 2, 3]).equals(V.zero)
+    assert V.dot(v, (1, 0, 0)) == 1.0
+    # NumPy arrays stay NumPy's arithmetic, on either side (broadcasting, an array result)
+    assert isinstance(v + np.ones(3), np.ndarray) and isinstance(np.ones(3) + v, np.ndarray)
+    assert (v + np.zeros((2, 3))).shape == (2, 3)
+
+
+def test_bad_sequence_operands():
+    v = V(1, 2, 3)
+    with pytest.raises(ValueError, match="other must have exactly 3 components, got 2"):
+        v + (1, 2)  # noqa: B018
+    with pytest.raises(ValueError, match="other contains NaN"):
+        (math.nan, 0, 0) - v  # noqa: B018
+    with pytest.raises(TypeError, match="other must contain only numbers, found str"):
+        v + ("a", 0, 0)  # noqa: B018
+    for bad in ({1, 2, 3}, {0: 1, 1: 2, 2: 3}, "abc", iter((1, 2, 3)), None):
+        with pytest.raises(TypeError):
+            v + bad  # noqa: B018
+        with pytest.raises(TypeError):
+            bad - v  # noqa: B018
+    with pytest.raises(TypeError):
+        v * (1, 2, 3)  # type: ignore[operator]  # noqa: B018  (component-wise is v.scale)
+
+
+@given(vec3s, vec3s)
+def test_sequence_operands_equal_vector_operands_property(a, b):
+    va, vb = V(*a), V(*b)
+    assert (va + b).equals(va + vb) and (b + va).equals(vb + va)
+    assert (va - list(b)).equals(va - vb) and (list(b) - va).equals(vb - va)
+
+
+def test_with_component_copies():
+    v = V(1, 2, 3)
+    assert v.with_x(5).equals((5, 2, 3)) and v.with_y(5).equals((1, 5, 3))
+    assert v.with_z(-5).equals((1, 2, -5)) and v.equals((1, 2, 3))
+    assert type(v.with_x(5)) is V and v.with_x(math.inf).x == math.inf
+    with pytest.raises(ValueError, match="Vector3: y is NaN"):
+        v.with_y(math.nan)
+    with pytest.raises(TypeError):
+        v.with_z("5")  # type: ignore[arg-type]
+
+
+def test_assignment_suggests_the_copy():
+    v = V(1, 2, 3)
+    with pytest.raises(AttributeError, match=r"Vector3 is immutable\): use v = v\.with_x\(5\)"):
+        v.x = 5  # type: ignore[misc]
+    with pytest.raises(AttributeError, match=r"use v = v\.with_z\(0\.5\)"):
+        v.z = 0.5  # type: ignore[misc]
+    with pytest.raises(AttributeError, match="'magnitude' is read-only .Vector3 is immutable"):
+        v.magnitude = 1  # type: ignore[misc]
+    with pytest.raises(AttributeError, match="'foo' is read-only"):
+        v.foo = 1  # type: ignore[attr-defined]
+    with pytest.raises(AttributeError, match="'x' cannot be deleted"):
+        del v.x  # type: ignore[misc]
+    assert v.equals((1, 2, 3))
 
 
 def test_bad_input():
@@ -205,3 +284,23 @@ def test_vector4_homogeneous():
     assert np.asarray(p).tolist() == [2, 6, -3, 1]
     with pytest.raises(ValueError, match="Vector4: w is NaN"):
         Vector4(0, 0, 0, math.nan)
+
+
+def test_vector4_format_operands_copies():
+    v = Vector4(1.25, 2, 3, 1)
+    assert f"{v:.2f}" == "Vector4(1.25, 2.00, 3.00, 1.00)" and f"{v}" == str(v) == repr(v)
+    assert (v + (1, 1, 1, 1)).equals((2.25, 3, 4, 2)) and ([1, 1, 1, 1] + v).equals(v + v.one)
+    assert (v - [1, 2, 3, 1]).equals((0.25, 0, 0, 0)) and ((0, 0, 0, 0) - v).equals(-v)
+    assert type((0, 0, 0, 0) - v) is Vector4
+    with pytest.raises(ValueError, match="other must have exactly 4 components, got 3"):
+        v + (1, 2, 3)  # noqa: B018
+    with pytest.raises(ValueError, match="other contains NaN"):
+        v - (0, 0, 0, math.nan)  # noqa: B018
+    with pytest.raises(TypeError):
+        v + {1, 2, 3, 4}  # noqa: B018
+    assert v.with_w(0).equals((1.25, 2, 3, 0)) and v.with_x(0).equals((0, 2, 3, 1))
+    assert v.with_y(0).equals((1.25, 0, 3, 1)) and v.with_z(0).equals((1.25, 2, 0, 1))
+    with pytest.raises(ValueError, match="Vector4: w is NaN"):
+        v.with_w(math.nan)
+    with pytest.raises(AttributeError, match=r"use v = v\.with_w\(0\)"):
+        v.w = 0  # type: ignore[misc]

@@ -16,6 +16,11 @@ import numpy.typing as npt
 _Vec3Like = Union["Vector3", Sequence[float], npt.NDArray[Any]]
 _Vec4Like = Union["Vector4", Sequence[float], npt.NDArray[Any]]
 _QuatLike = Union["Quaternion", Sequence[float], npt.NDArray[Any]]
+# Operands of + and - (and of Quaternion's and Matrix4x4's *): the type, or a tuple or list of
+# its numbers. NumPy arrays are NumPy's arithmetic (an array result), on either side.
+_Vec3Operand = Union["Vector3", tuple[float, float, float], list[float]]
+_Vec4Operand = Union["Vector4", tuple[float, float, float, float], list[float]]
+_QuatOperand = Union["Quaternion", tuple[float, float, float, float], list[float]]
 
 # Whether ARMILLARY_SAFE_SLOTS (set, and neither "" nor "0", at import) turned the two
 # fast paths below off (docs/fast-paths.md).
@@ -30,7 +35,14 @@ _own_gc_head: bool
 
 @final
 class Vector3:
-    """A 3D vector (x, y, z) with Unity's ``Vector3`` semantics; immutable."""
+    """A 3D vector (x, y, z) with Unity's ``Vector3`` semantics.
+
+    Immutable: operations return new vectors, and ``v = v.with_x(5)`` stands for Unity's
+    ``v.x = 5``. Unhashable: ``==`` is Unity's tolerant equality (``|a - b|² < 1e-10``), so
+    two equal vectors could not be given equal hashes (docs/conventions.md).
+    """
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]
 
     zero: ClassVar[Vector3]
     one: ClassVar[Vector3]
@@ -83,8 +95,10 @@ class Vector3:
     ) -> tuple[Vector3, ...]: ...
     def equals(self, other: _Vec3Like) -> bool: ...
     def approx_equal(self, other: _Vec3Like, atol: float = 1e-9) -> bool: ...
-    def __add__(self, other: Vector3, /) -> Vector3: ...
-    def __sub__(self, other: Vector3, /) -> Vector3: ...
+    def __add__(self, other: _Vec3Operand, /) -> Vector3: ...
+    def __radd__(self, other: _Vec3Operand, /) -> Vector3: ...
+    def __sub__(self, other: _Vec3Operand, /) -> Vector3: ...
+    def __rsub__(self, other: _Vec3Operand, /) -> Vector3: ...
     def __neg__(self) -> Vector3: ...
     def __pos__(self) -> Vector3: ...
     def __mul__(self, s: float, /) -> Vector3: ...
@@ -96,10 +110,46 @@ class Vector3:
     def __getitem__(self, i: int, /) -> float: ...
     def __iter__(self) -> Iterator[float]: ...
     def __array__(self, dtype: Any = None, copy: bool | None = None) -> npt.NDArray[Any]: ...
+    def __format__(self, spec: str) -> str:
+        """``f"{v:.2f}"``: the spec applied to each component.
+
+        Parameters
+        ----------
+        spec : str
+            A float format spec; empty gives ``str(v)``.
+
+        Returns
+        -------
+        str
+            ``"Vector3(1.23, 2.00, 3.00)"`` for ``Vector3(1.2345, 2, 3)`` and ``".2f"``.
+        """
+    def with_x(self, x: float) -> Vector3:
+        """A copy with ``x`` replaced (Unity's ``v.x = 5`` is ``v = v.with_x(5)``).
+
+        Parameters
+        ----------
+        x : float
+            The new component; NaN raises ValueError.
+
+        Returns
+        -------
+        Vector3
+            ``(x, self.y, self.z)``.
+        """
+    def with_y(self, y: float) -> Vector3:
+        """A copy with ``y`` replaced, as :meth:`with_x`."""
+    def with_z(self, z: float) -> Vector3:
+        """A copy with ``z`` replaced, as :meth:`with_x`."""
 
 @final
 class Vector4:
-    """A homogeneous 4-vector (x, y, z, w): points w = 1, directions w = 0; immutable."""
+    """A homogeneous 4-vector (x, y, z, w): points w = 1, directions w = 0.
+
+    Immutable (``v = v.with_w(1)`` for Unity's ``v.w = 1``) and unhashable, as its ``==`` is
+    Unity's tolerant equality; see :class:`Vector3`.
+    """
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]
 
     zero: ClassVar[Vector4]
     one: ClassVar[Vector4]
@@ -134,8 +184,10 @@ class Vector4:
     def project(self, on_normal: _Vec4Like) -> Vector4: ...
     def equals(self, other: _Vec4Like) -> bool: ...
     def approx_equal(self, other: _Vec4Like, atol: float = 1e-9) -> bool: ...
-    def __add__(self, other: Vector4, /) -> Vector4: ...
-    def __sub__(self, other: Vector4, /) -> Vector4: ...
+    def __add__(self, other: _Vec4Operand, /) -> Vector4: ...
+    def __radd__(self, other: _Vec4Operand, /) -> Vector4: ...
+    def __sub__(self, other: _Vec4Operand, /) -> Vector4: ...
+    def __rsub__(self, other: _Vec4Operand, /) -> Vector4: ...
     def __neg__(self) -> Vector4: ...
     def __mul__(self, s: float, /) -> Vector4: ...
     def __rmul__(self, s: float, /) -> Vector4: ...
@@ -146,12 +198,29 @@ class Vector4:
     def __getitem__(self, i: int, /) -> float: ...
     def __iter__(self) -> Iterator[float]: ...
     def __array__(self, dtype: Any = None, copy: bool | None = None) -> npt.NDArray[Any]: ...
+    def __format__(self, spec: str) -> str:
+        """``f"{v:.2f}"``: the spec applied to each component, as :meth:`Vector3.__format__`."""
+    def with_x(self, x: float) -> Vector4:
+        """A copy with ``x`` replaced; NaN raises ValueError."""
+    def with_y(self, y: float) -> Vector4:
+        """A copy with ``y`` replaced; NaN raises ValueError."""
+    def with_z(self, z: float) -> Vector4:
+        """A copy with ``z`` replaced; NaN raises ValueError."""
+    def with_w(self, w: float) -> Vector4:
+        """A copy with ``w`` replaced (``Vector4.point(p)`` is ``v.with_w(1)`` of a direction)."""
 
 # ---------------------------------------------------------------- Quaternion
 
 @final
 class Quaternion:
-    """A quaternion (x, y, z, w) with Unity's ``Quaternion`` semantics; immutable."""
+    """A quaternion (x, y, z, w) with Unity's ``Quaternion`` semantics.
+
+    Immutable (``q = q.with_w(...)`` for Unity's ``q.w = ...``) and unhashable: ``==`` is
+    Unity's tolerant ``dot > 1 - 1e-6``, so equal quaternions could not have equal hashes
+    (docs/conventions.md).
+    """
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]
 
     identity: ClassVar[Quaternion]
     K_EPSILON: ClassVar[float]
@@ -199,15 +268,22 @@ class Quaternion:
         self, other: _QuatLike, atol: float = 1e-9, rotation: bool = False
     ) -> bool: ...
     @overload
-    def __mul__(self, rhs: Quaternion, /) -> Quaternion: ...
+    def __mul__(self, rhs: Quaternion | tuple[float, float, float, float], /) -> Quaternion: ...
     @overload
-    def __mul__(self, rhs: Vector3, /) -> Vector3: ...
+    def __mul__(self, rhs: Vector3 | tuple[float, float, float], /) -> Vector3: ...
     @overload
     def __mul__(self, rhs: float, /) -> Quaternion: ...
-    def __rmul__(self, s: float, /) -> Quaternion: ...
+    @overload
+    def __mul__(self, rhs: list[float], /) -> Vector3 | Quaternion:
+        """3 numbers: the vector rotated (Vector3); 4: the product with (x, y, z, w)."""
+    def __rmul__(
+        self, lhs: float | tuple[float, float, float, float] | list[float], /
+    ) -> Quaternion: ...
     def __truediv__(self, s: float, /) -> Quaternion: ...
-    def __add__(self, other: Quaternion, /) -> Quaternion: ...
-    def __sub__(self, other: Quaternion, /) -> Quaternion: ...
+    def __add__(self, other: _QuatOperand, /) -> Quaternion: ...
+    def __radd__(self, other: _QuatOperand, /) -> Quaternion: ...
+    def __sub__(self, other: _QuatOperand, /) -> Quaternion: ...
+    def __rsub__(self, other: _QuatOperand, /) -> Quaternion: ...
     def __neg__(self) -> Quaternion: ...
     def __abs__(self) -> float: ...
     def __eq__(self, other: object, /) -> bool: ...
@@ -216,6 +292,16 @@ class Quaternion:
     def __getitem__(self, i: int, /) -> float: ...
     def __iter__(self) -> Iterator[float]: ...
     def __array__(self, dtype: Any = None, copy: bool | None = None) -> npt.NDArray[Any]: ...
+    def __format__(self, spec: str) -> str:
+        """``f"{q:.3f}"``: the spec applied to each component, as :meth:`Vector3.__format__`."""
+    def with_x(self, x: float) -> Quaternion:
+        """A copy with ``x`` replaced (not normalised); NaN raises ValueError."""
+    def with_y(self, y: float) -> Quaternion:
+        """A copy with ``y`` replaced (not normalised); NaN raises ValueError."""
+    def with_z(self, z: float) -> Quaternion:
+        """A copy with ``z`` replaced (not normalised); NaN raises ValueError."""
+    def with_w(self, w: float) -> Quaternion:
+        """A copy with ``w`` replaced (not normalised); NaN raises ValueError."""
 
 # ---------------------------------------------------------------- Matrix4x4
 
@@ -225,7 +311,10 @@ class Matrix4x4:
 
     See docs/conventions.md. ``m[row, col]`` and ``m[row + 4*col]``; unlike Unity, a row
     or column outside 0..3 raises IndexError instead of aliasing another element.
+    Unhashable, as its ``==`` is Unity's tolerant equality.
     """
+
+    __hash__: ClassVar[None]  # type: ignore[assignment]
 
     identity: ClassVar[Matrix4x4]
     zero: ClassVar[Matrix4x4]
@@ -391,8 +480,12 @@ class Matrix4x4:
     def approx_equal(self, other: Matrix4x4, atol: float = 1e-9) -> bool: ...
     def __getitem__(self, key: int | tuple[int, int], /) -> float: ...
     def __mul__(self, rhs: Any, /) -> Any:
-        """``Matrix4x4 -> Matrix4x4`` (rhs applies first) or ``Vector4 -> Vector4``."""
+        """``Matrix4x4 -> Matrix4x4`` (rhs applies first); ``Vector4`` or a tuple or list of
+        4 numbers -> ``Vector4``."""
     def __matmul__(self, rhs: Any, /) -> Any: ...
+    def __format__(self, spec: str) -> str:
+        """``f"{m:.2f}"``: the layout of ``str(m)`` (rows, tab-separated, one per line) with the
+        spec applied to each element; empty gives ``str(m)``."""
     def __eq__(self, other: object, /) -> bool:
         """Unity's ``==``: every column within 1e-5."""
     def __ne__(self, other: object, /) -> bool: ...

@@ -5,6 +5,7 @@ use armillary_core::{Error, Mat3, Mat4, Quat, Vec3, Vec4};
 use numpy::{PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::{PyList, PyTuple};
 
 use crate::quaternion::PyQuaternion;
 use crate::vector3::PyVector3;
@@ -169,6 +170,30 @@ fn floats_any<const N: usize>(obj: &Bound<'_, PyAny>, arg: &str, what: &str) -> 
     let mut a = [0.0; N];
     a.copy_from_slice(&seq);
     Ok(a)
+}
+
+/// Whether `obj` is a tuple or a list (or of a subclass, such as a named tuple): the
+/// sequences that operators accept for a vector or quaternion operand (`v + (1, 1, 1)`).
+/// NumPy arrays are not taken: `v + array` stays NumPy's arithmetic (an array result, with
+/// broadcasting), as it is for `array + v`.
+pub fn is_tuple_or_list(obj: &Bound<'_, PyAny>) -> bool {
+    obj.is_instance_of::<PyTuple>() || obj.is_instance_of::<PyList>()
+}
+
+/// The `N` numbers of a tuple or list operand of a binary operator (`v + (1, 2, 3)`,
+/// `q * [0, 0, 1]`), or `None` for any other object (the operator then returns
+/// `NotImplemented`, so Python tries the other operand or raises `TypeError`). A tuple or
+/// list is converted as a vector argument named `other`: a NaN component is a
+/// `ValueError` ("other contains NaN"), a wrong length a `ValueError`, a non-number a
+/// `TypeError`.
+pub fn seq_operand<const N: usize>(
+    obj: &Bound<'_, PyAny>,
+    what: &str,
+) -> PyResult<Option<[f64; N]>> {
+    if !is_tuple_or_list(obj) {
+        return Ok(None);
+    }
+    floats::<N>(obj, "other", what).map(Some)
 }
 
 /// The Python type name of `obj`, for messages.

@@ -9,14 +9,15 @@ use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::args::{mat4, quat, type_name, vec3, vec4, OrValueError};
+use crate::args::{mat4, quat, seq_operand, type_name, vec3, vec4, OrValueError};
 use crate::quaternion::PyQuaternion;
 use crate::vector3::PyVector3;
 use crate::vector4::PyVector4;
 
 /// A 4x4 matrix with Unity's `Matrix4x4` semantics: column vectors (`v' = M v`), column-major
 /// storage (`m[row + 4*col]`), `A * B` applies B first. Immutable: Unity's mutators
-/// (`SetColumn`, `SetTRS`, ...) return new matrices. See docs/conventions.md.
+/// (`SetColumn`, `SetTRS`, ...) return new matrices; unhashable, as its `==` is Unity's
+/// tolerant equality. See docs/conventions.md.
 #[pyclass(module = "armillary", name = "Matrix4x4", frozen)]
 #[derive(Clone, Copy)]
 pub struct PyMatrix4x4 {
@@ -446,7 +447,8 @@ impl PyMatrix4x4 {
     }
 
     // ------------------------------------------------------------ operators
-    /// `m * n` (matrix product, n applies first) or `m * v` with a Vector4.
+    /// `m * n` (matrix product, n applies first) or `m * v` with a Vector4 or a tuple or
+    /// list of 4 numbers (a NumPy array is left to NumPy).
     fn __mul__<'py>(&self, py: Python<'py>, rhs: &Bound<'py, PyAny>) -> PyResult<Py<PyAny>> {
         // exact-type tests first, as Quaternion's `__mul__` (a failed `cast` builds an error)
         if rhs.is_exact_instance_of::<PyMatrix4x4>() {
@@ -458,6 +460,13 @@ impl PyMatrix4x4 {
             return Ok(Bound::new(py, PyVector4::wrap(self.m.mul_vec4(v.get().v)))?
                 .into_any()
                 .unbind());
+        }
+        if let Some(a) = seq_operand::<4>(rhs, "a Vector4")? {
+            return Ok(
+                Bound::new(py, PyVector4::wrap(self.m.mul_vec4(Vec4::from_array(a))))?
+                    .into_any()
+                    .unbind(),
+            );
         }
         Ok(py.NotImplemented())
     }
@@ -511,6 +520,34 @@ impl PyMatrix4x4 {
             .iter()
             .map(|r| format!("{:.5}\t{:.5}\t{:.5}\t{:.5}\n", r[0], r[1], r[2], r[3]))
             .collect()
+    }
+    /// `format(m, spec)`, `f"{m:.2f}"`: the layout of `str(m)` (rows, values separated by
+    /// tabs, each row ending in a newline) with `spec` applied to each element; an empty
+    /// spec gives `str(m)`.
+    fn __format__(&self, py: Python<'_>, spec: &str) -> PyResult<String> {
+        if spec.is_empty() {
+            return Ok(self.__str__());
+        }
+        let mut out = String::new();
+        for r in self.m.to_rows() {
+            out += &crate::value::format_each(py, &r, spec)?.join("\t");
+            out.push('\n');
+        }
+        Ok(out)
+    }
+    /// Unity's `m.m03 = 5` has no equivalent: the matrix is immutable (`set_column`,
+    /// `set_row`, `from_rows` make new ones).
+    fn __setattr__(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        Err(crate::value::read_only(
+            "Matrix4x4",
+            "m",
+            name,
+            Some(value),
+            &[],
+        ))
+    }
+    fn __delattr__(&self, name: &str) -> PyResult<()> {
+        Err(crate::value::read_only("Matrix4x4", "m", name, None, &[]))
     }
 }
 

@@ -6,16 +6,18 @@ use armillary_core::{Quat, Vec3};
 use pyo3::basic::CompareOp;
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
+use pyo3::types::{PyFloat, PyTuple};
 
 use crate::args::{
-    component, quat, reject_nan, require_finite, scalar_operand, type_name, vec3, Number,
+    component, is_tuple_or_list, quat, reject_nan, require_finite, scalar_operand, seq_operand,
+    type_name, vec3, Number,
 };
 use crate::vector3::PyVector3;
 
 /// A quaternion (x, y, z, w) with Unity's `Quaternion` semantics; unit quaternions are
-/// rotations. Immutable. Methods called on the class take the quaternion first, as Unity's
-/// statics do: ``Quaternion.inverse(q) == q.inverse()``. See docs/conventions.md.
+/// rotations. Immutable (`q.with_w(…)` for Unity's `q.w = …`); unhashable, as its `==` is
+/// Unity's tolerant equality. Methods called on the class take the quaternion first, as
+/// Unity's statics do: ``Quaternion.inverse(q) == q.inverse()``. See docs/conventions.md.
 #[pyclass(module = "armillary", name = "Quaternion", frozen)]
 #[derive(Clone, Copy)]
 pub struct PyQuaternion {
@@ -252,6 +254,10 @@ impl PyQuaternion {
         Ok(close(o) || (rotation && close(-o)))
     }
 
+    /// `q * p` (Hamilton product, p applies first), `q * v` (v rotated: a Vector3 or a
+    /// tuple or list of 3 numbers), `q * (x, y, z, w)` (a tuple or list of 4 numbers is a
+    /// quaternion) or `q * s` (a number). `raw_slots` runs `q * p` and `q * v` for
+    /// Quaternion and Vector3 operands; everything else comes here.
     fn __mul__<'py>(&self, py: Python<'py>, rhs: &Bound<'py, PyAny>) -> PyResult<Py<PyAny>> {
         // (exact-type tests first: a failed `cast` builds an error object, which cost
         // `q * v` about 3 ns; the value classes cannot be subclassed)
@@ -265,24 +271,67 @@ impl PyQuaternion {
                 .into_any()
                 .unbind());
         }
+        if let Ok(s) = rhs.cast_exact::<PyFloat>() {
+            let s = scalar_operand("Quaternion", s.value(), false)?;
+            return Ok(Bound::new(py, w(self.q * s))?.into_any().unbind());
+        }
+        // (sequences before other numbers: a failed `extract::<f64>` builds a TypeError,
+        // which cost `q * (0, 0, 1)` about 150 ns)
+        if is_tuple_or_list(rhs) {
+            if rhs.len()? == 3 {
+                let v = vec3(rhs, "other")?;
+                return Ok(Bound::new(py, PyVector3::wrap(self.q.rotate(v)))?
+                    .into_any()
+                    .unbind());
+            }
+            let p = quat_operand(rhs)?;
+            return Ok(Bound::new(py, w(self.q * p))?.into_any().unbind());
+        }
         if let Ok(s) = rhs.extract::<f64>() {
             let s = scalar_operand("Quaternion", s, false)?;
             return Ok(Bound::new(py, w(self.q * s))?.into_any().unbind());
         }
         Ok(py.NotImplemented())
     }
-    fn __rmul__(&self, s: f64) -> PyResult<Self> {
-        Ok(w(self.q * scalar_operand("Quaternion", s, false)?))
+    /// `s * q` (a number) or `(x, y, z, w) * q` (a tuple or list of 4 numbers).
+    fn __rmul__<'py>(&self, py: Python<'py>, lhs: &Bound<'py, PyAny>) -> PyResult<Py<PyAny>> {
+        if let Ok(s) = lhs.cast_exact::<PyFloat>() {
+            let s = scalar_operand("Quaternion", s.value(), false)?;
+            return Ok(Bound::new(py, w(self.q * s))?.into_any().unbind());
+        }
+        if is_tuple_or_list(lhs) {
+            // A 3-sequence times a quaternion is not defined: Python then raises TypeError.
+            if lhs.len()? == 3 {
+                return Ok(py.NotImplemented());
+            }
+            let p = quat_operand(lhs)?;
+            return Ok(Bound::new(py, w(p * self.q))?.into_any().unbind());
+        }
+        if let Ok(s) = lhs.extract::<f64>() {
+            let s = scalar_operand("Quaternion", s, false)?;
+            return Ok(Bound::new(py, w(self.q * s))?.into_any().unbind());
+        }
+        Ok(py.NotImplemented())
     }
     fn __truediv__(&self, s: f64) -> PyResult<Self> {
         let s = scalar_operand("Quaternion", s, true)?;
         Ok(w(self.q * (1.0 / s)))
     }
-    fn __add__(&self, o: PyRef<'_, Self>) -> Self {
-        w(self.q + o.q)
+    /// `q + p`: `p` a Quaternion or a tuple or list (x, y, z, w).
+    fn __add__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| self.q + o)
     }
-    fn __sub__(&self, o: PyRef<'_, Self>) -> Self {
-        w(self.q - o.q)
+    /// `p + q` for a tuple or list `p`.
+    fn __radd__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| o + self.q)
+    }
+    /// `q - p`: `p` a Quaternion or a tuple or list (x, y, z, w).
+    fn __sub__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| self.q - o)
+    }
+    /// `p - q` for a tuple or list `p`.
+    fn __rsub__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| o - self.q)
     }
     fn __neg__(&self) -> Self {
         w(-self.q)
@@ -326,6 +375,86 @@ impl PyQuaternion {
         let q = self.q;
         format!("Quaternion({:?}, {:?}, {:?}, {:?})", q.x, q.y, q.z, q.w)
     }
+    /// `format(q, spec)`, `f"{q:.3f}"`: the spec applied to each component,
+    /// `"Quaternion(0.000, 0.000, 0.000, 1.000)"`; an empty spec gives `str(q)`.
+    fn __format__(&self, py: Python<'_>, spec: &str) -> PyResult<String> {
+        if spec.is_empty() {
+            return Ok(self.__repr__());
+        }
+        crate::value::format_components(py, "Quaternion", &self.q.to_array(), spec)
+    }
+    /// Unity's `q.x = 0.5` has no equivalent: the quaternion is immutable (`q.with_x(0.5)`).
+    fn __setattr__(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        Err(crate::value::read_only(
+            "Quaternion",
+            "q",
+            name,
+            Some(value),
+            &COMPONENTS,
+        ))
+    }
+    fn __delattr__(&self, name: &str) -> PyResult<()> {
+        Err(crate::value::read_only(
+            "Quaternion",
+            "q",
+            name,
+            None,
+            &COMPONENTS,
+        ))
+    }
+    /// A copy with `x` replaced (Unity's `q.x = 0.5`; not normalised). NaN raises ValueError.
+    fn with_x(&self, x: f64) -> PyResult<Self> {
+        reject_nan("Quaternion", &["x"], &[x])?;
+        Ok(w(Quat::new(x, self.q.y, self.q.z, self.q.w)))
+    }
+    /// A copy with `y` replaced (not normalised). NaN raises ValueError.
+    fn with_y(&self, y: f64) -> PyResult<Self> {
+        reject_nan("Quaternion", &["y"], &[y])?;
+        Ok(w(Quat::new(self.q.x, y, self.q.z, self.q.w)))
+    }
+    /// A copy with `z` replaced (not normalised). NaN raises ValueError.
+    fn with_z(&self, z: f64) -> PyResult<Self> {
+        reject_nan("Quaternion", &["z"], &[z])?;
+        Ok(w(Quat::new(self.q.x, self.q.y, z, self.q.w)))
+    }
+    /// A copy with `w` replaced (not normalised). NaN raises ValueError.
+    fn with_w(&self, w: f64) -> PyResult<Self> {
+        reject_nan("Quaternion", &["w"], &[w])?;
+        Ok(Self::wrap(Quat::new(self.q.x, self.q.y, self.q.z, w)))
+    }
+}
+
+/// The component names, for the message of `q.x = 0.5`.
+const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
+
+/// A tuple or list operand of `*` that is not a 3-vector: its 4 numbers (x, y, z, w); a
+/// `ValueError` for another length, naming both lengths that `*` takes.
+fn quat_operand(o: &Bound<'_, PyAny>) -> PyResult<Quat<f64>> {
+    let n = o.len()?;
+    if n != 4 {
+        return Err(PyValueError::new_err(format!(
+            "other must have 3 components (a vector to rotate) or 4 (a quaternion \
+             (x, y, z, w)), got {n}"
+        )));
+    }
+    quat(o, "other")
+}
+
+/// The result of `q ∘ o` for `+` and `-`: `f` of the other operand's quaternion when it
+/// is a Quaternion or a tuple or list of 4 numbers, else `NotImplemented`.
+fn binary(
+    py: Python<'_>,
+    o: &Bound<'_, PyAny>,
+    f: impl FnOnce(Quat<f64>) -> Quat<f64>,
+) -> PyResult<Py<PyAny>> {
+    let q = if let Ok(q) = o.cast_exact::<PyQuaternion>() {
+        q.get().q
+    } else if let Some(a) = seq_operand::<4>(o, "a Quaternion or (x, y, z, w)")? {
+        Quat::from_array(a)
+    } else {
+        return Ok(py.NotImplemented());
+    };
+    Ok(Bound::new(py, w(f(q)))?.into_any().unbind())
 }
 
 /// Registers Quaternion (after Vector3: its `*` fast path needs both types).

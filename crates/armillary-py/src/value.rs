@@ -1,13 +1,15 @@
 //! The Python value-type protocol shared by every pyclass (`==`/`!=`, iteration, NumPy
-//! conversion, registration with the allocation of `value_alloc`), written once; and the
-//! switch that turns the two unsafe fast paths (`value_alloc`, `raw_slots`) off.
+//! conversion, `format()`, the read-only attributes, registration with the allocation of
+//! `value_alloc`), written once; and the switch that turns the two unsafe fast paths
+//! (`value_alloc`, `raw_slots`) off.
 
 use std::sync::OnceLock;
 
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::basic::CompareOp;
+use pyo3::exceptions::PyAttributeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyTuple};
+use pyo3::types::{PyBool, PyFloat, PyTuple};
 use pyo3::PyClass;
 
 /// The environment variable that turns both unsafe fast paths off (docs/fast-paths.md).
@@ -71,4 +73,61 @@ pub fn to_numpy<'py>(
         Some(d) => a.call_method1("astype", (d,)),
         None => Ok(a),
     }
+}
+
+/// `format(value, spec)` of a value type: `spec` applied to each component as to a float,
+/// inside the `Name(…)` of its `repr`: `format(Vector3(1.2345, 2, 3), ".2f")` is
+/// `"Vector3(1.23, 2.00, 3.00)"`. The caller gives `str(value)` for an empty spec.
+pub fn format_components(
+    py: Python<'_>,
+    type_name: &str,
+    data: &[f64],
+    spec: &str,
+) -> PyResult<String> {
+    let parts = format_each(py, data, spec)?;
+    Ok(format!("{type_name}({})", parts.join(", ")))
+}
+
+/// Each of `data` formatted with `spec` by `float.__format__` (its errors are Python's:
+/// `format(v, "d")` raises ValueError as `format(1.0, "d")` does).
+pub fn format_each(py: Python<'_>, data: &[f64], spec: &str) -> PyResult<Vec<String>> {
+    data.iter()
+        .map(|&x| {
+            PyFloat::new(py, x)
+                .call_method1(pyo3::intern!(py, "__format__"), (spec,))?
+                .extract::<String>()
+        })
+        .collect()
+}
+
+/// The `AttributeError` of `value.name = …` (`value` given) and `del value.name` (`None`):
+/// the values are immutable. For a component (one of `components`, e.g. `["x", "y", "z"]`)
+/// it names the copy that replaces Unity's `p.x = 5`: `p = p.with_x(5)`, with `var` as the
+/// variable's name (`"v"`, `"q"`).
+pub fn read_only(
+    type_name: &str,
+    var: &str,
+    name: &str,
+    value: Option<&Bound<'_, PyAny>>,
+    components: &[&str],
+) -> PyErr {
+    let what = format!("'{type_name}' object attribute '{name}'");
+    let Some(value) = value else {
+        return PyAttributeError::new_err(format!(
+            "{what} cannot be deleted ({type_name} is immutable)"
+        ));
+    };
+    if components.contains(&name) {
+        let arg = value
+            .repr()
+            .map(|r| r.to_string())
+            .unwrap_or_else(|_| "...".into());
+        return PyAttributeError::new_err(format!(
+            "{what} is read-only ({type_name} is immutable): use \
+             {var} = {var}.with_{name}({arg}), a copy with {name} = {arg}"
+        ));
+    }
+    PyAttributeError::new_err(format!(
+        "{what} is read-only ({type_name} is immutable: operations return new values)"
+    ))
 }

@@ -7,11 +7,13 @@ use pyo3::basic::CompareOp;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::args::{component, reject_nan, scalar_operand, vec3, Number};
+use crate::args::{component, reject_nan, scalar_operand, seq_operand, vec3, Number};
 
 /// A 3D vector (x, y, z) with Unity's `Vector3` semantics. Immutable: operations return new
-/// vectors. Methods called on the class take the vector as first argument, as Unity's
-/// statics do: ``Vector3.dot(a, b) == a.dot(b)``. See docs/conventions.md.
+/// vectors (`v.with_x(5)` for Unity's `v.x = 5`). Unhashable: `==` is Unity's tolerant
+/// equality, so equal vectors could not have equal hashes. Methods called on the class
+/// take the vector as first argument, as Unity's statics do:
+/// ``Vector3.dot(a, b) == a.dot(b)``. See docs/conventions.md.
 #[pyclass(module = "armillary", name = "Vector3", frozen)]
 #[derive(Clone, Copy)]
 pub struct PyVector3 {
@@ -249,11 +251,21 @@ impl PyVector3 {
         Ok(self.v.max_abs_diff(vec3(other, "other")?) <= atol)
     }
 
-    fn __add__(&self, o: PyRef<'_, Self>) -> Self {
-        w(self.v + o.v)
+    /// `v + other`: `other` a Vector3 or a tuple or list of 3 numbers.
+    fn __add__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| self.v + o)
     }
-    fn __sub__(&self, o: PyRef<'_, Self>) -> Self {
-        w(self.v - o.v)
+    /// `other + v` for a tuple or list `other`.
+    fn __radd__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| o + self.v)
+    }
+    /// `v - other`: `other` a Vector3 or a tuple or list of 3 numbers.
+    fn __sub__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| self.v - o)
+    }
+    /// `other - v` for a tuple or list `other`.
+    fn __rsub__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| o - self.v)
     }
     fn __neg__(&self) -> Self {
         w(-self.v)
@@ -304,6 +316,68 @@ impl PyVector3 {
     fn __repr__(&self) -> String {
         format!("Vector3({:?}, {:?}, {:?})", self.v.x, self.v.y, self.v.z)
     }
+    /// `format(v, spec)`, `f"{v:.2f}"`: the spec applied to each component,
+    /// `"Vector3(1.23, 2.00, 3.00)"`; an empty spec gives `str(v)`.
+    fn __format__(&self, py: Python<'_>, spec: &str) -> PyResult<String> {
+        if spec.is_empty() {
+            return Ok(self.__repr__());
+        }
+        crate::value::format_components(py, "Vector3", &self.v.to_array(), spec)
+    }
+    /// Unity's `v.x = 5` has no equivalent: the vector is immutable (`v = v.with_x(5)`).
+    fn __setattr__(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        Err(crate::value::read_only(
+            "Vector3",
+            "v",
+            name,
+            Some(value),
+            &COMPONENTS,
+        ))
+    }
+    fn __delattr__(&self, name: &str) -> PyResult<()> {
+        Err(crate::value::read_only(
+            "Vector3",
+            "v",
+            name,
+            None,
+            &COMPONENTS,
+        ))
+    }
+    /// A copy with `x` replaced: Unity's `p.x = 5` is `p = p.with_x(5)`. NaN raises ValueError.
+    fn with_x(&self, x: f64) -> PyResult<Self> {
+        reject_nan("Vector3", &["x"], &[x])?;
+        Ok(w(Vec3::new(x, self.v.y, self.v.z)))
+    }
+    /// A copy with `y` replaced (`p = p.with_y(5)`). NaN raises ValueError.
+    fn with_y(&self, y: f64) -> PyResult<Self> {
+        reject_nan("Vector3", &["y"], &[y])?;
+        Ok(w(Vec3::new(self.v.x, y, self.v.z)))
+    }
+    /// A copy with `z` replaced (`p = p.with_z(5)`). NaN raises ValueError.
+    fn with_z(&self, z: f64) -> PyResult<Self> {
+        reject_nan("Vector3", &["z"], &[z])?;
+        Ok(w(Vec3::new(self.v.x, self.v.y, z)))
+    }
+}
+
+/// The component names, for the message of `v.x = 5`.
+const COMPONENTS: [&str; 3] = ["x", "y", "z"];
+
+/// The result of `v ∘ o` for `+` and `-`: `f` of the other operand's vector when it is a
+/// Vector3 or a tuple or list of 3 numbers, else `NotImplemented`.
+fn binary(
+    py: Python<'_>,
+    o: &Bound<'_, PyAny>,
+    f: impl FnOnce(Vec3<f64>) -> Vec3<f64>,
+) -> PyResult<Py<PyAny>> {
+    let v = if let Ok(v) = o.cast_exact::<PyVector3>() {
+        v.get().v
+    } else if let Some(a) = seq_operand::<3>(o, "a Vector3")? {
+        Vec3::from_array(a)
+    } else {
+        return Ok(py.NotImplemented());
+    };
+    Ok(Bound::new(py, w(f(v)))?.into_any().unbind())
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -5,11 +5,12 @@ use pyo3::basic::CompareOp;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use crate::args::{component, reject_nan, scalar_operand, vec3, vec4, Number};
+use crate::args::{component, reject_nan, scalar_operand, seq_operand, vec3, vec4, Number};
 use crate::vector3::PyVector3;
 
 /// A 4D vector (x, y, z, w), Unity's `Vector4`, used for homogeneous coordinates: a point
-/// is (x, y, z, 1), a direction (x, y, z, 0). Immutable. See docs/conventions.md.
+/// is (x, y, z, 1), a direction (x, y, z, 0). Immutable (`v.with_w(1)` for Unity's
+/// `v.w = 1`); unhashable, as its `==` is Unity's tolerant equality. See docs/conventions.md.
 #[pyclass(module = "armillary", name = "Vector4", frozen)]
 #[derive(Clone, Copy)]
 pub struct PyVector4 {
@@ -153,11 +154,21 @@ impl PyVector4 {
         let d = self.v - vec4(other, "other")?;
         Ok(d.to_array().iter().all(|c| c.abs() <= atol))
     }
-    fn __add__(&self, o: PyRef<'_, Self>) -> Self {
-        w(self.v + o.v)
+    /// `v + other`: `other` a Vector4 or a tuple or list of 4 numbers.
+    fn __add__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| self.v + o)
     }
-    fn __sub__(&self, o: PyRef<'_, Self>) -> Self {
-        w(self.v - o.v)
+    /// `other + v` for a tuple or list `other`.
+    fn __radd__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| o + self.v)
+    }
+    /// `v - other`: `other` a Vector4 or a tuple or list of 4 numbers.
+    fn __sub__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| self.v - o)
+    }
+    /// `other - v` for a tuple or list `other`.
+    fn __rsub__(&self, py: Python<'_>, o: &Bound<'_, PyAny>) -> PyResult<Py<PyAny>> {
+        binary(py, o, |o| o - self.v)
     }
     fn __neg__(&self) -> Self {
         w(-self.v)
@@ -210,6 +221,73 @@ impl PyVector4 {
         let v = self.v;
         format!("Vector4({:?}, {:?}, {:?}, {:?})", v.x, v.y, v.z, v.w)
     }
+    /// `format(v, spec)`, `f"{v:.2f}"`: the spec applied to each component,
+    /// `"Vector4(1.00, 2.00, 3.00, 1.00)"`; an empty spec gives `str(v)`.
+    fn __format__(&self, py: Python<'_>, spec: &str) -> PyResult<String> {
+        if spec.is_empty() {
+            return Ok(self.__repr__());
+        }
+        crate::value::format_components(py, "Vector4", &self.v.to_array(), spec)
+    }
+    /// Unity's `v.x = 5` has no equivalent: the vector is immutable (`v = v.with_x(5)`).
+    fn __setattr__(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+        Err(crate::value::read_only(
+            "Vector4",
+            "v",
+            name,
+            Some(value),
+            &COMPONENTS,
+        ))
+    }
+    fn __delattr__(&self, name: &str) -> PyResult<()> {
+        Err(crate::value::read_only(
+            "Vector4",
+            "v",
+            name,
+            None,
+            &COMPONENTS,
+        ))
+    }
+    /// A copy with `x` replaced: Unity's `p.x = 5` is `p = p.with_x(5)`. NaN raises ValueError.
+    fn with_x(&self, x: f64) -> PyResult<Self> {
+        reject_nan("Vector4", &["x"], &[x])?;
+        Ok(w(Vec4::new(x, self.v.y, self.v.z, self.v.w)))
+    }
+    /// A copy with `y` replaced (`p = p.with_y(5)`). NaN raises ValueError.
+    fn with_y(&self, y: f64) -> PyResult<Self> {
+        reject_nan("Vector4", &["y"], &[y])?;
+        Ok(w(Vec4::new(self.v.x, y, self.v.z, self.v.w)))
+    }
+    /// A copy with `z` replaced (`p = p.with_z(5)`). NaN raises ValueError.
+    fn with_z(&self, z: f64) -> PyResult<Self> {
+        reject_nan("Vector4", &["z"], &[z])?;
+        Ok(w(Vec4::new(self.v.x, self.v.y, z, self.v.w)))
+    }
+    /// A copy with `w` replaced (`p = p.with_w(1)`). NaN raises ValueError.
+    fn with_w(&self, w: f64) -> PyResult<Self> {
+        reject_nan("Vector4", &["w"], &[w])?;
+        Ok(Self::wrap(Vec4::new(self.v.x, self.v.y, self.v.z, w)))
+    }
+}
+
+/// The component names, for the message of `v.x = 5`.
+const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
+
+/// The result of `v ∘ o` for `+` and `-`: `f` of the other operand's vector when it is a
+/// Vector4 or a tuple or list of 4 numbers, else `NotImplemented`.
+fn binary(
+    py: Python<'_>,
+    o: &Bound<'_, PyAny>,
+    f: impl FnOnce(Vec4<f64>) -> Vec4<f64>,
+) -> PyResult<Py<PyAny>> {
+    let v = if let Ok(v) = o.cast_exact::<PyVector4>() {
+        v.get().v
+    } else if let Some(a) = seq_operand::<4>(o, "a Vector4")? {
+        Vec4::from_array(a)
+    } else {
+        return Ok(py.NotImplemented());
+    };
+    Ok(Bound::new(py, w(f(v)))?.into_any().unbind())
 }
 
 impl PyVector4 {
