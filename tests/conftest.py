@@ -50,3 +50,34 @@ def same_rotation(p, q, atol: float = 1e-9) -> bool:
     """True when quaternions p and q are the same rotation (q or -q)."""
     a, b = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
     return bool(np.allclose(a, b, atol=atol, rtol=0) or np.allclose(a, -b, atol=atol, rtol=0))
+
+
+def check_unity_spellings(cls: type, sample: object) -> int:
+    """Every Unity spelling installed on ``cls`` (``armillary._snake_case``) raises an
+    AttributeError on the class and on ``sample``, naming an attribute that exists and that
+    the spelling maps to; none is listed by ``dir(sample)``. Returns how many there are."""
+    import re
+
+    from armillary._snake_case import _SnakeCaseHint, snake_case
+
+    spellings = [n for n, a in vars(cls).items() if isinstance(a, _SnakeCaseHint)]
+    for spelling in spellings:
+        for owner, what in ((cls, f"'{cls.__name__}'"), (sample, f"'{cls.__name__}' object")):
+            try:
+                getattr(owner, spelling)
+            except AttributeError as e:
+                m = re.fullmatch(
+                    re.escape(f"{what} has no attribute '{spelling}'; armillary uses snake_case: ")
+                    + re.escape(cls.__name__)
+                    + r"\.(\w+)",
+                    str(e),
+                )
+                assert m, str(e)
+                name = m.group(1)
+                assert snake_case(spelling) == name.lower()
+                getattr(owner, name)  # exists
+            else:
+                raise AssertionError(f"{cls.__name__}.{spelling} did not raise")
+        assert not hasattr(sample, spelling)
+    assert not set(spellings) & set(dir(sample))
+    return len(spellings)

@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from armillary import Matrix4x4, Quaternion, Vector3, Vector4
+from conftest import check_unity_spellings
 
 TOL = 1e-5  # docs/unity-semantics.md §0.3: printed vectors are rounded to 5-6 digits
 
@@ -554,6 +555,27 @@ def test_sequences_as_vector4_operands():
         m * (1, 1, math.nan, 1)  # noqa: B018
     with pytest.raises(TypeError):
         m * {1, 2, 3, 4}  # type: ignore[operator]  # noqa: B018
+
+
+def test_unity_spellings_name_the_snake_case_attribute():
+    m = Matrix4x4.trs((1, 2, 3), Quaternion.euler(0, 90, 0), (1, 1, 1))
+    with pytest.raises(
+        AttributeError,
+        match=r"^'Matrix4x4' has no attribute 'TRS'; armillary uses snake_case: Matrix4x4\.trs$",
+    ):
+        Matrix4x4.TRS  # type: ignore[attr-defined]  # noqa: B018
+    for spelling, name in [
+        ("SetTRS", "set_trs"),
+        ("ValidTRS", "valid_trs"),
+        ("MultiplyPoint3x4", "multiply_point3x4"),
+        ("Inverse3DAffine", "inverse3d_affine"),
+        ("isIdentity", "is_identity"),
+        ("lossyScale", "lossy_scale"),
+        ("GetColumn", "get_column"),
+    ]:
+        with pytest.raises(AttributeError, match=rf"snake_case: Matrix4x4\.{name}$"):
+            getattr(m, spelling)
+    assert check_unity_spellings(Matrix4x4, m) > 20
 
 
 # ---------------------------------------- bad input

@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation, Slerp
 
 from armillary import Quaternion, Vector3
-from conftest import close, same_rotation, unit_quats, vec3s
+from conftest import check_unity_spellings, close, same_rotation, unit_quats, vec3s
 
 Q, V = Quaternion, Vector3
 I = Q.identity  # noqa: E741
@@ -499,6 +499,34 @@ def test_bad_sequence_operands():
             RY90 * bad  # noqa: B018
         with pytest.raises(TypeError):
             RY90 - bad  # noqa: B018
+
+
+def test_unity_spellings_name_the_snake_case_attribute():
+    q = Q.euler(10, 20, 30)
+    with pytest.raises(
+        AttributeError,
+        match=r"^'Quaternion' has no attribute 'Euler'; armillary uses snake_case: "
+        r"Quaternion\.euler$",
+    ):
+        Q.Euler  # type: ignore[attr-defined]  # noqa: B018
+    with pytest.raises(
+        AttributeError,
+        match=r"^'Quaternion' object has no attribute 'eulerAngles'; armillary uses snake_case: "
+        r"Quaternion\.euler_angles$",
+    ):
+        q.eulerAngles  # type: ignore[attr-defined]  # noqa: B018
+    for spelling, name in [
+        ("AngleAxis", "angle_axis"),
+        ("LookRotation", "look_rotation"),
+        ("FromToRotation", "from_to_rotation"),
+        ("SlerpUnclamped", "slerp_unclamped"),
+        ("RotateTowards", "rotate_towards"),
+        ("ToAngleAxis", "to_angle_axis"),
+        ("Inverse", "inverse"),
+    ]:
+        with pytest.raises(AttributeError, match=rf"snake_case: Quaternion\.{name}$"):
+            getattr(q, spelling)
+    assert check_unity_spellings(Q, q) > 15
 
 
 def test_with_component_copies():

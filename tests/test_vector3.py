@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given
 
 from armillary import Vector3, Vector4
-from conftest import close, vec3s
+from conftest import check_unity_spellings, close, vec3s
 
 V = Vector3
 
@@ -201,6 +201,37 @@ def test_sequence_operands_equal_vector_operands_property(a, b):
     assert (va - list(b)).equals(va - vb) and (list(b) - va).equals(vb - va)
 
 
+def test_unity_spellings_name_the_snake_case_attribute():
+    v = V(1, 2, 3)
+    with pytest.raises(
+        AttributeError,
+        match=r"^'Vector3' has no attribute 'Lerp'; armillary uses snake_case: Vector3\.lerp$",
+    ):
+        V.Lerp  # type: ignore[attr-defined]  # noqa: B018
+    with pytest.raises(
+        AttributeError,
+        match=r"^'Vector3' object has no attribute 'sqrMagnitude'; armillary uses snake_case: "
+        r"Vector3\.sqr_magnitude$",
+    ):
+        v.sqrMagnitude  # type: ignore[attr-defined]  # noqa: B018
+    for spelling, name in [
+        ("Dot", "dot"),
+        ("ProjectOnPlane", "project_on_plane"),
+        ("OrthoNormalize", "ortho_normalize"),
+        ("kEpsilon", "K_EPSILON"),
+        ("positiveInfinity", "positive_infinity"),
+    ]:
+        with pytest.raises(AttributeError, match=rf"snake_case: Vector3\.{name}$"):
+            getattr(V, spelling)
+    assert getattr(V, "Lerp", None) is None and not hasattr(v, "sqrMagnitude")
+    # a name that is not the spelling of one of ours keeps Python's message
+    with pytest.raises(AttributeError) as e:
+        V.Foo  # type: ignore[attr-defined]  # noqa: B018
+    assert "snake_case" not in str(e.value)
+    assert check_unity_spellings(V, v) > 20
+    assert check_unity_spellings(Vector4, Vector4(1, 2, 3, 4)) > 10
+
+
 def test_with_component_copies():
     v = V(1, 2, 3)
     assert v.with_x(5).equals((5, 2, 3)) and v.with_y(5).equals((1, 5, 3))
@@ -304,3 +335,5 @@ def test_vector4_format_operands_copies():
         v.with_w(math.nan)
     with pytest.raises(AttributeError, match=r"use v = v\.with_w\(0\)"):
         v.w = 0  # type: ignore[misc]
+    with pytest.raises(AttributeError, match=r"snake_case: Vector4\.perspective_divide$"):
+        v.PerspectiveDivide  # type: ignore[attr-defined]  # noqa: B018

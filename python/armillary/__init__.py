@@ -8,7 +8,16 @@ all, so ``from armillary import euler_to_quat`` and ``armillary.rotations.euler_
 are the same function.
 """
 
-from armillary import batch, interop, interpolation, primitives, profiles, rotations, scenes
+from armillary import (
+    _snake_case,
+    batch,
+    interop,
+    interpolation,
+    primitives,
+    profiles,
+    rotations,
+    scenes,
+)
 from armillary._core import (
     Decomposition,
     FrameChange,
@@ -23,6 +32,11 @@ from armillary.interpolation import *  # noqa: F403  (names listed in interpolat
 from armillary.rotation import Rotation, RotationSpline, Slerp
 from armillary.rotations import *  # noqa: F403  (names listed in rotations.__all__)
 from armillary.scene import Behaviour, GameObject, Scene, Space, Transform
+
+# Unity's spellings (Quaternion.Euler, v.sqrMagnitude) raise an AttributeError naming ours.
+for _cls in (Vector3, Vector4, Quaternion, Matrix4x4):
+    _snake_case.install(_cls)
+del _cls
 
 __all__ = [
     "Behaviour",

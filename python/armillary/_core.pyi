@@ -39,7 +39,8 @@ class Vector3:
 
     Immutable: operations return new vectors, and ``v = v.with_x(5)`` stands for Unity's
     ``v.x = 5``. Unhashable: ``==`` is Unity's tolerant equality (``|a - b|² < 1e-10``), so
-    two equal vectors could not be given equal hashes (docs/conventions.md).
+    two equal vectors could not be given equal hashes (docs/conventions.md). Unity's
+    spellings (``Vector3.Lerp``, ``v.sqrMagnitude``) raise an AttributeError naming ours.
     """
 
     __hash__: ClassVar[None]  # type: ignore[assignment]
@@ -217,7 +218,8 @@ class Quaternion:
 
     Immutable (``q = q.with_w(...)`` for Unity's ``q.w = ...``) and unhashable: ``==`` is
     Unity's tolerant ``dot > 1 - 1e-6``, so equal quaternions could not have equal hashes
-    (docs/conventions.md).
+    (docs/conventions.md). Unity's spellings (``Quaternion.Euler``, ``q.eulerAngles``) raise
+    an AttributeError naming ours.
     """
 
     __hash__: ClassVar[None]  # type: ignore[assignment]
@@ -311,7 +313,8 @@ class Matrix4x4:
 
     See docs/conventions.md. ``m[row, col]`` and ``m[row + 4*col]``; unlike Unity, a row
     or column outside 0..3 raises IndexError instead of aliasing another element.
-    Unhashable, as its ``==`` is Unity's tolerant equality.
+    Unhashable, as its ``==`` is Unity's tolerant equality; Unity's spellings
+    (``Matrix4x4.TRS``, ``m.isIdentity``) raise an AttributeError naming ours.
     """
 
     __hash__: ClassVar[None]  # type: ignore[assignment]
