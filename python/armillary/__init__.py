@@ -18,6 +18,7 @@ module names (``armillary.rotations``, ``armillary.rotation``, ``armillary.scene
 
 from armillary import (
     _deprecated,
+    _snake_case,
     batch,
     conversions,
     interop,
@@ -59,6 +60,11 @@ from armillary.conversions import (
 from armillary.interpolation import *  # noqa: F403  (names listed in interpolation.__all__)
 from armillary.scene import Behaviour, GameObject, Scene, Space, Transform
 from armillary.scipy_transform import Rotation, RotationSpline, Slerp
+
+# Unity's spellings (Quaternion.Euler, v.sqrMagnitude) raise an AttributeError naming ours.
+for _cls in (Vector3, Vector4, Quaternion, Matrix4x4):
+    _snake_case.install(_cls)
+del _cls
 
 __all__ = [
     "Behaviour",

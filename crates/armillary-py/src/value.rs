@@ -1,14 +1,33 @@
 //! The Python value-type protocol shared by every pyclass (`==`/`!=`, iteration, NumPy
-//! conversion, registration with the allocation of `value_alloc`), written once.
+//! conversion, `format()`, the read-only attributes, registration with the allocation of
+//! `value_alloc`), written once; and the switch that turns the two unsafe fast paths
+//! (`value_alloc`, `raw_slots`) off.
+
+use std::sync::OnceLock;
 
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::basic::CompareOp;
+use pyo3::exceptions::PyAttributeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyTuple};
+use pyo3::types::{PyBool, PyFloat, PyTuple};
 use pyo3::PyClass;
 
+/// The environment variable that turns both unsafe fast paths off (docs/fast-paths.md).
+pub const SAFE_SLOTS_VAR: &str = "ARMILLARY_SAFE_SLOTS";
+
+/// Whether the fast paths are off: [`SAFE_SLOTS_VAR`] is set to anything but `""` or `"0"`
+/// in the environment of the process when the extension is imported (read once; exposed
+/// as `_core._safe_slots`). Then no value class gets `value_alloc`'s allocation and
+/// Quaternion keeps PyO3's own `nb_multiply`: every object is made, freed and multiplied
+/// by PyO3's generated code alone, the reference the fast paths are tested against.
+pub fn safe_slots() -> bool {
+    static SAFE: OnceLock<bool> = OnceLock::new();
+    *SAFE
+        .get_or_init(|| std::env::var_os(SAFE_SLOTS_VAR).is_some_and(|v| !v.is_empty() && v != "0"))
+}
+
 /// Adds the value class `T` (Vector3, Quaternion, …) to `m`, its objects allocated and
-/// freed outside the cycle collector (`value_alloc`).
+/// freed outside the cycle collector (`value_alloc`), unless [`safe_slots`].
 ///
 /// `T` must hold no `Py<…>` (it could then be in a cycle), nothing to drop (checked at
 /// compile time) and must not be subclassable (a Python subclass instance has a
@@ -17,6 +36,9 @@ use pyo3::PyClass;
 pub fn add_value_class<T: PyClass>(m: &Bound<'_, PyModule>) -> PyResult<()> {
     const { assert!(!core::mem::needs_drop::<T>()) };
     m.add_class::<T>()?;
+    if safe_slots() {
+        return Ok(());
+    }
     let ty = m.py().get_type::<T>();
     // SAFETY: `T`'s contract above; the type was just added, so no instance has been made
     // by its `tp_alloc` yet.
@@ -51,4 +73,61 @@ pub fn to_numpy<'py>(
         Some(d) => a.call_method1("astype", (d,)),
         None => Ok(a),
     }
+}
+
+/// `format(value, spec)` of a value type: `spec` applied to each component as to a float,
+/// inside the `Name(…)` of its `repr`: `format(Vector3(1.2345, 2, 3), ".2f")` is
+/// `"Vector3(1.23, 2.00, 3.00)"`. The caller gives `str(value)` for an empty spec.
+pub fn format_components(
+    py: Python<'_>,
+    type_name: &str,
+    data: &[f64],
+    spec: &str,
+) -> PyResult<String> {
+    let parts = format_each(py, data, spec)?;
+    Ok(format!("{type_name}({})", parts.join(", ")))
+}
+
+/// Each of `data` formatted with `spec` by `float.__format__` (its errors are Python's:
+/// `format(v, "d")` raises ValueError as `format(1.0, "d")` does).
+pub fn format_each(py: Python<'_>, data: &[f64], spec: &str) -> PyResult<Vec<String>> {
+    data.iter()
+        .map(|&x| {
+            PyFloat::new(py, x)
+                .call_method1(pyo3::intern!(py, "__format__"), (spec,))?
+                .extract::<String>()
+        })
+        .collect()
+}
+
+/// The `AttributeError` of `value.name = …` (`value` given) and `del value.name` (`None`):
+/// the values are immutable. For a component (one of `components`, e.g. `["x", "y", "z"]`)
+/// it names the copy that replaces Unity's `p.x = 5`: `p = p.with_x(5)`, with `var` as the
+/// variable's name (`"v"`, `"q"`).
+pub fn read_only(
+    type_name: &str,
+    var: &str,
+    name: &str,
+    value: Option<&Bound<'_, PyAny>>,
+    components: &[&str],
+) -> PyErr {
+    let what = format!("'{type_name}' object attribute '{name}'");
+    let Some(value) = value else {
+        return PyAttributeError::new_err(format!(
+            "{what} cannot be deleted ({type_name} is immutable)"
+        ));
+    };
+    if components.contains(&name) {
+        let arg = value
+            .repr()
+            .map(|r| r.to_string())
+            .unwrap_or_else(|_| "...".into());
+        return PyAttributeError::new_err(format!(
+            "{what} is read-only ({type_name} is immutable): use \
+             {var} = {var}.with_{name}({arg}), a copy with {name} = {arg}"
+        ));
+    }
+    PyAttributeError::new_err(format!(
+        "{what} is read-only ({type_name} is immutable: operations return new values)"
+    ))
 }
