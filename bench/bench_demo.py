@@ -144,6 +144,7 @@ async def _round(url: str, pid: int, n: int, seconds: float, warmup: float) -> d
         "cores": (cpu1 - cpu0) / (wall1 - wall0),
         "rss": rss,
         "errors": sum(len(c.errors) for c in clients),
+        "first_error": next((e for c in clients for e in c.errors), ""),
         "kib_per_s": sum(c.bytes for c in clients) / 1024.0 / (wall1 - t0) / n,
     }
 
@@ -191,6 +192,8 @@ def main(argv: list[str] | None = None) -> None:
                 f"| {r['errors']} |",
                 flush=True,
             )
+            if r["first_error"]:
+                print(f"  first client error: {r['first_error'][:300]}", flush=True)
     finally:
         server.terminate()
         try:

@@ -160,6 +160,7 @@ def test_unity_semantics_citations_name_sections_of_the_page() -> None:
 _TESTED_AS = {
     "__init__": "init",
     "_deprecated": "deprecated",
+    "_snake_case": "snake_case",
     "rotations": "deprecated",
     "rotation": "deprecated",
     "scenes": "deprecated",

@@ -113,12 +113,13 @@ def test_demo_scene_objects_sit_at_the_converted_poses():
         sv = SceneView(server)
         for name in ("Cube", "Sphere", "Capsule", "Plane"):
             t = sv.object(name).transform
-            mesh = sv.meshes[name]
-            assert np.allclose(mesh.position, frames.point(t.position), atol=1e-6)
+            node = sv.gizmos[name]  # the object's frame: the mesh and its axes are children
+            assert np.allclose(node.position, frames.point(t.position), atol=1e-6)
             w = frames.wxyz(t.rotation)
-            assert abs(abs(float(np.dot(mesh.wxyz, w))) - 1) < 1e-6
+            assert abs(abs(float(np.dot(node.wxyz, w))) - 1) < 1e-6
+            assert np.allclose(sv.meshes[name].scale, tuple(t.lossy_scale), atol=1e-9)
         # the Sphere is the Cube's child at local (1, 0, 0): world (6, 1, 0) at t = 0
-        assert np.allclose(sv.meshes["Sphere"].position, [6, 1, 0], atol=1e-6)
+        assert np.allclose(sv.gizmos["Sphere"].position, [6, 1, 0], atol=1e-6)
     finally:
         server.stop()
 

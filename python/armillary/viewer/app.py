@@ -16,6 +16,9 @@ Examples
 
 from __future__ import annotations
 
+import ctypes
+import gc
+import sys
 import threading
 import time
 import warnings
@@ -25,7 +28,7 @@ import viser
 
 from armillary.viewer.client_view import LABS, ClientView
 
-__all__ = ["LABS", "DemoApp"]
+__all__ = ["LABS", "DemoApp", "release_free_memory"]
 
 
 class DemoApp:
@@ -66,6 +69,7 @@ class DemoApp:
         self._views_lock = threading.Lock()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
+        self._release_timer: threading.Timer | None = None
         self.errors = 0
 
         @self.server.on_client_connect
@@ -78,6 +82,7 @@ class DemoApp:
         def _(client: Any) -> None:
             with self._views_lock:
                 self.views.pop(client.client_id, None)
+            self._release_soon()
 
         if start:
             self.start()
@@ -117,19 +122,42 @@ class DemoApp:
                         print(f"armillary demo: animation error in tab {cid}: {e!r}")
 
     def _loop(self) -> None:
-        # a fixed-rate clock: the wait shrinks by the time the ticks took, so the rate
-        # stays at fps while the work fits in a period (and degrades gracefully after)
+        # A fixed-rate clock: the wait shrinks by the time the ticks took, so the rate stays
+        # at fps while the work fits in a period. Past that (many tabs on a small machine)
+        # the thread still waits half as long as it worked: the frames it queued are sent
+        # by viser's event loop, which needs the interpreter too, and a loop that never
+        # waits would starve it (every tab's updates then collapse to a few per second).
+        # So the frame rate degrades evenly across the tabs instead.
         period = 1.0 / self.fps
         last = time.perf_counter()
         deadline = last + period
-        while not self._stop.wait(max(0.0, deadline - time.perf_counter())):
+        wait = period
+        while not self._stop.wait(wait):
             now = time.perf_counter()
-            deadline = max(deadline + period, now)
             try:
                 self.tick(min(now - last, 0.25))
             except Exception as e:  # keep serving
                 print(f"armillary demo: animation error: {e!r}")
             last = now
+            done = time.perf_counter()
+            deadline = max(deadline + period, now)
+            wait = max(deadline - done, 0.5 * (done - now))
+
+    def _release_soon(self) -> None:
+        """After tabs leave, collect their demos and give freed memory back to the system
+        (once per second at most, so that a class leaving at once costs one pass)."""
+        with self._views_lock:
+            if self._release_timer is not None:
+                return
+            self._release_timer = threading.Timer(1.0, self._release)
+            self._release_timer.daemon = True
+            self._release_timer.start()
+
+    def _release(self) -> None:
+        with self._views_lock:
+            self._release_timer = None
+        gc.collect()
+        release_free_memory()
 
     def start(self) -> None:
         """Start the animation thread (idempotent)."""
@@ -149,6 +177,23 @@ class DemoApp:
         if self._thread is not None:
             self._thread.join(timeout=2.0)
         self.server.stop()
+
+
+def release_free_memory() -> bool:
+    """Give memory that Python has freed back to the system (glibc's ``malloc_trim``).
+
+    A demo's objects are freed when its tab leaves, but the C allocator keeps the pages
+    for reuse, so the process's resident size would stay at its peak. Returns whether
+    the call was made (False where glibc is not the allocator).
+    """
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+        libc.malloc_trim(0)
+    except (OSError, AttributeError):
+        return False
+    return True
 
 
 def _free_port(host: str) -> int:

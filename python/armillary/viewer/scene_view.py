@@ -12,13 +12,14 @@ Euler), scale and both matrices, in Unity's numbers.
 
 from __future__ import annotations
 
+import math
 import threading
 from typing import Any
 
 import numpy as np
 
 from armillary import primitives
-from armillary._core import Matrix4x4
+from armillary._core import Matrix4x4, Quaternion, Vector3
 from armillary.cli_convert import fmt_matrix, fmt_vec
 from armillary.scene import GameObject, Scene, lecture
 from armillary.viewer import _widgets, frames
@@ -86,16 +87,22 @@ class SceneView:
         self.selected = "Cube"
         self._readout_clock = 0.0
         self._sent = _widgets.PoseCache()
+        self._world: dict[str, tuple[float, ...]] = {}  # the world matrices last drawn
         sc = target.scene
         self.node = sc.add_frame(root, show_axes=False)
         self.meshes: dict[str, Any] = {}
         self.outlines: dict[str, Any] = {}
         self.gizmos: dict[str, Any] = {}
         self.labels: dict[str, Any] = {}
+        self.axes: dict[str, list[Any]] = {}
         for obj in self.scene.objects:
             name = obj.name
             kind = obj.primitive or "cube"
-            path = f"{root}/objects/{name}"
+            # one frame per object carries its position and rotation; the mesh (with the
+            # scale) and the axes are its children, so that a moving object costs one or
+            # two messages per frame and tab, not four
+            g = sc.add_frame(f"{root}/frames/{name}", show_axes=False)
+            path = f"{root}/frames/{name}/mesh"
             mesh = primitives.mesh(kind)
             self.meshes[name] = _widgets.add_object(
                 sc, path, mesh, COLOURS.get(kind, (200, 200, 200))
@@ -107,13 +114,20 @@ class SceneView:
             self.outlines[name] = _widgets.add_object(
                 sc, f"{path}/outline", grown, _OUTLINE, wireframe=True, visible=False
             )
-            g = sc.add_frame(f"{root}/frames/{name}", show_axes=False)
             length = _GIZMO_LENGTH.get(name, 0.9)
-            _widgets.add_unity_axes(sc, f"{root}/frames/{name}/axes", length=length, thickness=0.04)
+            self.axes[name] = [
+                _widgets.add_unity_axes(
+                    sc, f"{root}/frames/{name}/axes", length=length, thickness=0.04
+                )
+            ]
             if name == "Plane":  # the Plane's frame is the world's: label its axes
                 for i, tip in enumerate(frames.points(np.eye(3) * (length + 0.25))):
-                    sc.add_label(f"{root}/frames/{name}/axis_{i}", "+" + "XYZ"[i], position=tip)
+                    self.axes[name].append(
+                        sc.add_label(f"{root}/frames/{name}/axis_{i}", "+" + "XYZ"[i], position=tip)
+                    )
             offset = LABEL_OFFSETS.get(name, (0.0, 0.0, 0.0))
+            # the name is a node of its own, moved every frame: viser draws labels as page
+            # elements that do not follow a moving parent node
             self.labels[name] = sc.add_label(
                 f"{root}/labels/{name}", name, position=frames.point(offset)
             )
@@ -130,24 +144,29 @@ class SceneView:
                 section_size=5.0,
                 position=(0.0, 0.01, 0.0),
             )
-        # one bridge per child: three unit segments placed by pose and scale every frame
-        # (moving a node is cheap; replacing line geometry every frame made it lag behind)
-        self.links = sc.add_frame(f"{root}/frames/links", show_axes=False)
+        # one bridge per child: three unit segments, children of the two objects' frames
+        # (the legs turned back upright, the span turned toward the child), placed by pose
+        # and scale: moving nodes is cheap, and replacing line geometry every frame made the
+        # link lag behind; while the Sphere orbits, only two of the values change per frame
         self.link_parts: dict[str, list[Any]] = {}
         unit = {
             "up": [[0.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
             "across": [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]],
         }
         for obj in self.scene.objects:
-            if obj.transform.parent is not None:
+            t = obj.transform
+            if t.parent is not None:
+                owners = (t.parent.name, t.parent.name, obj.name)
                 self.link_parts[obj.name] = [
                     sc.add_line_segments(
-                        f"{root}/frames/links/{obj.name}/{part}",
+                        f"{root}/frames/{owner}/link_{obj.name}_{part}",
                         np.asarray([unit[kind]], dtype=np.float32),
                         _LINK,
                         thickness=0.06,
                     )
-                    for part, kind in (("parent", "up"), ("across", "across"), ("child", "up"))
+                    for owner, (part, kind) in zip(
+                        owners, (("parent", "up"), ("across", "across"), ("child", "up"))
+                    )
                 ]
         self._build_gui()
         self.select(self.selected)
@@ -196,9 +215,12 @@ class SceneView:
 
         @self.g_frames.on_update
         def _(_e: Any) -> None:
-            for g in self.gizmos.values():
-                g.visible = bool(self.g_frames.value)
-            self.links.visible = bool(self.g_frames.value)
+            for handles in self.axes.values():
+                for h in handles:
+                    h.visible = bool(self.g_frames.value)
+            for parts in self.link_parts.values():
+                for h in parts:
+                    h.visible = bool(self.g_frames.value)
 
         @self.g_select.on_update
         def _(_e: Any) -> None:
@@ -243,21 +265,26 @@ class SceneView:
         """Place every mesh and gizmo at its current world pose."""
         with self.lock, self.target.atomic():
             put = self._sent.set
+            moved = set()
             for obj in self.scene.objects:
                 t = obj.transform
-                pose = frames.pose(t.local_to_world_matrix)
+                world = t.local_to_world_matrix
+                key = tuple(float(c) for c in np.asarray(world).ravel())  # unmoved: skipped
+                if self._world.get(obj.name) == key:
+                    continue
+                self._world[obj.name] = key
+                moved.add(obj.name)
+                pose = frames.pose(world)
                 m, g = self.meshes[obj.name], self.gizmos[obj.name]
-                put(m, "position", pose.position)
-                put(m, "wxyz", pose.wxyz)
-                put(m, "scale", pose.scale)
                 put(g, "position", pose.position)
                 put(g, "wxyz", pose.wxyz)
+                put(m, "scale", pose.scale)
                 offset = LABEL_OFFSETS.get(obj.name, (0.0, 0.0, 0.0))
                 put(self.labels[obj.name], "position", frames.point(np.add(t.position, offset)))
             for name, parts in self.link_parts.items():
                 t = self.object(name).transform
-                if t.parent is not None:  # links exist for children only
-                    place_link(parts, t.parent.position, t.position, put)
+                if t.parent is not None and (name in moved or t.parent.name in moved):
+                    place_link(parts, t.parent, t, put)
             if force_readouts:
                 self.update_readouts()
 
@@ -306,21 +333,44 @@ def parent_link(parent: Any, child: Any) -> list[list[Any]]:
     return [[p, p_up], [p_up, c_up], [c_up, c]]
 
 
+def _turn(q: Quaternion) -> tuple[float, float, float, float]:
+    """A viewer quaternion as viser's ``(w, x, y, z)``, rounded so that a pose that did not
+    change compares equal (the PoseCache then sends nothing)."""
+    return tuple(round(c, 9) + 0.0 for c in (q.w, q.x, q.y, q.z))  # type: ignore[return-value]
+
+
 def place_link(parts: list[Any], parent: Any, child: Any, put: Any = setattr) -> None:
-    """Pose the three unit segments of a link (up along +Y, across along +X) so that they
-    draw :func:`parent_link` (viewer frame: a turn about +Y and a scale per segment).
-    ``put(handle, name, value)`` sets a property (default ``setattr``; the lab passes
-    its :class:`~armillary.viewer._widgets.PoseCache`)."""
-    for handle, (a, b) in zip(parts, parent_link(parent, child)):
-        a, b = frames.point(a), frames.point(b)
-        d = b - a
-        length = float(np.linalg.norm(d))
-        if abs(d[1]) > 1e-12 or length == 0.0:  # a vertical leg, from its lower end up
-            put(handle, "position", a if d[1] >= 0 else b)
-            put(handle, "wxyz", (1.0, 0.0, 0.0, 0.0))
-            put(handle, "scale", (1.0, max(length, 1e-6), 1.0))
-        else:  # the bridge: +X turned about +Y onto d (viewer frame, right-handed)
-            angle = np.arctan2(-d[2], d[0])
-            put(handle, "position", a)
-            put(handle, "wxyz", (np.cos(angle / 2), 0.0, np.sin(angle / 2), 0.0))
-            put(handle, "scale", (length, 1.0, 1.0))
+    """Pose the three unit segments of a link so that they draw :func:`parent_link`.
+
+    ``parts`` are line segments along +Y (the legs) and +X (the span): the parent's leg
+    and the span are children of the parent's frame, the child's leg of the child's. All
+    in the viewer's frame: each leg is turned back by its object's rotation (so it stands
+    upright) and scaled to its height; the span is placed at the parent's leg top, turned
+    toward the child's and scaled to the distance. ``parent`` and ``child`` are the two
+    transforms (Unity); ``put(handle, name, value)`` sets a property (the lab passes its
+    :class:`~armillary.viewer._widgets.PoseCache`).
+    """
+    p, c = parent.position, child.position
+    top = max(p.y, c.y) + LINK_HEIGHT  # as parent_link; heights are the same in both
+    # frames (the mirror never touches +Y, the up direction of both)
+    d = frames.point((c.x - p.x, 0.0, c.z - p.z))  # the span, viewer frame
+    qp = _viewer_rotation(parent)
+    qc = _viewer_rotation(child)
+    back_p = qp.inverse()
+    leg_p, span, leg_c = parts
+    put(leg_p, "wxyz", _turn(back_p))
+    put(leg_p, "scale", (1.0, round(top - p.y, 9), 1.0))
+    put(leg_c, "wxyz", _turn(qc.inverse()))
+    put(leg_c, "scale", (1.0, round(top - c.y, 9), 1.0))
+    angle = math.atan2(-float(d[2]), float(d[0]))  # +X turned about +Y onto d
+    towards = Quaternion(0.0, math.sin(angle / 2), 0.0, math.cos(angle / 2))
+    local_top = back_p * Vector3(0.0, top - p.y, 0.0)
+    put(span, "position", tuple(round(v, 9) + 0.0 for v in local_top))
+    put(span, "wxyz", _turn(back_p * towards))
+    put(span, "scale", (round(math.hypot(float(d[0]), float(d[2])), 9), 1.0, 1.0))
+
+
+def _viewer_rotation(t: Any) -> Quaternion:
+    """A transform's world rotation in the viewer's frame, as a core quaternion."""
+    w, x, y, z = frames.wxyz(t.rotation)
+    return Quaternion(x, y, z, w)
