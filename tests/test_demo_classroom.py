@@ -83,11 +83,11 @@ def test_a_tab_that_leaves_mid_update_leaves_the_others_running(browser, demo, c
     ctx_a, a, view_a = open_tab(browser, demo)
     ctxs = [open_tab(browser, demo)]
     try:
-        ids = [v.client.client_id for _, _, v in ctxs]
-        for _, pg, _ in ctxs:
-            show_lab(pg, "Interpolation")  # animating labs, updated every frame
-        for ctx, _, _ in ctxs:
-            ctx.close()  # gone in the middle of the animation
+        ids = [t[2].client.client_id for t in ctxs]
+        for t in ctxs:
+            show_lab(t[1], "Interpolation")  # animating labs, updated every frame
+        for t in ctxs:
+            t[0].close()  # gone in the middle of the animation
         poll(lambda: not any(i in demo.views for i in ids))
         t = view_a.labs["Scene"].scene.time
         poll(lambda: view_a.labs["Scene"].scene.time > t + 0.5)

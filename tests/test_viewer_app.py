@@ -1,0 +1,100 @@
+"""armillary.viewer.app: a demo per connection, dropped and freed when the tab leaves.
+
+Real websocket connections that speak viser's protocol as a browser tab does (the
+versioned subprotocol, then a first camera message, after which viser counts the client
+as connected); no browser is needed. The browser tests are test_viewer_demo_browser.py
+and test_demo_classroom.py.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import gc
+import time
+import weakref
+
+import pytest
+
+viser = pytest.importorskip("viser")
+msgspec = pytest.importorskip("msgspec")
+websockets = pytest.importorskip("websockets")
+
+from armillary.viewer.app import DemoApp, release_free_memory  # noqa: E402
+from armillary.viewer.client_view import ClientView  # noqa: E402
+
+CAMERA = {
+    "type": "ViewerCameraMessage",
+    "wxyz": (1.0, 0.0, 0.0, 0.0),
+    "position": (0.0, 0.0, -10.0),
+    "fov": 1.3,
+    "near": 0.01,
+    "far": 1000.0,
+    "image_height": 800,
+    "image_width": 1280,
+    "look_at": (0.0, 0.0, 0.0),
+    "up_direction": (0.0, 1.0, 0.0),
+}
+
+
+def _wait(fn, timeout=20.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if fn():
+            return True
+        time.sleep(0.05)
+    return False
+
+
+async def _tabs(url: str, n: int, connected) -> int:
+    """Open n tabs, wait until the server built a demo for each, receive frames, leave."""
+    frames = 0
+    async with websockets.connect(
+        url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None
+    ) as first:
+        others = [
+            await websockets.connect(
+                url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None
+            )
+            for _ in range(n - 1)
+        ]
+        try:
+            for ws in (first, *others):
+                await ws.send(msgspec.msgpack.encode(CAMERA))
+            end = time.monotonic() + 20.0
+            while not connected() and time.monotonic() < end:
+                await asyncio.sleep(0.05)
+            for ws in (first, *others):
+                for _ in range(3):
+                    await asyncio.wait_for(ws.recv(), 10.0)
+                    frames += 1
+        finally:
+            for ws in others:
+                await ws.close()
+    return frames
+
+
+def test_each_connection_gets_its_own_demo_and_leaving_frees_it():
+    app = DemoApp(port=0)
+    try:
+        url = app.url.replace("http://", "ws://")
+        refs: list[weakref.ref[ClientView]] = []
+
+        def connected() -> bool:
+            if len(app.views) < 3:
+                return False
+            refs[:] = [weakref.ref(v) for v in app.views.values()]
+            return True
+
+        frames = asyncio.run(_tabs(url, 3, connected))
+        assert frames == 9  # every tab was sent its frames
+        assert len(refs) == 3 and len({id(r()) for r in refs}) == 3  # three demos
+        assert _wait(lambda: not app.views)  # dropped on disconnect
+        assert _wait(lambda: gc.collect() is not None and all(r() is None for r in refs))
+        assert app.errors == 0
+    finally:
+        app.stop()
+
+
+def test_release_free_memory_is_safe_to_call():
+    assert release_free_memory() in (True, False)
+    assert release_free_memory() in (True, False)  # twice: idempotent
