@@ -359,7 +359,7 @@ def read_rows(path: str | Path, kind: str) -> tuple[npt.NDArray[np.float64], lis
             except ConvertError as e:
                 raise ConvertError(f"{path}: line {n}: {e}") from None
             if len(vals) not in counts or (width is not None and len(vals) != width):
-                want = width if width is not None else " or ".join(str(c) for c in counts)
+                want = str(width) if width is not None else " or ".join(str(c) for c in counts)
                 raise ConvertError(
                     f"{path}: line {n}: {kind} needs {want} numbers, got {len(vals)}"
                 )
@@ -446,10 +446,10 @@ def _batch_quats(kind: str, a: npt.NDArray[np.float64], seq: str, order: str, de
 
 def _batch_outputs(
     q: npt.NDArray[np.float64], outputs: Sequence[str], seq: str, degrees: bool
-) -> list[npt.NDArray[np.float64]]:
+) -> list[npt.NDArray[np.floating[Any]]]:
     """The output columns (each (n, k)) of quaternions ``q``, by the batch kernels."""
     n = len(q)
-    cols: list[npt.NDArray[np.float64]] = []
+    cols: list[npt.NDArray[np.floating[Any]]] = []
     for name in outputs:
         if name == "quat":
             cols.append(q)

@@ -27,7 +27,9 @@ Python makes the geometry easy to read and to change, and nothing in the core ne
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -102,7 +104,9 @@ def cube(size: float = 1.0) -> Mesh:
     -------
     Mesh
     """
-    verts, norms, tris = [], [], []
+    verts: list[npt.NDArray[np.float64]] = []
+    norms: list[npt.NDArray[np.float64]] = []
+    tris: list[Any] = []
     h = size / 2
     # (normal, u, v) with u x v = normal (component cross product)
     faces = [
@@ -113,8 +117,8 @@ def cube(size: float = 1.0) -> Mesh:
         ((0, 0, 1), (1, 0, 0), (0, 1, 0)),
         ((0, 0, -1), (0, 1, 0), (1, 0, 0)),
     ]
-    for n, u, w in faces:
-        n, u, w = (np.asarray(a, dtype=float) for a in (n, u, w))
+    for face in faces:
+        n, u, w = (np.asarray(a, dtype=float) for a in face)
         base = len(verts)
         for su, sw in ((-1, -1), (1, -1), (-1, 1), (1, 1)):  # p00, p10, p01, p11
             verts.append(h * (n + su * u + sw * w))
@@ -189,7 +193,12 @@ def capsule(segments: int = 24, cap_rings: int = 8) -> Mesh:
 
 def mesh(kind: str) -> Mesh:
     """The default mesh of a primitive kind ("plane", "cube", "sphere", "capsule")."""
-    makers = {"plane": plane, "cube": cube, "sphere": sphere, "capsule": capsule}
+    makers: dict[str, Callable[[], Mesh]] = {
+        "plane": plane,
+        "cube": cube,
+        "sphere": sphere,
+        "capsule": capsule,
+    }
     try:
         return makers[kind.lower()]()
     except KeyError:

@@ -55,7 +55,7 @@ from armillary import _core, batch
 
 __all__ = ["Rotation", "RotationSpline", "Slerp"]
 
-Array = npt.NDArray[np.float64]
+Array = npt.NDArray[np.floating[Any]]  # float64 in practice; batch is typed for both widths
 
 
 def _f64(x: Any) -> np.ndarray:
@@ -91,7 +91,7 @@ def _normalized(q: np.ndarray) -> np.ndarray:
         return q.copy()
     if not s.min() > 0:  # zero or NaN (min propagates NaN), as scipy
         raise ValueError("Found zero norm quaternions in `quat`.")
-    out = np.empty(q.shape)
+    out: Array = np.empty(q.shape)
     if _core.batch_quat_normalize(q, out) is None:  # e.g. a misaligned view: the general path
         out = batch.quat_normalize(q)
     if s.max() == np.inf:
@@ -485,7 +485,7 @@ class Rotation:
                 f"Expected `angles` to match number of axes, got {an.shape} angles "
                 f"and {ax.shape} axes."
             )
-        q = np.zeros(an.shape[:-1] + (4,))
+        q: Array = np.zeros(an.shape[:-1] + (4,))
         q[..., 3] = 1
         for i in range(k):
             qi = batch.rotvec_to_quat(an[..., i, None] * ax[..., i, :])
@@ -764,6 +764,7 @@ class Rotation:
             raise ValueError("Consecutive axes must be orthogonal.")
         shape = np.broadcast_shapes(ax.shape[:-2], q.shape[:-1])
         qb = np.ascontiguousarray(np.broadcast_to(q, shape + (4,))).reshape(-1, 4)
+        axb: npt.NDArray[Any]
         if ax.ndim == 2:
             axb = np.ascontiguousarray(ax).reshape(9)
         else:
@@ -1154,7 +1155,7 @@ class RotationSpline:
         """scipy's ``PPoly`` of each segment's rotation vector (the cubic relative to the
         segment's first key), as scipy's attribute, built on first read; requires scipy."""
         try:
-            from scipy.interpolate import PPoly
+            from scipy.interpolate import PPoly  # type: ignore[import-untyped]
         except ImportError as e:  # pragma: no cover - scipy is installed with the tests
             raise ImportError("RotationSpline.interpolator is a scipy PPoly: install scipy") from e
         c = self._spline.coefficients  # (segments, 3 powers, 3 components)

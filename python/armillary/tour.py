@@ -652,6 +652,7 @@ def catmull_rom_and_paths() -> list[Row]:
 def hierarchical_scene() -> list[Row]:
     scene = am.scene.lecture()
     cube, sphere = scene.find("Cube"), scene.find("Cube/Sphere")
+    assert cube is not None and sphere is not None  # the lecture's scene has both
     rows: list[Row] = [
         ("Cube.position at t = 0", cube.transform.position, "(5, 1, 0)"),
         ("Sphere.position at t = 0", sphere.transform.position, "Cube (5,1,0) + local (1,0,0)"),

@@ -101,7 +101,7 @@ class Bvh:
     @property
     def times(self) -> npt.NDArray[np.float64]:
         """Frame times, ``k * frame_time``, shape (n_frames,)."""
-        return np.arange(self.n_frames) * self.frame_time
+        return np.arange(self.n_frames, dtype=np.float64) * float(self.frame_time)
 
     def _columns(self) -> list[list[int]]:
         cols, k = [], 0
