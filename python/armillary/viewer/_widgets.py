@@ -122,11 +122,6 @@ class PoseCache:
             setattr(handle, attr, value)
             self._sent[key] = v
 
-    def forget(self, handle: Any) -> None:
-        """Drop what was sent to ``handle`` (after it was replaced or removed)."""
-        for key in [k for k in self._sent if k[0] == id(handle)]:
-            del self._sent[key]
-
 
 def number(handle: Any, fallback: float, lo: float | None = None, hi: float | None = None) -> float:
     """The value of a number input or slider, made safe: finite and within its range.

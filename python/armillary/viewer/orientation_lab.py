@@ -128,7 +128,7 @@ class OrientationLab:
     #: What the default view must show (Unity): the gimbal and the axis labels.
     view_points = np.vstack(
         [
-            2.2 * np.array([d for d in _widgets.box_corners(-1, 1)]) / np.sqrt(3.0),
+            2.2 * _widgets.box_corners(-1, 1) / np.sqrt(3.0),
             2.2 * np.vstack([np.eye(3), -np.eye(3)]),
             2.95 * np.eye(3),  # the +X, +Y, +Z labels
             [(0.0, -2.6, 0.0)],  # the frame's label

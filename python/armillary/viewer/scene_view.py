@@ -323,16 +323,6 @@ class SceneView:
         self.folder.visible = visible
 
 
-def parent_link(parent: Any, child: Any) -> list[list[Any]]:
-    """The parent link as three segments (Unity): up from the parent's origin, across
-    above both objects (:data:`LINK_HEIGHT`), and down to the child's origin; the bridge
-    stays visible where a straight link would run inside the meshes."""
-    p, c = np.asarray(parent, dtype=float), np.asarray(child, dtype=float)
-    top = max(p[1], c[1]) + LINK_HEIGHT
-    p_up, c_up = np.array([p[0], top, p[2]]), np.array([c[0], top, c[2]])
-    return [[p, p_up], [p_up, c_up], [c_up, c]]
-
-
 def _turn(q: Quaternion) -> tuple[float, float, float, float]:
     """A viewer quaternion as viser's ``(w, x, y, z)``, rounded so that a pose that did not
     change compares equal (the PoseCache then sends nothing)."""
@@ -340,7 +330,9 @@ def _turn(q: Quaternion) -> tuple[float, float, float, float]:
 
 
 def place_link(parts: list[Any], parent: Any, child: Any, put: Any = setattr) -> None:
-    """Pose the three unit segments of a link so that they draw :func:`parent_link`.
+    """Pose the three unit segments of a parent link: up from the parent's origin, across
+    above both objects (:data:`LINK_HEIGHT` over the higher one), down to the child's
+    origin; the bridge stays visible where a straight link would run inside the meshes.
 
     ``parts`` are line segments along +Y (the legs) and +X (the span): the parent's leg
     and the span are children of the parent's frame, the child's leg of the child's. All
@@ -351,7 +343,7 @@ def place_link(parts: list[Any], parent: Any, child: Any, put: Any = setattr) ->
     :class:`~armillary.viewer._widgets.PoseCache`).
     """
     p, c = parent.position, child.position
-    top = max(p.y, c.y) + LINK_HEIGHT  # as parent_link; heights are the same in both
+    top = max(p.y, c.y) + LINK_HEIGHT  # heights are the same in both
     # frames (the mirror never touches +Y, the up direction of both)
     d = frames.point((c.x - p.x, 0.0, c.z - p.z))  # the span, viewer frame
     qp = _viewer_rotation(parent)
