@@ -562,3 +562,35 @@ def test_huge_python_int_parameter_is_not_an_overflow_error() -> None:
     with pytest.raises(TypeError, match="t must be"):
         B.quat_slerp(p, p, 10**400)
     np.testing.assert_allclose(B.quat_slerp(p, p, 2**60), p)
+
+
+# ------------------------------------------------------------------ the kernel protocol
+
+
+def test_each_kernel_takes_anything_and_hands_the_rest_to_the_general_path():
+    """A compiled kernel called with arguments that need conversion (a list, an int array, a
+    broadcast) converts them itself, through armillary.batch's general path."""
+    from armillary import _core
+
+    q = _core.batch_quat_inverse([[0, 0, 0, 2]])
+    assert q.dtype == np.float64 and np.allclose(q, [[0, 0, 0, 0.5]])
+    r = _core.batch_quat_rotate(np.eye(4, dtype=np.float32)[3], [[1, 2, 3]] * 2)
+    assert r.dtype == np.float64 and r.shape == (2, 3)
+    with pytest.raises(ValueError, match=r"q must have shape \(\.\.\., 4\), got \(3,\)"):
+        _core.batch_quat_inverse([1, 2, 3])
+
+
+def test_prepared_arguments_that_need_conversion_are_a_runtime_error():
+    from armillary import _core
+
+    with pytest.raises(RuntimeError, match="batch_quat_inverse: an input or out"):
+        _core.batch_quat_inverse([[0, 0, 0, 1]], prepared=True)
+
+
+def test_every_elementwise_kernel_has_its_public_function():
+    """One declaration per kernel: `_core.batch_<name>` is `armillary.batch.<name>`."""
+    from armillary import _core
+
+    grouped = {"quat_mean", "quat_to_davenport", "matrix_to_quat_orthogonalized"}
+    kernels = {n[len("batch_") :] for n in dir(_core) if n.startswith("batch_")} - grouped
+    assert kernels == set(B.__all__)

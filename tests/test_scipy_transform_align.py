@@ -345,3 +345,19 @@ def test_from_matrix_non_finite_and_assume_valid() -> None:
     )
     # empty stack
     assert AR.from_matrix(np.zeros((0, 3, 3))).as_quat().shape == (0, 4)
+
+
+def test_the_fit_kernels_return_named_results():
+    from armillary import _core
+
+    a = np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])
+    b = np.array([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
+    fit = _core.align_vectors(a, b, np.array([2.0, 3.0]))
+    h = np.sqrt(0.5)
+    assert np.allclose(np.abs(fit.quat), [0, 0, h, h]) and fit.rssd < 1e-15
+    assert not fit.poorly_defined and fit.sensitivity.shape == (3, 3)
+    assert np.allclose(np.diag(fit.sensitivity), [1.25, 2.5 / 3, 0.5])
+    fit = _core.align_vectors_primary(a, b, np.array([np.inf, 1.0]), 0)
+    assert fit.sensitivity is None and not fit.poorly_defined
+    with pytest.raises(ValueError, match="primary"):
+        _core.align_vectors_primary(a, b, np.array([1.0]), 5)

@@ -59,7 +59,7 @@ Rules common to every function
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any, Union
 
 import numpy as np
@@ -156,19 +156,18 @@ def _contiguous(a: np.ndarray, dtype: np.dtype) -> np.ndarray:
     return c if c.flags.c_contiguous and c.flags.aligned else c.copy(order="C")
 
 
-def _run(
-    kernel: Callable[..., Any],
+def _general(
+    kernel: str,
     args: Sequence[tuple[Any, str, tuple[int, ...]]],
+    options: tuple[Any, ...],
     out_trailing: tuple[int, ...],
     out: np.ndarray | None,
 ) -> FloatArray:
-    """The general path of every function: converts, checks and broadcasts ``args``, then
-    calls ``kernel(*inputs, out)`` with arrays it takes directly.
-
-    Each public function first calls its compiled kernel on the arguments as given
-    (``r = k(q, out)``): for arrays that need no conversion it computes at once and
-    returns ``out`` (allocated when None), else it returns None and the function calls
-    this (crates/armillary-py/src/batch.rs, ``run``, states the direct path's rules).
+    """The general path of every function, called by the compiled kernel ``_core.<kernel>``
+    itself when its arguments need any conversion (crates/armillary-py/src/batch.rs): it
+    converts, checks and broadcasts ``args`` (``(object, name, trailing shape)`` of each
+    array input), then calls ``kernel(*inputs, *options, target, prepared=True)`` with
+    arrays the kernel takes directly, and returns ``out`` (or a new array).
     """
     arrays = []
     strong_f32 = True
@@ -216,11 +215,9 @@ def _run(
     )
     target = out if (direct and out is not None) else np.empty(out_shape, dtype)
     inputs = [c.copy() if np.may_share_memory(c, target) else c for c in inputs]
-    if kernel(*inputs, target) is None:  # prepared arrays take the direct path, unless
-        raise RuntimeError(  # another thread's call is writing one of them as its out=
-            "armillary.batch: an input or out is being written by another call at the "
-            "same time (a data race in the caller), or the prepared arrays were refused"
-        )
+    # prepared arrays take the direct path (the kernel raises RuntimeError if they do not:
+    # another thread's call writing one of them as its out=)
+    getattr(_core, kernel)(*inputs, *options, target, prepared=True)
     if out is not None and target is not out:
         out[...] = target
         return out
@@ -253,11 +250,7 @@ def euler_to_quat(
     """
     _options(seq, degrees)
 
-    def k(a, o):
-        return _core.batch_euler_to_quat(a, seq, degrees, o)
-
-    r = k(angles, out)
-    return r if r is not None else _run(k, [(angles, "angles", _V)], _Q, out)
+    return _core.batch_euler_to_quat(angles, seq, degrees, out)
 
 
 def quat_to_euler(
@@ -287,11 +280,7 @@ def quat_to_euler(
     """
     _options(seq, degrees)
 
-    def k(a, o):
-        return _core.batch_quat_to_euler(a, seq, degrees, o)
-
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
+    return _core.batch_quat_to_euler(q, seq, degrees, out)
 
 
 def unity_euler_to_quat(angles: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -307,9 +296,7 @@ def unity_euler_to_quat(angles: ArrayLike, *, out: np.ndarray | None = None) -> 
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_unity_euler_to_quat
-    r = k(angles, out)
-    return r if r is not None else _run(k, [(angles, "angles", _V)], _Q, out)
+    return _core.batch_unity_euler_to_quat(angles, out)
 
 
 def quat_to_unity_euler(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -324,9 +311,7 @@ def quat_to_unity_euler(q: ArrayLike, *, out: np.ndarray | None = None) -> Float
     -------
     ndarray, shape (..., 3)
     """
-    k = _core.batch_quat_to_unity_euler
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
+    return _core.batch_quat_to_unity_euler(q, out)
 
 
 # ------------------------------------------------------------------ matrices
@@ -349,9 +334,7 @@ def quat_to_matrix(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     ValueError
         For a zero quaternion.
     """
-    k = _core.batch_quat_to_matrix
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _M3, out)
+    return _core.batch_quat_to_matrix(q, out)
 
 
 def matrix_to_quat(
@@ -376,11 +359,7 @@ def matrix_to_quat(
     if tol is not None and not (math.isfinite(tol) and tol >= 0):
         raise ValueError(f"tol must be a finite number >= 0 or None, got {tol}")
 
-    def k(a, o):
-        return _core.batch_matrix_to_quat(a, tol, o)
-
-    r = k(m, out)
-    return r if r is not None else _run(k, [(m, "m", _M3)], _Q, out)
+    return _core.batch_matrix_to_quat(m, tol, out)
 
 
 # ------------------------------------------------------------------ quaternion algebra
@@ -399,9 +378,7 @@ def quat_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) 
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_multiply
-    r = k(a, b, out)
-    return r if r is not None else _run(k, [(a, "a", _Q), (b, "b", _Q)], _Q, out)
+    return _core.batch_quat_multiply(a, b, out)
 
 
 def quat_inverse(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -416,9 +393,7 @@ def quat_inverse(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_inverse
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
+    return _core.batch_quat_inverse(q, out)
 
 
 def quat_conjugate(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -433,9 +408,7 @@ def quat_conjugate(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_conjugate
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
+    return _core.batch_quat_conjugate(q, out)
 
 
 def quat_normalize(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -450,9 +423,7 @@ def quat_normalize(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_normalize
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
+    return _core.batch_quat_normalize(q, out)
 
 
 def quat_rotate(q: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -468,9 +439,7 @@ def quat_rotate(q: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = None) ->
     -------
     ndarray, shape (..., 3)
     """
-    k = _core.batch_quat_rotate
-    r = k(q, v, out)
-    return r if r is not None else _run(k, [(q, "q", _Q), (v, "v", _V)], _V, out)
+    return _core.batch_quat_rotate(q, v, out)
 
 
 def quat_exp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -485,9 +454,7 @@ def quat_exp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_exp
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
+    return _core.batch_quat_exp(q, out)
 
 
 def quat_log(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -503,9 +470,7 @@ def quat_log(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     ndarray, shape (..., 4)
         ``log(0)`` has real part −∞.
     """
-    k = _core.batch_quat_log
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
+    return _core.batch_quat_log(q, out)
 
 
 def quat_canonical(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -523,9 +488,7 @@ def quat_canonical(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_canonical
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
+    return _core.batch_quat_canonical(q, out)
 
 
 def quat_magnitude(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -540,9 +503,7 @@ def quat_magnitude(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     -------
     ndarray, shape (...)
     """
-    k = _core.batch_quat_magnitude
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _T, out)
+    return _core.batch_quat_magnitude(q, out)
 
 
 # ------------------------------------------------------------------ rotation vectors
@@ -565,11 +526,7 @@ def quat_to_rotvec(
     """
     _options(degrees=degrees)
 
-    def k(a, o):
-        return _core.batch_quat_to_rotvec(a, degrees, o)
-
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
+    return _core.batch_quat_to_rotvec(q, degrees, out)
 
 
 def quat_to_axis_angle(
@@ -593,11 +550,7 @@ def quat_to_axis_angle(
     """
     _options(degrees=degrees)
 
-    def k(a, o):
-        return _core.batch_quat_to_axis_angle(a, degrees, o)
-
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _Q, out)
+    return _core.batch_quat_to_axis_angle(q, degrees, out)
 
 
 def axis_angle_to_quat(
@@ -623,11 +576,7 @@ def axis_angle_to_quat(
     """
     _options(degrees=degrees)
 
-    def k(a, o):
-        return _core.batch_axis_angle_to_quat(a, degrees, o)
-
-    r = k(axis_angle, out)
-    return r if r is not None else _run(k, [(axis_angle, "axis_angle", _Q)], _Q, out)
+    return _core.batch_axis_angle_to_quat(axis_angle, degrees, out)
 
 
 def rotvec_to_quat(
@@ -647,11 +596,7 @@ def rotvec_to_quat(
     """
     _options(degrees=degrees)
 
-    def k(a, o):
-        return _core.batch_rotvec_to_quat(a, degrees, o)
-
-    r = k(rotvec, out)
-    return r if r is not None else _run(k, [(rotvec, "rotvec", _V)], _Q, out)
+    return _core.batch_rotvec_to_quat(rotvec, degrees, out)
 
 
 def mrp_to_quat(mrp: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -668,9 +613,7 @@ def mrp_to_quat(mrp: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_mrp_to_quat
-    r = k(mrp, out)
-    return r if r is not None else _run(k, [(mrp, "mrp", _V)], _Q, out)
+    return _core.batch_mrp_to_quat(mrp, out)
 
 
 def quat_to_mrp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -685,9 +628,7 @@ def quat_to_mrp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 3)
     """
-    k = _core.batch_quat_to_mrp
-    r = k(q, out)
-    return r if r is not None else _run(k, [(q, "q", _Q)], _V, out)
+    return _core.batch_quat_to_mrp(q, out)
 
 
 # ------------------------------------------------------------------ interpolation
@@ -708,9 +649,7 @@ def quat_slerp(
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_slerp
-    r = k(p, q, t, out)
-    return r if r is not None else _run(k, [(p, "p", _Q), (q, "q", _Q), (t, "t", _T)], _Q, out)
+    return _core.batch_quat_slerp(p, q, t, out)
 
 
 def quat_nlerp(
@@ -728,9 +667,7 @@ def quat_nlerp(
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_nlerp
-    r = k(p, q, t, out)
-    return r if r is not None else _run(k, [(p, "p", _Q), (q, "q", _Q), (t, "t", _T)], _Q, out)
+    return _core.batch_quat_nlerp(p, q, t, out)
 
 
 def quat_squad(
@@ -760,18 +697,7 @@ def quat_squad(
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_quat_squad
-    r = k(q0, q1, a0, b0, t, out)
-    return (
-        r
-        if r is not None
-        else _run(
-            k,
-            [(q0, "q0", _Q), (q1, "q1", _Q), (a0, "a0", _Q), (b0, "b0", _Q), (t, "t", _T)],
-            _Q,
-            out,
-        )
-    )
+    return _core.batch_quat_squad(q0, q1, a0, b0, t, out)
 
 
 # ------------------------------------------------------------------ 4x4 transforms
@@ -797,9 +723,7 @@ def trs_matrix(
     ndarray, shape (..., 4, 4)
         ``m[..., row, column]``.
     """
-    k = _core.batch_trs_matrix
-    r = k(t, q, s, out)
-    return r if r is not None else _run(k, [(t, "t", _V), (q, "q", _Q), (s, "s", _V)], _M4, out)
+    return _core.batch_trs_matrix(t, q, s, out)
 
 
 def transform_points(
@@ -825,11 +749,7 @@ def transform_points(
     ndarray, shape (..., 3)
     """
 
-    def k(a, b, o):
-        return _core.batch_transform_points(a, b, projective, o)
-
-    r = k(m, p, out)
-    return r if r is not None else _run(k, [(m, "m", _M4), (p, "p", _V)], _V, out)
+    return _core.batch_transform_points(m, p, projective, out)
 
 
 def transform_vectors(m: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -845,9 +765,7 @@ def transform_vectors(m: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = No
     -------
     ndarray, shape (..., 3)
     """
-    k = _core.batch_transform_vectors
-    r = k(m, v, out)
-    return r if r is not None else _run(k, [(m, "m", _M4), (v, "v", _V)], _V, out)
+    return _core.batch_transform_vectors(m, v, out)
 
 
 def affine_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -867,9 +785,7 @@ def affine_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     ValueError
         When an upper 3x3 block is singular.
     """
-    k = _core.batch_affine_inverse
-    r = k(m, out)
-    return r if r is not None else _run(k, [(m, "m", _M4)], _M4, out)
+    return _core.batch_affine_inverse(m, out)
 
 
 # ------------------------------------------------------------------ Unity constructors
@@ -902,9 +818,7 @@ def look_rotation(
     if up is None:
         f32 = isinstance(forward, np.ndarray) and _is_f32(forward.dtype)
         up = np.array([0.0, 1.0, 0.0], dtype=np.float32 if f32 else np.float64)
-    k = _core.batch_look_rotation
-    r = k(forward, up, out)
-    return r if r is not None else _run(k, [(forward, "forward", _V), (up, "up", _V)], _Q, out)
+    return _core.batch_look_rotation(forward, up, out)
 
 
 def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
@@ -923,9 +837,7 @@ def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = Non
     -------
     ndarray, shape (..., 4)
     """
-    k = _core.batch_from_to_rotation
-    r = k(a, b, out)
-    return r if r is not None else _run(k, [(a, "a", _V), (b, "b", _V)], _Q, out)
+    return _core.batch_from_to_rotation(a, b, out)
 
 
 __getattr__ = _deprecated.module_getattr(

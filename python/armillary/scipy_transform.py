@@ -91,9 +91,7 @@ def _normalized(q: np.ndarray) -> np.ndarray:
         return q.copy()
     if not s.min() > 0:  # zero or NaN (min propagates NaN), as scipy
         raise ValueError("Found zero norm quaternions in `quat`.")
-    out: Array = np.empty(q.shape)
-    if _core.batch_quat_normalize(q, out) is None:  # e.g. a misaligned view: the general path
-        out = batch.quat_normalize(q)
+    out: Array = _core.batch_quat_normalize(q)
     if s.max() == np.inf:
         infinite = np.isinf(s)
         with np.errstate(invalid="ignore"):
@@ -657,25 +655,22 @@ class Rotation:
             k = int(np.argmax(is_inf))
             if np.sqrt(a2[k] @ a2[k]) == 0 or np.sqrt(b2[k] @ b2[k]) == 0:
                 raise ValueError("Cannot align zero length primary vectors")
-            out = np.empty(5)
-            _core.batch_align_vectors_primary(a2, b2, w, k, out)
-            return Rotation._raw(out[:4].copy()), np.float64(np.ldexp(out[4], ea + ew // 2))
-        out = np.empty(15)
-        _core.batch_align_vectors_with_sensitivity(a2, b2, w, out)
-        if ea or ew:
-            out[4] = np.ldexp(out[4], ea + ew // 2)
-            with np.errstate(over="ignore"):  # inf where the sensitivity itself is beyond range
-                out[6:] = np.ldexp(out[6:], -2 * ea)
-        if out[5] != 0:
+            fit = _core.align_vectors_primary(a2, b2, w, k)
+            return Rotation._raw(fit.quat), np.float64(np.ldexp(fit.rssd, ea + ew // 2))
+        fit = _core.align_vectors(a2, b2, w)
+        rssd = np.float64(np.ldexp(fit.rssd, ea + ew // 2))
+        if fit.poorly_defined:
             warnings.warn(
                 "Optimal rotation is not uniquely or poorly defined for the given sets of vectors.",
                 UserWarning,
                 stacklevel=2,
             )
-        r = Rotation._raw(out[:4].copy())
+        r = Rotation._raw(fit.quat)
         if return_sensitivity:
-            return r, np.float64(out[4]), out[6:].reshape(3, 3).copy()
-        return r, np.float64(out[4])
+            assert fit.sensitivity is not None  # set by the unconstrained fit
+            with np.errstate(over="ignore"):  # inf where the sensitivity itself is beyond range
+                return r, rssd, np.ldexp(fit.sensitivity, -2 * ea)
+        return r, rssd
 
     # ------------------------------------------------------------------ converters
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> Array:

@@ -2,24 +2,38 @@
 //! buffers, releases the GIL for large outputs and runs the core kernel
 //! (`armillary_core::batch`), which splits large arrays across threads.
 //!
-//! The element-wise ones take the arguments as the user gave them and run at once when
-//! they need no conversion ([`run`]: C-contiguous native float arrays of one dtype whose
-//! batch shapes are equal or absent), allocating `out` when it is not given; otherwise they
-//! return `None`, and `python/armillary/batch.py` converts dtypes, broadcasts, checks and
-//! reports errors, then calls them again with prepared arrays. So a valid call costs one
-//! Python call into Rust (about 0.4 µs for one row) and no per-argument Python checks. The
-//! grouped kernels that `armillary.Rotation` calls (means, vector alignment, Davenport
-//! angles) take prepared arrays only ([`run_into`]).
+//! **One declaration per kernel.** Each element-wise kernel is one line of [`elementwise!`]:
+//! its name, its array inputs with the trailing shape of one element, its options, the
+//! trailing shape of its result, and the core kernel. That line makes the Python function
+//! `_core.batch_<name>(inputs…, options…, out=None)`, its registration, and its two paths:
+//!
+//! - the **direct path** ([`run`]): arguments that need no conversion (C-contiguous native
+//!   float arrays of one dtype whose batch shapes are equal or absent) are computed at once,
+//!   into `out` or a new array: one Python call into Rust (about 0.4 µs for one row) and no
+//!   per-argument Python checks;
+//! - the **general path**, for anything else: the kernel hands its arguments, with their
+//!   names and trailing shapes, to `armillary.batch._general` (Python), which converts
+//!   dtypes, broadcasts, checks and words the errors, then calls the kernel again with
+//!   prepared arrays (`prepared=True`, which must take the direct path).
+//!
+//! So `armillary.batch`'s public functions are one call each, and the protocol lives in
+//! two places only: [`run`] here and `_run` in `python/armillary/batch.py`.
+//!
+//! The grouped kernels that `armillary.Rotation` calls (means over groups, Davenport angles
+//! with per-row axes, the nearest rotations of matrices) take prepared arrays only
+//! ([`run_into`]), declared by [`grouped!`].
 
 use armillary_core::batch::{
-    interp as bi, mean as bm, rotation as br, transform as bt, BatchError,
+    axis_angle as ba, interp as bi, mean as bm, rotation as br, transform as bt, BatchError,
 };
 use armillary_core::rotation::euler::EulerSequence;
 use armillary_core::Real;
 use numpy::{Element, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
-use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::{PyFloat, PyInt};
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyFloat, PyInt, PyTuple};
+use pyo3::IntoPyObjectExt;
 
 use crate::args::OrValueError;
 
@@ -44,7 +58,7 @@ type Input<'a, 'py> = (&'a Bound<'py, PyAny>, &'static str, &'static [usize]);
 
 /// Runs `kernel` on the buffers of `inputs` and `out` when they need no conversion, and
 /// returns `out` (allocated when `None`); returns `None` when they need any, for
-/// `python/armillary/batch.py` to convert, broadcast, check and call again.
+/// the general path ([`general`]).
 ///
 /// "No conversion" is: every array argument an exact `numpy.ndarray` of the native
 /// float `T`, C-contiguous, with the trailing shape of its kind and either the common
@@ -161,6 +175,172 @@ fn small_int(obj: &Bound<'_, PyAny>) -> bool {
 /// Output sizes (numbers) below which a kernel runs without releasing the GIL.
 const SMALL: usize = 4096;
 
+/// The general path: `armillary.batch._general(kernel, args, options, out_trailing, out)`,
+/// where `args` lists `(object, name, trailing shape)` of each array input as the user gave
+/// it. It converts, broadcasts and checks them, then calls `_core.<kernel>` again with
+/// prepared arrays and `prepared=True`; its errors (`TypeError`, `ValueError` naming the
+/// argument) propagate from here.
+fn general<'py>(
+    py: Python<'py>,
+    kernel: &str,
+    inputs: &[Input<'_, 'py>],
+    options: Bound<'py, PyTuple>,
+    out_trailing: &[usize],
+    out: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    static GENERAL: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+    let f = GENERAL.get_or_try_init(py, || {
+        py.import("armillary.batch")?
+            .getattr("_general")
+            .map(Bound::unbind)
+    })?;
+    let args = inputs
+        .iter()
+        .map(|(obj, name, trailing)| (obj, *name, PyTuple::new(py, trailing.iter()).ok()))
+        .collect::<Vec<_>>();
+    f.bind(py)
+        .call1((kernel, args, options, PyTuple::new(py, out_trailing)?, out))
+}
+
+/// The return of the direct path's `run`: `out` (allocated if not given), or `None` when
+/// the arguments need the general path.
+type Fast<'py> = PyResult<Option<Bound<'py, PyAny>>>;
+
+/// Calls `run` with `T = f64` or `f32`, whichever the first argument holds (any other
+/// first argument: `Ok(None)`, the general path), with the same kernel for both.
+macro_rules! dispatch {
+    ($py:expr, $inputs:expr, $out:expr, $out_shape:expr, |$x:ident, $o:ident| $body:expr) => {{
+        let inputs: &[Input<'_, '_>] = $inputs;
+        let first = inputs[0].0;
+        let fast: Fast<'_> = if first.cast_exact::<PyArrayDyn<f64>>().is_ok() {
+            run::<f64, _>(
+                $py,
+                inputs,
+                $out,
+                $out_shape,
+                |$x: &[&[f64]], $o: &mut [f64]| $body,
+            )
+            .map(|r| r.map(|a| a.into_any()))
+        } else if first.cast_exact::<PyArrayDyn<f32>>().is_ok() {
+            run::<f32, _>(
+                $py,
+                inputs,
+                $out,
+                $out_shape,
+                |$x: &[&[f32]], $o: &mut [f32]| $body,
+            )
+            .map(|r| r.map(|a| a.into_any()))
+        } else {
+            Ok(None)
+        };
+        fast
+    }};
+}
+
+/// `kernel(x[0], x[1], …, o)`: the input slices `x`, in order, then `o`.
+macro_rules! spread {
+    ($kernel:expr, $x:ident, $o:ident, [$($inp:ident),+]) => {{
+        #[allow(unused_assignments, unused_mut)]
+        let mut k = 0usize;
+        $(let $inp = $x[k]; k += 1;)+
+        let _ = k;
+        ($kernel)($($inp,)+ $o)
+    }};
+}
+
+/// Declares element-wise kernels, one line each:
+///
+/// `fn name(input: SHAPE, …; option: Type, …) -> SHAPE { setup; } => kernel;`
+///
+/// `kernel` is called with the input slices in order and then `out` (a core function, or a
+/// closure over the options); the optional `{ setup; }` statements run first, e.g. to parse
+/// an option. Each line becomes the pyfunction `name(inputs…, options…, out=None, *,
+/// prepared=False)`: the direct path, else the general path (module docs); `register` adds
+/// them all to the module.
+macro_rules! elementwise {
+    ($(
+        fn $name:ident($($inp:ident : $shape:ident),+ $(; $($opt:ident : $oty:ty),+)?) -> $out_shape:ident
+            $({ $($setup:stmt;)* })? => $kernel:expr;
+    )+) => {
+        $(
+            #[pyfunction]
+            #[pyo3(signature = ($($inp,)+ $($($opt,)+)? out = None, *, prepared = false))]
+            fn $name<'py>(
+                py: Python<'py>,
+                $($inp: Bound<'py, PyAny>,)+
+                $($($opt: $oty,)+)?
+                out: Option<Bound<'py, PyAny>>,
+                prepared: bool,
+            ) -> PyResult<Bound<'py, PyAny>> {
+                $($($setup;)*)?
+                let inputs: &[Input<'_, 'py>] = &[$((&$inp, stringify!($inp), $shape)),+];
+                if let Some(r) = dispatch!(py, inputs, out.as_ref(), $out_shape, |x, o| {
+                    spread!($kernel, x, o, [$($inp),+])
+                })? {
+                    return Ok(r);
+                }
+                if prepared {
+                    return Err(PyRuntimeError::new_err(concat!(
+                        "armillary.batch.", stringify!($name),
+                        ": an input or out is being written by another call at the same ",
+                        "time (a data race in the caller), or the prepared arrays were refused"
+                    )));
+                }
+                let options: Vec<Bound<'py, PyAny>> = vec![$($($opt.into_bound_py_any(py)?,)+)?];
+                let options = PyTuple::new(py, options)?;
+                general(py, stringify!($name), inputs, options, $out_shape, out.as_ref())
+            }
+        )+
+
+        /// Adds the element-wise kernels to the module.
+        fn register_elementwise(m: &Bound<'_, PyModule>) -> PyResult<()> {
+            $(m.add_function(wrap_pyfunction!($name, m)?)?;)+
+            Ok(())
+        }
+    };
+}
+
+elementwise! {
+    fn batch_euler_to_quat(angles: V; seq: &str, degrees: bool) -> Q { let s = seq_arg(seq)?; }
+        => |a, o| br::euler_to_quat(a, s, degrees, o);
+    fn batch_quat_to_euler(q: Q; seq: &str, degrees: bool) -> V { let s = seq_arg(seq)?; }
+        => |q, o| br::quat_to_euler(q, s, degrees, o);
+    fn batch_unity_euler_to_quat(angles: V) -> Q => br::unity_euler_to_quat;
+    fn batch_quat_to_unity_euler(q: Q) -> V => br::quat_to_unity_euler;
+    fn batch_quat_to_matrix(q: Q) -> M3 => br::quat_to_matrix;
+    fn batch_matrix_to_quat(m: M3; tol: Option<f64>) -> Q
+        => |m, o| br::matrix_to_quat(m, tol.map(Real::lit), o);
+    fn batch_quat_multiply(a: Q, b: Q) -> Q => br::quat_multiply;
+    fn batch_quat_inverse(q: Q) -> Q => br::quat_inverse;
+    fn batch_quat_conjugate(q: Q) -> Q => br::quat_conjugate;
+    fn batch_quat_normalize(q: Q) -> Q => br::quat_normalize;
+    fn batch_quat_rotate(q: Q, v: V) -> V => br::quat_rotate;
+    fn batch_quat_exp(q: Q) -> Q => br::quat_exp;
+    fn batch_quat_log(q: Q) -> Q => br::quat_log;
+    fn batch_quat_canonical(q: Q) -> Q => br::quat_canonical;
+    fn batch_quat_magnitude(q: Q) -> NUM => br::quat_magnitude;
+    fn batch_quat_to_rotvec(q: Q; degrees: bool) -> V
+        => |q, o| br::quat_to_rotvec(q, degrees, o);
+    fn batch_rotvec_to_quat(rotvec: V; degrees: bool) -> Q
+        => |r, o| br::rotvec_to_quat(r, degrees, o);
+    fn batch_quat_to_axis_angle(q: Q; degrees: bool) -> Q
+        => |q, o| ba::quat_to_axis_angle(q, degrees, o);
+    fn batch_axis_angle_to_quat(axis_angle: Q; degrees: bool) -> Q
+        => |a, o| ba::axis_angle_to_quat(a, degrees, o);
+    fn batch_mrp_to_quat(mrp: V) -> Q => br::mrp_to_quat;
+    fn batch_quat_to_mrp(q: Q) -> V => br::quat_to_mrp;
+    fn batch_quat_slerp(p: Q, q: Q, t: NUM) -> Q => bi::quat_slerp;
+    fn batch_quat_nlerp(p: Q, q: Q, t: NUM) -> Q => bi::quat_nlerp;
+    fn batch_quat_squad(q0: Q, q1: Q, a0: Q, b0: Q, t: NUM) -> Q => bi::quat_squad;
+    fn batch_trs_matrix(t: V, q: Q, s: V) -> M4 => bt::trs_matrix;
+    fn batch_transform_points(m: M4, p: V; projective: bool) -> V
+        => |m, p, o| bt::transform_points(m, p, projective, o);
+    fn batch_transform_vectors(m: M4, v: V) -> V => bt::transform_vectors;
+    fn batch_affine_inverse(m: M4) -> M4 => bt::affine_inverse;
+    fn batch_from_to_rotation(a: V, b: V) -> Q => br::from_to_rotation;
+    fn batch_look_rotation(forward: V, up: V) -> Q => br::look_rotation;
+}
+
 /// The strict runner of the kernels whose rows are not one element each (the means and
 /// vector alignments over groups, Davenport angles), which only `armillary.Rotation` calls
 /// with prepared arrays: every input an array of `out`'s dtype, C-contiguous; errors
@@ -226,290 +406,43 @@ macro_rules! dispatch_into {
     }};
 }
 
-/// Calls `run` with `T = f64` or `f32`, whichever the first argument holds (any other
-/// first argument: `None`, the general path); the same body for both.
-macro_rules! dispatch {
-    ($py:expr, [$($inp:ident : $shape:expr),*], $out:expr, $out_shape:expr, |$x:ident, $o:ident| $body:expr) => {{
-        let inputs: &[Input<'_, '_>] = &[$((&$inp, stringify!($inp), $shape)),*];
-        let first = inputs[0].0;
-        if first.cast_exact::<PyArrayDyn<f64>>().is_ok() {
-            run::<f64, _>($py, inputs, $out, $out_shape, |$x: &[&[f64]], $o: &mut [f64]| $body)
-                .map(|r| r.map(|a| a.into_any()))
-        } else if first.cast_exact::<PyArrayDyn<f32>>().is_ok() {
-            run::<f32, _>($py, inputs, $out, $out_shape, |$x: &[&[f32]], $o: &mut [f32]| $body)
-                .map(|r| r.map(|a| a.into_any()))
-        } else {
-            Ok(None)
-        }
-    }};
-}
+/// Declares grouped kernels, one line each: `fn name(input, …; option: Type, …) => kernel;`
+/// with `kernel` called as in [`elementwise!`]. Each becomes the pyfunction
+/// `name(inputs…, options…, out)` run by the strict [`run_into`] (prepared arrays only).
+macro_rules! grouped {
+    ($(fn $name:ident($($inp:ident),+ $(; $($opt:ident : $oty:ty),+)?) => $kernel:expr;)+) => {
+        $(
+            #[pyfunction]
+            fn $name(
+                py: Python<'_>,
+                $($inp: &Bound<'_, PyAny>,)+
+                $($($opt: $oty,)+)?
+                out: &Bound<'_, PyAny>,
+            ) -> PyResult<()> {
+                dispatch_into!(py, [$($inp),+], out, |x, o| spread!($kernel, x, o, [$($inp),+]))
+            }
+        )+
 
-/// `kernel(x[0], x[1], …, o)`: the input slices `x` bound to the names `inp…` in order.
-macro_rules! by_position {
-    ($kernel:path, $x:ident, $o:ident, [$($inp:ident),*]) => {{
-        #[allow(unused_assignments, unused_mut)]
-        let mut k = 0usize;
-        $(let $inp = $x[k]; k += 1;)*
-        let _ = k;
-        $kernel($($inp,)* $o)
-    }};
-}
-
-/// The return type of the element-wise kernels: `out` (allocated if not given), or `None`
-/// for the general path (see [`run`]).
-type Fast<'py> = PyResult<Option<Bound<'py, PyAny>>>;
-
-/// Declares a `batch_<name>(inputs..., out)` pyfunction over a kernel taking the input
-/// slices in order and then `out`, with the inputs' and the output's trailing shapes.
-macro_rules! simple {
-    ($name:ident, $kernel:path, [$($inp:ident : $shape:expr),*] -> $out_shape:expr) => {
-        #[pyfunction]
-        #[pyo3(signature = ($($inp,)* out = None))]
-        fn $name<'py>(
-            py: Python<'py>,
-            $($inp: Bound<'py, PyAny>,)*
-            out: Option<Bound<'py, PyAny>>,
-        ) -> Fast<'py> {
-            dispatch!(py, [$($inp: $shape),*], out.as_ref(), $out_shape, |x, o| {
-                by_position!($kernel, x, o, [$($inp),*])
-            })
+        /// Adds the grouped kernels to the module.
+        fn register_grouped(m: &Bound<'_, PyModule>) -> PyResult<()> {
+            $(m.add_function(wrap_pyfunction!($name, m)?)?;)+
+            Ok(())
         }
     };
 }
 
-simple!(batch_unity_euler_to_quat, br::unity_euler_to_quat, [angles: V] -> Q);
-simple!(batch_quat_to_unity_euler, br::quat_to_unity_euler, [q: Q] -> V);
-simple!(batch_quat_to_matrix, br::quat_to_matrix, [q: Q] -> M3);
-simple!(batch_quat_multiply, br::quat_multiply, [a: Q, b: Q] -> Q);
-simple!(batch_quat_inverse, br::quat_inverse, [q: Q] -> Q);
-simple!(batch_quat_conjugate, br::quat_conjugate, [q: Q] -> Q);
-simple!(batch_quat_normalize, br::quat_normalize, [q: Q] -> Q);
-simple!(batch_quat_rotate, br::quat_rotate, [q: Q, v: V] -> V);
-simple!(batch_quat_exp, br::quat_exp, [q: Q] -> Q);
-simple!(batch_quat_log, br::quat_log, [q: Q] -> Q);
-simple!(batch_from_to_rotation, br::from_to_rotation, [a: V, b: V] -> Q);
-simple!(batch_look_rotation, br::look_rotation, [forward: V, up: V] -> Q);
-simple!(batch_quat_slerp, bi::quat_slerp, [p: Q, q: Q, t: NUM] -> Q);
-simple!(batch_quat_nlerp, bi::quat_nlerp, [p: Q, q: Q, t: NUM] -> Q);
-simple!(batch_quat_squad, bi::quat_squad, [q0: Q, q1: Q, a0: Q, b0: Q, t: NUM] -> Q);
-simple!(batch_trs_matrix, bt::trs_matrix, [t: V, q: Q, s: V] -> M4);
-simple!(batch_transform_vectors, bt::transform_vectors, [m: M4, v: V] -> V);
-simple!(batch_affine_inverse, bt::affine_inverse, [m: M4] -> M4);
-simple!(batch_mrp_to_quat, br::mrp_to_quat, [mrp: V] -> Q);
-simple!(batch_quat_to_mrp, br::quat_to_mrp, [q: Q] -> V);
-simple!(batch_quat_magnitude, br::quat_magnitude, [q: Q] -> NUM);
-simple!(batch_quat_canonical, br::quat_canonical, [q: Q] -> Q);
-/// Declares a `batch_<name>(inputs..., out)` pyfunction over a grouped kernel (taking the
-/// input slices in order and then `out`), run by the strict [`run_into`].
-macro_rules! strict {
-    ($name:ident, $kernel:path, [$($inp:ident),*]) => {
-        #[pyfunction]
-        fn $name(
-            py: Python<'_>,
-            $($inp: &Bound<'_, PyAny>,)*
-            out: &Bound<'_, PyAny>,
-        ) -> PyResult<()> {
-            dispatch_into!(py, [$($inp),*], out, |x, o| by_position!($kernel, x, o, [$($inp),*]))
-        }
-    };
+grouped! {
+    // chordal means over equal groups of rows (Rotation.mean)
+    fn batch_quat_mean(q, weights) => bm::quat_mean;
+    // Davenport angles about per-row axes (Rotation.as_davenport)
+    fn batch_quat_to_davenport(q, axes; extrinsic: bool)
+        => |q, axes, o| br::quat_to_davenport(q, axes, extrinsic, o);
 }
 
-// means over groups of rows and the alignment of one set of vector pairs (Rotation)
-strict!(batch_quat_mean, bm::quat_mean, [q, weights]);
-strict!(batch_align_vectors, bm::align_vectors, [a, b, weights]);
-
-/// Davenport angles of quaternions about (per-row) axes (`armillary.Rotation.as_davenport`).
-#[pyfunction]
-fn batch_quat_to_davenport(
-    py: Python<'_>,
-    q: &Bound<'_, PyAny>,
-    axes: &Bound<'_, PyAny>,
-    extrinsic: bool,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch_into!(py, [q, axes], out, |x, o| bm::quat_to_davenport(
-        x[0], x[1], extrinsic, o
-    ))
-}
-
-#[pyfunction]
-#[pyo3(signature = (angles, seq, degrees, out = None))]
-fn batch_euler_to_quat<'py>(
-    py: Python<'py>,
-    angles: Bound<'py, PyAny>,
-    seq: &str,
-    degrees: bool,
-    out: Option<Bound<'py, PyAny>>,
-) -> Fast<'py> {
-    let s = seq_arg(seq)?;
-    dispatch!(py, [angles: V], out.as_ref(), Q, |x, o| br::euler_to_quat(
-        x[0], s, degrees, o
-    ))
-}
-
-#[pyfunction]
-#[pyo3(signature = (q, seq, degrees, out = None))]
-fn batch_quat_to_euler<'py>(
-    py: Python<'py>,
-    q: Bound<'py, PyAny>,
-    seq: &str,
-    degrees: bool,
-    out: Option<Bound<'py, PyAny>>,
-) -> Fast<'py> {
-    let s = seq_arg(seq)?;
-    dispatch!(py, [q: Q], out.as_ref(), V, |x, o| br::quat_to_euler(
-        x[0], s, degrees, o
-    ))
-}
-
-#[pyfunction]
-#[pyo3(signature = (m, tol, out = None))]
-fn batch_matrix_to_quat<'py>(
-    py: Python<'py>,
-    m: Bound<'py, PyAny>,
-    tol: Option<f64>,
-    out: Option<Bound<'py, PyAny>>,
-) -> Fast<'py> {
-    dispatch!(py, [m: M3], out.as_ref(), Q, |x, o| br::matrix_to_quat(
-        x[0],
-        tol.map(Real::lit),
-        o
-    ))
-}
-
-#[pyfunction]
-#[pyo3(signature = (q, degrees, out = None))]
-fn batch_quat_to_rotvec<'py>(
-    py: Python<'py>,
-    q: Bound<'py, PyAny>,
-    degrees: bool,
-    out: Option<Bound<'py, PyAny>>,
-) -> Fast<'py> {
-    dispatch!(py, [q: Q], out.as_ref(), V, |x, o| br::quat_to_rotvec(
-        x[0], degrees, o
-    ))
-}
-
-#[pyfunction]
-#[pyo3(signature = (rotvec, degrees, out = None))]
-fn batch_rotvec_to_quat<'py>(
-    py: Python<'py>,
-    rotvec: Bound<'py, PyAny>,
-    degrees: bool,
-    out: Option<Bound<'py, PyAny>>,
-) -> Fast<'py> {
-    dispatch!(py, [rotvec: V], out.as_ref(), Q, |x, o| br::rotvec_to_quat(
-        x[0], degrees, o
-    ))
-}
-
-#[pyfunction]
-#[pyo3(signature = (m, p, projective, out = None))]
-fn batch_transform_points<'py>(
-    py: Python<'py>,
-    m: Bound<'py, PyAny>,
-    p: Bound<'py, PyAny>,
-    projective: bool,
-    out: Option<Bound<'py, PyAny>>,
-) -> Fast<'py> {
-    dispatch!(py, [m: M4, p: V], out.as_ref(), V, |x, o| {
-        bt::transform_points(x[0], x[1], projective, o)
-    })
-}
-
-#[pyfunction]
-#[pyo3(signature = (q, degrees, out = None))]
-fn batch_quat_to_axis_angle<'py>(
-    py: Python<'py>,
-    q: Bound<'py, PyAny>,
-    degrees: bool,
-    out: Option<Bound<'py, PyAny>>,
-) -> Fast<'py> {
-    dispatch!(py, [q: Q], out.as_ref(), Q, |x, o| {
-        armillary_core::batch::axis_angle::quat_to_axis_angle(x[0], degrees, o)
-    })
-}
-
-#[pyfunction]
-#[pyo3(signature = (axis_angle, degrees, out = None))]
-fn batch_axis_angle_to_quat<'py>(
-    py: Python<'py>,
-    axis_angle: Bound<'py, PyAny>,
-    degrees: bool,
-    out: Option<Bound<'py, PyAny>>,
-) -> Fast<'py> {
-    dispatch!(py, [axis_angle: Q], out.as_ref(), Q, |x, o| {
-        armillary_core::batch::axis_angle::axis_angle_to_quat(x[0], degrees, o)
-    })
-}
-
-/// Adds the `batch_*` kernels to the extension module.
-pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
-    m.add_function(wrap_pyfunction!(batch_euler_to_quat, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_to_euler, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_unity_euler_to_quat, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_to_unity_euler, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_to_matrix, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_matrix_to_quat, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_multiply, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_inverse, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_conjugate, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_normalize, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_rotate, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_exp, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_log, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_to_rotvec, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_to_axis_angle, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_axis_angle_to_quat, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_rotvec_to_quat, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_slerp, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_nlerp, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_squad, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_trs_matrix, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_transform_points, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_transform_vectors, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_affine_inverse, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_from_to_rotation, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_look_rotation, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_mrp_to_quat, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_to_mrp, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_magnitude, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_canonical, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_mean, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_align_vectors, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_quat_to_davenport, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_align_vectors_with_sensitivity, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_align_vectors_primary, m)?)?;
-    m.add_function(wrap_pyfunction!(batch_matrix_to_quat_orthogonalized, m)?)?;
-    Ok(())
-}
-
-// ------------------------------------------------------------------ fitting rotations
-// (armillary_core::batch::align: Wahba's problem and the nearest rotation to a matrix)
-
-strict!(
-    batch_align_vectors_with_sensitivity,
-    armillary_core::batch::align::align_vectors_with_sensitivity,
-    [a, b, weights]
-);
-
-#[pyfunction]
-fn batch_align_vectors_primary(
-    py: Python<'_>,
-    a: &Bound<'_, PyAny>,
-    b: &Bound<'_, PyAny>,
-    weights: &Bound<'_, PyAny>,
-    primary: usize,
-    out: &Bound<'_, PyAny>,
-) -> PyResult<()> {
-    dispatch_into!(py, [a, b, weights], out, |x, o| {
-        armillary_core::batch::align::align_vectors_primary(x[0], x[1], x[2], primary, o)
-    })
-}
-
-/// Runs `matrix_to_quat_orthogonalized`; returns the flat index of the first matrix with a
-/// determinant ≤ 0 (the kernel's `NotRotation` error) instead of raising, so that Python
-/// can word scipy's message with that matrix; other errors raise `ValueError`.
+/// Runs `matrix_to_quat_orthogonalized` (`Rotation.from_matrix`); returns the flat index of
+/// the first matrix with a determinant ≤ 0 (the kernel's `NotRotation` error) instead of
+/// raising, so that Python can word scipy's message with that matrix; other errors raise
+/// `ValueError`.
 #[pyfunction]
 fn batch_matrix_to_quat_orthogonalized(
     py: Python<'_>,
@@ -518,7 +451,7 @@ fn batch_matrix_to_quat_orthogonalized(
 ) -> PyResult<Option<usize>> {
     let mut bad = None;
     dispatch_into!(py, [m], out, |x, o| {
-        match armillary_core::batch::align::matrix_to_quat_orthogonalized(x[0], o) {
+        match br::matrix_to_quat_orthogonalized(x[0], o) {
             Err(BatchError {
                 index: Some(i),
                 error: armillary_core::Error::NotRotation { .. },
@@ -530,4 +463,12 @@ fn batch_matrix_to_quat_orthogonalized(
         }
     })?;
     Ok(bad)
+}
+
+/// Adds the `batch_*` kernels to the extension module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    register_elementwise(m)?;
+    register_grouped(m)?;
+    m.add_function(wrap_pyfunction!(batch_matrix_to_quat_orthogonalized, m)?)?;
+    Ok(())
 }

@@ -11,12 +11,13 @@ use pyo3::prelude::*;
 
 mod args;
 mod batch;
+mod conversions;
+mod fit;
 mod interop;
 mod interpolation;
 mod matrix4x4;
 mod quaternion;
 mod raw_slots;
-mod rotations;
 mod scene;
 mod value;
 mod value_alloc;
@@ -30,7 +31,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     vector4::register(m)?;
     quaternion::register(m)?;
     matrix4x4::register(m)?;
-    rotations::register(m)?;
+    conversions::register(m)?;
+    fit::register(m)?;
     interpolation::register(m)?;
     batch::register(m)?;
     scene::register(m)?;

@@ -23,7 +23,6 @@
 //! assert_eq!(out, [0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]);
 //! ```
 
-pub mod align;
 pub mod axis_angle;
 pub mod interp;
 mod map;

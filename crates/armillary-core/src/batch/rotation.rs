@@ -5,9 +5,9 @@
 //! computed by the core function named in the doc comment. See [`crate::batch`] for the
 //! broadcasting and error rules.
 
-use super::{map1, map2, map_rows, Arg, BatchResult, RowKernel};
+use super::{check_rows, for_each_row, map1, map2, map_rows, row, Arg, BatchResult, RowKernel};
 use crate::rotation::euler::EulerSequence;
-use crate::rotation::{axis_angle, euler, mrp};
+use crate::rotation::{axis_angle, davenport, euler, fit, mrp};
 use crate::{deg_to_rad, rad_to_deg, unity, Error, Mat3, Quat, Real, Vec3};
 
 #[inline(always)]
@@ -447,6 +447,48 @@ impl<T: Real> RowKernel<[T; 3], T, 4> for RotvecToQuat {
     }
 }
 
+/// Batch [`fit::nearest_rotation_quat`]: `m` rows of 9 (each matrix row by row), `out` rows of
+/// 4. A row with a non-finite matrix gives NaN; the lowest row with a determinant ≤ 0
+/// stops the kernel with its index.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::rotation::matrix_to_quat_orthogonalized;
+/// let m = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, /**/ 1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0_f64];
+/// let mut out = [0.0; 8];
+/// assert_eq!(matrix_to_quat_orthogonalized(&m, &mut out).unwrap_err().index, Some(1));
+/// ```
+pub fn matrix_to_quat_orthogonalized<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
+    map1(m, "matrix", out, |a: [T; 9]| {
+        Ok(fit::nearest_rotation_quat(&mat3_from_row(a))?.to_array())
+    })
+}
+
+/// Batch [`davenport::davenport_angles`]: `q` rows of 4, `axes` rows of 9 (`n1, n2, n3`; one row or
+/// one per quaternion), `out` rows of 4: the three angles and 1 where the rotation is at
+/// the gimbal lock (0 elsewhere).
+pub fn quat_to_davenport<T: Real>(
+    q: &[T],
+    axes: &[T],
+    extrinsic: bool,
+    out: &mut [T],
+) -> BatchResult {
+    let n = out.len() / 4;
+    check_rows(q, 4, n, "q")?;
+    check_rows(axes, 9, n, "axes")?;
+    for_each_row::<T, 4, _>(out, |i| {
+        let ax = row::<T, 9>(axes, i);
+        let (a, lock) = davenport::davenport_angles(
+            row(q, i),
+            [ax[0], ax[1], ax[2]],
+            [ax[3], ax[4], ax[5]],
+            [ax[6], ax[7], ax[8]],
+            extrinsic,
+        );
+        Ok([a[0], a[1], a[2], if lock { T::one() } else { T::zero() }])
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -548,5 +590,14 @@ mod tests {
         unity_euler_to_quat(&[30.0, 60.0, 45.0], &mut q).unwrap();
         let s = unity::quaternion::euler(Vec3::new(30.0_f32, 60.0, 45.0)).to_array();
         assert_eq!(q, s);
+    }
+
+    #[test]
+    fn orthogonalized_matrices_give_nan_rows_for_non_finite_input() {
+        let mut m = [0.0; 9];
+        m[4] = f64::NAN;
+        let mut out = [0.0; 4];
+        matrix_to_quat_orthogonalized(&m, &mut out).unwrap();
+        assert!(out.iter().all(|x| x.is_nan()));
     }
 }

@@ -6,6 +6,7 @@ mod mat3;
 mod mat4;
 mod norm;
 mod quat;
+mod sym4_eigen;
 mod vec3;
 mod vec4;
 
@@ -15,5 +16,6 @@ pub(crate) use norm::{
     equilibrated_inverse, max_abs, norm_of, pow2_scale, scaled_down, squares_in_range,
 };
 pub use quat::Quat;
+pub use sym4_eigen::{sym4_eigen, sym4_max_eigen};
 pub use vec3::Vec3;
 pub use vec4::Vec4;

@@ -3,12 +3,10 @@
 //! "primary vector" variant) and the nearest rotation to a matrix (the orthogonal
 //! Procrustes problem, scipy's `Rotation.from_matrix`).
 //!
-//! Vectors are rows of 3, quaternions rows of 4 `(x, y, z, w)`, matrices rows of 9 (row
-//! by row). See [`crate::batch`] for the broadcasting and error rules.
+//! Sets of vectors are slices of rows of 3 (`a[3i..3i+3]` is `aᵢ`); weights are one per row
+//! or one for all.
 
-use super::mean::sym4_eigen;
-use super::rotation::mat3_from_row;
-use super::{check_rows, map1, row, BatchError, BatchResult};
+use crate::linalg::sym4_eigen;
 use crate::rotation::axis_angle::rotvec_to_quat;
 use crate::{Error, Mat3, Quat, Real, Vec3};
 
@@ -61,22 +59,40 @@ impl<T: Real> Wahba<T> {
     }
 }
 
-fn invalid(arg: &'static str, detail: String) -> BatchError {
-    BatchError {
-        index: None,
-        error: Error::Invalid { arg, detail },
+/// Row `i` of a slice of rows of 3.
+fn vec_row<T: Real>(s: &[T], i: usize) -> Vec3<T> {
+    Vec3::new(s[3 * i], s[3 * i + 1], s[3 * i + 2])
+}
+
+/// Weight `i` of `w` (one per row, or one for all).
+fn weight<T: Real>(w: &[T], i: usize) -> T {
+    if w.len() == 1 {
+        w[0]
+    } else {
+        w[i]
     }
 }
 
 /// Checks `a`, `b` (rows of 3, as many of each) and `w` (one weight or one per row);
 /// returns the number of rows.
-fn pairs<T>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<usize, BatchError> {
-    let n = a.len() / 3;
-    check_rows(a, 3, n, "a")?;
-    if b.len() != a.len() {
-        return Err(invalid("b", "must hold as many vectors as a".into()));
+fn pairs<T>(a: &[T], b: &[T], w: &[T]) -> crate::Result<usize> {
+    let invalid = |arg, detail: &str| Error::Invalid {
+        arg,
+        detail: detail.into(),
+    };
+    if !a.len().is_multiple_of(3) {
+        return Err(invalid("a", "must hold rows of 3"));
     }
-    check_rows(w, 1, n, "weights")?;
+    let n = a.len() / 3;
+    if b.len() != a.len() {
+        return Err(invalid("b", "must hold as many vectors as a"));
+    }
+    if w.len() != 1 && w.len() != n {
+        return Err(invalid(
+            "weights",
+            "must hold one weight, or one per vector",
+        ));
+    }
     Ok(n)
 }
 
@@ -96,7 +112,7 @@ fn pairs<T>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<usize, BatchError
 ///
 /// # Examples
 /// ```
-/// use armillary_core::batch::align::wahba;
+/// use armillary_core::rotation::fit::wahba;
 /// // x → y and y → −x: 90° about z, an exact fit
 /// let (a, b) = ([0.0, 1.0, 0.0, -1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0_f64]);
 /// let s = wahba(&a, &b, &[1.0]).unwrap();
@@ -105,15 +121,14 @@ fn pairs<T>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<usize, BatchError
 /// assert!(s.rssd < 1e-15 && !s.is_poorly_defined());
 /// assert!((s.sensitivity()[2][2] - 0.5).abs() < 1e-15);
 /// ```
-pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T>, BatchError> {
+pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> crate::Result<Wahba<T>> {
     let n = pairs(a, b, w)?;
     let mut bm = [[T::zero(); 3]; 3];
     let mut ssq = T::zero();
     let mut wsum = T::zero();
     for k in 0..n {
-        let ak = row::<T, 3>(a, k);
-        let bk = row::<T, 3>(b, k);
-        let [wk] = row::<T, 1>(w, k);
+        let (ak, bk) = (vec_row(a, k).to_array(), vec_row(b, k).to_array());
+        let wk = weight(w, k);
         let mut sq = T::zero();
         for i in 0..3 {
             let wa = wk * ak[i];
@@ -134,10 +149,7 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T
         } else {
             "a"
         };
-        return Err(BatchError {
-            index: None,
-            error: Error::NonFinite { arg },
-        });
+        return Err(Error::NonFinite { arg });
     }
     // s[i][j] = Σ w b_i a_j = Bᵀ (source b, target a), Horn's S
     let s = |i: usize, j: usize| bm[j][i];
@@ -165,9 +177,8 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T
     let r = Quat::from_array(quat).to_mat3();
     let mut ssd = T::zero();
     for k in 0..n {
-        let [wk] = row::<T, 1>(w, k);
-        let d = Vec3::from_array(row::<T, 3>(a, k)) - r.mul_vec(Vec3::from_array(row(b, k)));
-        ssd += wk * d.dot(d);
+        let d = vec_row(a, k) - r.mul_vec(vec_row(b, k));
+        ssd += weight(w, k) * d.dot(d);
     }
     let rssd = ssd.sqrt();
     Ok(Wahba {
@@ -177,85 +188,6 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> core::result::Result<Wahba<T
         b: bm,
         mean_weight: wsum / T::lit(n as f64),
     })
-}
-
-/// The rotation `R` minimising `Σ wᵢ |aᵢ − R bᵢ|²` and the root of that minimum (scipy's
-/// `rssd`), by [`wahba`]. `out` is `(x, y, z, w, rssd)`; NaN when the input is not finite.
-///
-/// # Examples
-/// ```
-/// use armillary_core::batch::align::align_vectors;
-/// // x → y and y → −x: 90° about z
-/// let (a, b) = ([0.0, 1.0, 0.0, -1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0_f64]);
-/// let mut out = [0.0; 5];
-/// align_vectors(&a, &b, &[1.0], &mut out).unwrap();
-/// let h = 0.5_f64.sqrt();
-/// assert!((out[2].abs() - h).abs() < 1e-15 && (out[2] - out[3]).abs() < 1e-15 && out[4] < 1e-15);
-/// ```
-pub fn align_vectors<T: Real>(a: &[T], b: &[T], w: &[T], out: &mut [T]) -> BatchResult {
-    if out.len() != 5 {
-        return Err(invalid(
-            "out",
-            format!("holds {} numbers, not 5", out.len()),
-        ));
-    }
-    match wahba(a, b, w) {
-        Ok(s) => {
-            let q = s.quat;
-            out.copy_from_slice(&[q[0], q[1], q[2], q[3], s.rssd]);
-            Ok(())
-        }
-        Err(BatchError {
-            error: Error::NonFinite { .. },
-            ..
-        }) => {
-            out.fill(T::nan());
-            Ok(())
-        }
-        Err(e) => Err(e),
-    }
-}
-
-/// [`wahba`] with everything scipy's `align_vectors(..., return_sensitivity=True)` reports.
-/// `out` holds 15 numbers: the quaternion `(x, y, z, w)`, `rssd`, 1 where the rotation is
-/// not uniquely or poorly defined ([`Wahba::is_poorly_defined`], else 0), and the 3x3
-/// sensitivity matrix ([`Wahba::sensitivity`]) row by row. A non-finite input is an error.
-///
-/// # Examples
-/// ```
-/// use armillary_core::batch::align::align_vectors_with_sensitivity;
-/// // 90° about z from two pairs weighted 2 and 3: s = (3, 2, 0), ζ = 30, κ = 6
-/// let (a, b) = ([0.0, 1.0, 0.0, -1.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0_f64]);
-/// let mut out = [0.0; 15];
-/// align_vectors_with_sensitivity(&a, &b, &[2.0, 3.0], &mut out).unwrap();
-/// let sens = &out[6..];
-/// assert!((sens[0] - 1.25).abs() < 1e-15 && (sens[4] - 2.5 / 3.0).abs() < 1e-15);
-/// assert!((sens[8] - 0.5).abs() < 1e-15 && out[5] == 0.0);
-/// ```
-pub fn align_vectors_with_sensitivity<T: Real>(
-    a: &[T],
-    b: &[T],
-    w: &[T],
-    out: &mut [T],
-) -> BatchResult {
-    if out.len() != 15 {
-        return Err(invalid(
-            "out",
-            format!("holds {} numbers, not 15", out.len()),
-        ));
-    }
-    let s = wahba(a, b, w)?;
-    out[..4].copy_from_slice(&s.quat);
-    out[4] = s.rssd;
-    out[5] = if s.is_poorly_defined() {
-        T::one()
-    } else {
-        T::zero()
-    };
-    for (i, r) in s.sensitivity().iter().enumerate() {
-        out[6 + 3 * i..9 + 3 * i].copy_from_slice(r);
-    }
-    Ok(())
 }
 
 /// The shortest-arc rotation taking the unit vector `from` to the unit vector `to`:
@@ -269,12 +201,12 @@ pub fn align_vectors_with_sensitivity<T: Real>(
 ///
 /// # Examples
 /// ```
-/// use armillary_core::batch::align::shortest_arc;
+/// use armillary_core::rotation::fit::shortest_arc_as_scipy;
 /// use armillary_core::Vec3;
-/// let q = shortest_arc(Vec3::new(-1.0, 0.0, 0.0_f64), Vec3::new(1.0, 0.0, 0.0)).unwrap();
+/// let q = shortest_arc_as_scipy(Vec3::new(-1.0, 0.0, 0.0_f64), Vec3::new(1.0, 0.0, 0.0)).unwrap();
 /// assert_eq!([q.x, q.y, q.z], [0.0, 0.0, -1.0]); // 180° about e_y × x = −z
 /// ```
-pub fn shortest_arc<T: Real>(from: Vec3<T>, to: Vec3<T>) -> crate::Result<Quat<T>> {
+pub fn shortest_arc_as_scipy<T: Real>(from: Vec3<T>, to: Vec3<T>) -> crate::Result<Quat<T>> {
     let tol = T::lit(1e-3);
     let mut c = from.cross(to);
     let cn = c.length();
@@ -311,104 +243,97 @@ pub fn shortest_arc<T: Real>(from: Vec3<T>, to: Vec3<T>) -> crate::Result<Quat<T
     Ok(rotvec_to_quat(c * scale)? * flip)
 }
 
+/// A rotation fitted to pairs of vectors with one pair as a constraint
+/// ([`align_with_primary`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PrimaryAlignment<T> {
+    /// The rotation `R`.
+    pub quat: Quat<T>,
+    /// `sqrt(Σ wᵢ |aᵢ − R bᵢ|²)` with infinite weights counted as 0.
+    pub rssd: T,
+}
+
 /// Wahba's problem with row `primary` as a constraint (scipy's infinite weight, and its
 /// one-pair case): `R` takes the direction of `b[primary]` exactly onto that of
-/// `a[primary]` (the shortest arc, [`shortest_arc`]), then turns about `â = a[primary]/|a|`
-/// by the angle that best aligns the other pairs, the weighted 2-D problem in the plane
-/// normal to `â`: with `cᵢ = R₁ bᵢ`, `φ = atan2(Σ wᵢ (cᵢ × aᵢ)·â, Σ wᵢ (cᵢ·aᵢ − (cᵢ·â)(aᵢ·â)))`
-/// (Magner 2018, "Extending target tracking capabilities through trajectory and momentum
-/// setpoint optimization", the align-constrain algorithm, generalised to several secondary
-/// vectors as in scipy). The primary row's weight is not used.
+/// `a[primary]` (the shortest arc, [`shortest_arc_as_scipy`]), then turns about
+/// `â = a[primary]/|a|` by the angle that best aligns the other pairs, the weighted 2-D
+/// problem in the plane normal to `â`: with `cᵢ = R₁ bᵢ`,
+/// `φ = atan2(Σ wᵢ (cᵢ × aᵢ)·â, Σ wᵢ (cᵢ·aᵢ − (cᵢ·â)(aᵢ·â)))` (Magner 2018, "Extending
+/// target tracking capabilities through trajectory and momentum setpoint optimization",
+/// the align-constrain algorithm, generalised to several secondary vectors as in scipy).
+/// The primary row's weight is not used.
 ///
 /// `rssd` is `sqrt(Σ wᵢ |aᵢ − R bᵢ|²)` with infinite weights counted as 0 (the primary
-/// pair aligns exactly, whatever its lengths). `out` is `(x, y, z, w, rssd)`. A zero
-/// primary vector is a `ZeroLength` error at row `primary`; a non-finite input is an
-/// error.
+/// pair aligns exactly, whatever its lengths). A zero primary vector is a `ZeroLength`
+/// error; a non-finite input (or a NaN weight) a `NonFinite` error.
 ///
 /// # Examples
 /// ```
-/// use armillary_core::batch::align::align_vectors_primary;
+/// use armillary_core::rotation::fit::align_with_primary;
 /// // primary x → y exactly; the secondary (x + y → y + 2z) is fitted about y: 90° about x
 /// let a = [0.0, 1.0, 0.0, 0.0, 1.0, 2.0];
 /// let b = [1.0, 0.0, 0.0, 1.0, 2.0, 0.0_f64];
-/// let mut out = [0.0; 5];
-/// align_vectors_primary(&a, &b, &[f64::INFINITY, 1.0], 0, &mut out).unwrap();
-/// assert!((out[0] - 0.5).abs() < 1e-15 && (out[3] - 0.5).abs() < 1e-15 && out[4] < 1e-15);
+/// let fit = align_with_primary(&a, &b, &[f64::INFINITY, 1.0], 0).unwrap();
+/// assert!((fit.quat.x - 0.5).abs() < 1e-15 && (fit.quat.w - 0.5).abs() < 1e-15);
+/// assert!(fit.rssd < 1e-15);
 /// ```
-pub fn align_vectors_primary<T: Real>(
+pub fn align_with_primary<T: Real>(
     a: &[T],
     b: &[T],
     w: &[T],
     primary: usize,
-    out: &mut [T],
-) -> BatchResult {
-    if out.len() != 5 {
-        return Err(invalid(
-            "out",
-            format!("holds {} numbers, not 5", out.len()),
-        ));
-    }
+) -> crate::Result<PrimaryAlignment<T>> {
     let n = pairs(a, b, w)?;
     if primary >= n {
-        return Err(invalid(
-            "primary",
-            format!("is {primary}, not the index of one of the {n} vectors"),
-        ));
+        return Err(Error::Invalid {
+            arg: "primary",
+            detail: format!("is {primary}, not the index of one of the {n} vectors"),
+        });
     }
     for (s, arg) in [(a, "a"), (b, "b")] {
         if s.iter().any(|x| !x.is_finite()) {
-            return Err(BatchError {
-                index: None,
-                error: Error::NonFinite { arg },
-            });
+            return Err(Error::NonFinite { arg });
         }
     }
     if w.iter().any(|x| x.is_nan()) {
-        return Err(BatchError {
-            index: None,
-            error: Error::NonFinite { arg: "weights" },
-        });
+        return Err(Error::NonFinite { arg: "weights" });
     }
-    let v = |s: &[T], i: usize| Vec3::from_array(row::<T, 3>(s, i));
-    let (ap, bp) = (v(a, primary), v(b, primary));
+    let (ap, bp) = (vec_row(a, primary), vec_row(b, primary));
     let (la, lb) = (ap.length(), bp.length());
     for (l, arg) in [(la, "a"), (lb, "b")] {
         if l == T::zero() {
-            return Err(BatchError {
-                index: Some(primary),
-                error: Error::ZeroLength { arg },
-            });
+            return Err(Error::ZeroLength { arg });
         }
     }
     // divided (not multiplied by the reciprocal), as scipy, for the same rounding
     let ahat = Vec3::new(ap.x / la, ap.y / la, ap.z / la);
     let bhat = Vec3::new(bp.x / lb, bp.y / lb, bp.z / lb);
-    let err = |error| BatchError { index: None, error };
-    let q_pri = shortest_arc(bhat, ahat).map_err(err)?;
-    let q = if n == 1 {
+    let q_pri = shortest_arc_as_scipy(bhat, ahat)?;
+    let quat = if n == 1 {
         q_pri
     } else {
         let (mut sin_sum, mut cos_sum) = (T::zero(), T::zero());
         for i in (0..n).filter(|&i| i != primary) {
-            let [wi] = row::<T, 1>(w, i);
-            let (ai, ci) = (v(a, i), q_pri.rotate(v(b, i)));
+            let wi = weight(w, i);
+            let (ai, ci) = (vec_row(a, i), q_pri.rotate(vec_row(b, i)));
             sin_sum += wi * ci.cross(ai).dot(ahat);
             cos_sum += wi * (ci.dot(ai) - ci.dot(ahat) * ai.dot(ahat));
         }
-        rotvec_to_quat(ahat * sin_sum.atan2(cos_sum)).map_err(err)? * q_pri
+        rotvec_to_quat(ahat * sin_sum.atan2(cos_sum))? * q_pri
     };
     let mut ssd = T::zero();
     for i in 0..n {
-        let [wi] = row::<T, 1>(w, i);
+        let wi = weight(w, i);
         if wi.is_infinite() {
             continue;
         }
-        let d = v(a, i) - q.rotate(v(b, i));
+        let d = vec_row(a, i) - quat.rotate(vec_row(b, i));
         ssd += wi * d.dot(d);
     }
-    let q = q.to_array();
-    out.copy_from_slice(&[q[0], q[1], q[2], q[3], ssd.sqrt()]);
-    Ok(())
+    Ok(PrimaryAlignment {
+        quat,
+        rssd: ssd.sqrt(),
+    })
 }
 
 /// scipy's test that a matrix needs no orthogonalisation: every entry of `M Mᵀ` is
@@ -436,7 +361,7 @@ fn is_orthogonal_like_scipy<T: Real>(m: &Mat3<T>) -> bool {
 ///
 /// # Examples
 /// ```
-/// use armillary_core::batch::align::nearest_rotation_quat;
+/// use armillary_core::rotation::fit::nearest_rotation_quat;
 /// use armillary_core::Mat3;
 /// // 2·I is not orthogonal; its polar factor is I
 /// let q = nearest_rotation_quat(&Mat3::from_rows([[2.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 2.0_f64]])).unwrap();
@@ -466,23 +391,6 @@ pub fn nearest_rotation_quat<T: Real>(m: &Mat3<T>) -> crate::Result<Quat<T>> {
         .scale(T::one() / unit.determinant().cbrt())
         .orthonormalize()?;
     Ok(Quat::from_mat3(&polar))
-}
-
-/// Batch [`nearest_rotation_quat`]: `m` rows of 9 (each matrix row by row), `out` rows of
-/// 4. A row with a non-finite matrix gives NaN; the lowest row with a determinant ≤ 0
-/// stops the kernel with its index.
-///
-/// # Examples
-/// ```
-/// use armillary_core::batch::align::matrix_to_quat_orthogonalized;
-/// let m = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, /**/ 1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0_f64];
-/// let mut out = [0.0; 8];
-/// assert_eq!(matrix_to_quat_orthogonalized(&m, &mut out).unwrap_err().index, Some(1));
-/// ```
-pub fn matrix_to_quat_orthogonalized<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
-    map1(m, "matrix", out, |a: [T; 9]| {
-        Ok(nearest_rotation_quat(&mat3_from_row(a))?.to_array())
-    })
 }
 
 #[cfg(test)]
@@ -521,14 +429,15 @@ mod tests {
     #[test]
     fn parallel_vectors_are_poorly_defined_with_infinite_sensitivity() {
         let a = [1.0, 0.0, 0.0, 2.0, 0.0, 0.0];
-        let mut out = [0.0_f64; 15];
-        align_vectors_with_sensitivity(&a, &a, &[1.0], &mut out).unwrap();
-        assert_eq!(out[5], 1.0);
-        assert!(out[6].is_infinite() && out[7].is_nan());
+        let s = wahba(&a, &a, &[1.0_f64]).unwrap();
+        assert!(s.is_poorly_defined());
+        let sens = s.sensitivity();
+        assert!(sens[0][0].is_infinite() && sens[0][1].is_nan());
         // no vectors at all: the identity, rssd 0, NaN sensitivity (mean of no weights)
-        align_vectors_with_sensitivity(&[], &[], &[], &mut out).unwrap();
-        assert_eq!(&out[..6], &[0.0, 0.0, 0.0, 1.0, 0.0, 0.0]);
-        assert!(out[6..].iter().all(|x| x.is_nan()));
+        let s = wahba::<f64>(&[], &[], &[]).unwrap();
+        assert_eq!((s.quat, s.rssd), ([0.0, 0.0, 0.0, 1.0], 0.0));
+        assert!(!s.is_poorly_defined());
+        assert!(s.sensitivity().iter().flatten().all(|x| x.is_nan()));
     }
 
     #[test]
@@ -536,41 +445,42 @@ mod tests {
         let a = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
         let mut b = a;
         b[1] = f64::NAN;
-        let mut out = [0.0; 15];
-        let e = align_vectors_with_sensitivity(&a, &b, &[1.0], &mut out).unwrap_err();
-        assert_eq!(e.error, Error::NonFinite { arg: "b" });
-        let mut five = [0.0; 5];
-        align_vectors(&a, &b, &[1.0], &mut five).unwrap();
-        assert!(five.iter().all(|x| x.is_nan()));
-        assert!(align_vectors(&a, &a[..3], &[1.0], &mut five).is_err());
-        assert!(align_vectors(&a, &a, &[1.0, 2.0, 3.0], &mut five).is_err());
-        assert!(align_vectors_with_sensitivity(&a, &a, &[1.0], &mut five).is_err());
-        let e = align_vectors_primary(&a, &a, &[1.0], 2, &mut five).unwrap_err();
+        assert_eq!(
+            wahba(&a, &b, &[1.0]).unwrap_err(),
+            Error::NonFinite { arg: "b" }
+        );
+        assert!(wahba(&a, &a[..3], &[1.0]).is_err());
+        assert!(wahba(&a, &a, &[1.0, 2.0, 3.0]).is_err());
+        assert!(wahba(&a[..4], &a[..4], &[1.0]).is_err());
+        let e = align_with_primary(&a, &a, &[1.0], 2).unwrap_err();
         assert!(e.to_string().contains("primary"));
-        let e = align_vectors_primary(&a, &b, &[1.0], 0, &mut five).unwrap_err();
-        assert_eq!(e.error, Error::NonFinite { arg: "b" });
+        let e = align_with_primary(&a, &b, &[1.0], 0).unwrap_err();
+        assert_eq!(e, Error::NonFinite { arg: "b" });
     }
 
     #[test]
-    fn shortest_arc_known_answers() {
+    fn shortest_arc_as_scipy_known_answers() {
         let h = 0.5_f64.sqrt();
         let x = Vec3::new(1.0, 0.0, 0.0);
         let y = Vec3::new(0.0, 1.0, 0.0);
-        let q = shortest_arc(x, y).unwrap();
+        let q = shortest_arc_as_scipy(x, y).unwrap();
         assert!(close(&q.to_array(), &[0.0, 0.0, h, h], 1e-15));
-        assert_eq!(shortest_arc(x, x).unwrap().to_array(), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(
+            shortest_arc_as_scipy(x, x).unwrap().to_array(),
+            [0.0, 0.0, 0.0, 1.0]
+        );
         // opposite: the axis e_i × to, i the first smallest |to_i|
         let z = Vec3::new(0.0, 0.0, 1.0);
-        let q = shortest_arc(-z, z).unwrap();
+        let q = shortest_arc_as_scipy(-z, z).unwrap();
         assert!(close(&q.to_array(), &[0.0, -1.0, 0.0, 0.0], 1e-15));
         let t = Vec3::new(1.0, 2.0, 3.0) * (1.0 / 14.0_f64.sqrt());
-        let q = shortest_arc(-t, t).unwrap();
+        let q = shortest_arc_as_scipy(-t, t).unwrap();
         let r = [0.0, -3.0 / 13.0_f64.sqrt(), 2.0 / 13.0_f64.sqrt(), 0.0];
         assert!(close(&q.to_array(), &r, 1e-15));
         // nearly opposite: still takes from onto to
         let f = Vec3::new(-1.0, 1e-9, 0.0) * (1.0 / (1.0 + 1e-18_f64).sqrt());
         assert!(close(
-            &q_rot(shortest_arc(f, x).unwrap(), f),
+            &q_rot(shortest_arc_as_scipy(f, x).unwrap(), f),
             &x.to_array(),
             1e-15
         ));
@@ -586,9 +496,8 @@ mod tests {
         // secondary z → x can be met exactly by turning about y: 90° about z then about y
         let a = [0.0, 1.0, 0.0, 1.0, 0.0, 0.0];
         let b = [2.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-        let mut out = [0.0; 5];
-        align_vectors_primary(&a, &b, &[f64::INFINITY, 1.0], 0, &mut out).unwrap();
-        let q = Quat::from_array([out[0], out[1], out[2], out[3]]);
+        let fit = align_with_primary(&a, &b, &[f64::INFINITY, 1.0], 0).unwrap();
+        let q = fit.quat;
         assert!(close(
             &q_rot(q, Vec3::new(1.0, 0.0, 0.0)),
             &[0.0, 1.0, 0.0],
@@ -599,16 +508,13 @@ mod tests {
             &[1.0, 0.0, 0.0],
             1e-15
         ));
-        assert!(out[4] < 1e-15);
+        assert!(fit.rssd < 1e-15);
         // one pair with a finite weight: counted, w |a − R b|² = 2 · 1²
-        align_vectors_primary(&a[..3], &b[..3], &[2.0], 0, &mut out).unwrap();
-        assert!((out[4] - 2.0_f64.sqrt()).abs() < 1e-15);
+        let fit = align_with_primary(&a[..3], &b[..3], &[2.0], 0).unwrap();
+        assert!((fit.rssd - 2.0_f64.sqrt()).abs() < 1e-15);
         // zero primary
-        let e = align_vectors_primary(&[0.0; 3], &b[..3], &[1.0], 0, &mut out).unwrap_err();
-        assert_eq!(
-            (e.index, e.error),
-            (Some(0), Error::ZeroLength { arg: "a" })
-        );
+        let e = align_with_primary(&[0.0; 3], &b[..3], &[1.0], 0).unwrap_err();
+        assert_eq!(e, Error::ZeroLength { arg: "a" });
     }
 
     #[test]
@@ -627,10 +533,11 @@ mod tests {
         let e = nearest_rotation_quat(&r.scale(-1.0)).unwrap_err();
         assert!(matches!(e, Error::NotRotation { arg: "matrix", .. }));
         assert!(nearest_rotation_quat(&Mat3::<f64>::zero()).is_err());
-        let mut m = [0.0; 9];
-        m[4] = f64::NAN;
-        let mut out = [0.0; 4];
-        matrix_to_quat_orthogonalized(&m, &mut out).unwrap();
-        assert!(out.iter().all(|x| x.is_nan()));
+        let mut m = Mat3::<f64>::identity();
+        m.set(1, 1, f64::NAN);
+        assert!(matches!(
+            nearest_rotation_quat(&m),
+            Err(Error::NonFinite { .. })
+        ));
     }
 }
