@@ -34,7 +34,14 @@ import warnings
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["DEGREES_DEFAULT", "degrees_default", "module", "module_getattr", "warn"]
+__all__ = [
+    "DEGREES_DEFAULT",
+    "degrees_default",
+    "module",
+    "module_getattr",
+    "moved_module",
+    "warn",
+]
 
 DEGREES_DEFAULT = (
     "axis_angle_to_matrix",
@@ -139,3 +146,33 @@ def module_getattr(
 def module(name: str) -> Any:
     """``importlib.import_module(name)``, for the look-up functions of :func:`module_getattr`."""
     return importlib.import_module(name)
+
+
+def moved_module(
+    old: str, new: str, *, old_degrees_default: bool = False
+) -> tuple[list[str], Callable[[str], Any]]:
+    """The ``__all__`` and ``__getattr__`` of the module ``old``, renamed to ``new``.
+
+    Every public name of ``new`` (its ``__all__``) is served from ``old`` with a warning.
+
+    Parameters
+    ----------
+    old, new : str
+        The old module's name (``__name__``) and the new one's.
+    old_degrees_default : bool, default False
+        Serve the names of :data:`DEGREES_DEFAULT` in their old form
+        (:func:`degrees_default`), as ``armillary.rotations`` does.
+
+    Returns
+    -------
+    tuple
+        ``(__all__, __getattr__)`` to assign in the old module.
+    """
+    names = list(module(new).__all__)
+
+    def entry(name: str) -> tuple[str, Callable[[], Any]]:
+        if old_degrees_default and name in DEGREES_DEFAULT:
+            return f"{new}.{name}(..., degrees=True)", lambda: degrees_default(name)
+        return f"{new}.{name}", lambda: getattr(module(new), name)
+
+    return names, module_getattr(old, {n: entry(n) for n in names})

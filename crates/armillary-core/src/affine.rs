@@ -51,6 +51,7 @@ pub fn reflection<T: Real>(normal: Vec3<T>) -> Result<Mat4<T>> {
 /// assert_eq!(m.transform_point(Vec3::new(1.0, -2.0, 3.0)), Vec3::new(-1.0, 2.0, -3.0));
 /// assert_eq!(m.determinant(), -1.0);
 /// ```
+#[must_use]
 pub fn point_reflection<T: Real>() -> Mat4<T> {
     let a = Mat3::identity().scale(-T::one());
     Mat4::from_mat3_translation(&a, Vec3::zero())

@@ -29,6 +29,9 @@
 //! assert!(p.max_abs_diff(Vec3::new(1.0 + 0.5_f64.sqrt(), 2.0, -3.0 - 0.5_f64.sqrt())) < 1e-12);
 //! ```
 #![warn(missing_docs)]
+// A pure function whose result is dropped is a mistake: every such public function is
+// #[must_use] (CI's clippy runs with -D warnings).
+#![warn(clippy::must_use_candidate)]
 // Test vectors are quoted to the digits docs/unity-semantics.md prints (0.707107 and the like).
 #![cfg_attr(test, allow(clippy::approx_constant))]
 

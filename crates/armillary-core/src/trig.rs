@@ -38,6 +38,7 @@ use crate::Real;
 /// assert_eq!(reduced_limit::<f32>(), 3000.0);
 /// ```
 #[inline(always)]
+#[must_use]
 pub fn reduced_limit<T: Real>() -> T {
     if is_single::<T>() {
         T::lit(3000.0)

@@ -265,6 +265,7 @@ macro_rules! elementwise {
         $(
             #[pyfunction]
             #[pyo3(signature = ($($inp,)+ $($($opt,)+)? out = None, *, prepared = false))]
+            #[allow(clippy::too_many_arguments)] // squad: five inputs, out, prepared
             fn $name<'py>(
                 py: Python<'py>,
                 $($inp: Bound<'py, PyAny>,)+

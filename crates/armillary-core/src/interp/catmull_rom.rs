@@ -187,16 +187,19 @@ impl<T: Real> CatmullRom<T> {
     }
 
     /// Number of segments (points − 1 when open, points when closed).
+    #[must_use]
     pub fn segments(&self) -> usize {
         self.segs.len()
     }
 
     /// The control points.
+    #[must_use]
     pub fn points(&self) -> &[Vec3<T>] {
         &self.points
     }
 
     /// True for a closed (looping) curve.
+    #[must_use]
     pub fn is_closed(&self) -> bool {
         self.closed
     }
@@ -232,6 +235,7 @@ impl<T: Real> CatmullRom<T> {
     }
 
     /// Total arc length.
+    #[must_use]
     pub fn length(&self) -> T {
         *self.cum.last().expect("table has at least one entry")
     }

@@ -217,11 +217,13 @@ impl<T: Real> SquadSpline<T> {
     }
 
     /// The key times.
+    #[must_use]
     pub fn times(&self) -> &[T] {
         &self.times
     }
 
     /// The (normalised, unflipped) keys.
+    #[must_use]
     pub fn keys(&self) -> &[Quat<T>] {
         &self.keys
     }

@@ -257,6 +257,7 @@ impl<T: Real> RotationSpline<T> {
     }
 
     /// The key times.
+    #[must_use]
     pub fn times(&self) -> &[T] {
         &self.times
     }
@@ -276,6 +277,7 @@ impl<T: Real> RotationSpline<T> {
     /// assert!(c3.length() < 1e-15 && c2.length() < 1e-15);
     /// assert!((c1.z - 0.5).abs() < 1e-15 && c1.x.abs() < 1e-15);
     /// ```
+    #[must_use]
     pub fn coefficients(&self) -> &[[Vec3<T>; 3]] {
         &self.coeff
     }

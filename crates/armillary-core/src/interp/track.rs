@@ -105,6 +105,7 @@ impl<T: Real> Vec3Track<T> {
 
     /// Per key (in, out) tangents, value units per time unit (the Catmull–Rom ones when
     /// none were given).
+    #[must_use]
     pub fn tangents(&self) -> &[(Vec3<T>, Vec3<T>)] {
         &self.tangents
     }

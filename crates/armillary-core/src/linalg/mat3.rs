@@ -29,6 +29,7 @@ impl<T: Real> Default for Mat3<T> {
 
 impl<T: Real> Mat3<T> {
     /// The identity matrix.
+    #[must_use]
     pub fn identity() -> Self {
         let (o, z) = (T::one(), T::zero());
         Self {
@@ -36,6 +37,7 @@ impl<T: Real> Mat3<T> {
         }
     }
     /// All zeros.
+    #[must_use]
     pub fn zero() -> Self {
         Self { m: [T::zero(); 9] }
     }

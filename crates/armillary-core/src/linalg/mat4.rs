@@ -31,6 +31,7 @@ impl<T: Real> Default for Mat4<T> {
 
 impl<T: Real> Mat4<T> {
     /// The identity matrix.
+    #[must_use]
     pub fn identity() -> Self {
         let mut m = [T::zero(); 16];
         m[0] = T::one();
@@ -40,6 +41,7 @@ impl<T: Real> Mat4<T> {
         Self { m }
     }
     /// All zeros.
+    #[must_use]
     pub fn zero() -> Self {
         Self { m: [T::zero(); 16] }
     }

@@ -38,6 +38,7 @@ impl<T: Real> Quat<T> {
     }
     /// The multiplicative identity (0, 0, 0, 1).
     #[inline(always)]
+    #[must_use]
     pub fn identity() -> Self {
         Self::new(T::zero(), T::zero(), T::zero(), T::one())
     }

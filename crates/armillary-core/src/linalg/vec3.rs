@@ -36,21 +36,25 @@ impl<T: Real> Vec3<T> {
     }
     /// (0, 0, 0).
     #[inline(always)]
+    #[must_use]
     pub fn zero() -> Self {
         Self::splat(T::zero())
     }
     /// (1, 0, 0).
     #[inline(always)]
+    #[must_use]
     pub fn unit_x() -> Self {
         Self::new(T::one(), T::zero(), T::zero())
     }
     /// (0, 1, 0).
     #[inline(always)]
+    #[must_use]
     pub fn unit_y() -> Self {
         Self::new(T::zero(), T::one(), T::zero())
     }
     /// (0, 0, 1).
     #[inline(always)]
+    #[must_use]
     pub fn unit_z() -> Self {
         Self::new(T::zero(), T::zero(), T::one())
     }

@@ -71,10 +71,12 @@ impl EulerSequence {
     }
     /// True for proper Euler sequences (first axis = third axis, e.g. ZXZ); false for
     /// Tait–Bryan sequences (three different axes, e.g. ZXY).
+    #[must_use]
     pub fn is_proper(&self) -> bool {
         self.axes[0] == self.axes[2]
     }
     /// All 24 conventions: the 12 sequences, intrinsic then extrinsic.
+    #[must_use]
     pub fn all() -> [Self; 24] {
         const S: [[usize; 3]; 12] = [
             [0, 1, 2],
@@ -97,6 +99,7 @@ impl EulerSequence {
     }
     /// The singular values of the middle angle (gimbal lock): ±π/2 for Tait–Bryan
     /// sequences, 0 and π for proper Euler sequences.
+    #[must_use]
     pub fn singular_middle<T: Real>(&self) -> [T; 2] {
         if self.is_proper() {
             [T::zero(), T::PI()]
@@ -252,6 +255,7 @@ pub struct EulerDecomposition<T> {
 /// Margin (radians) below which [`quat_to_euler`] treats the rotation as exactly locked and
 /// sets the third angle to 0: `64 ε` (1.4e-14 for f64). The rotation error this causes is
 /// at most about the margin, so a few ulps; scipy uses 1e-7 rad.
+#[must_use]
 pub fn lock_threshold<T: Real>() -> T {
     T::EPS * T::lit(64.0)
 }
@@ -308,6 +312,7 @@ impl EulerPlan {
     pub const SCALED: ([f64; 2], [f64; 2]) = ([1e-30, 1e30], [1e-15, 1e15]);
 
     /// Resolves `seq`.
+    #[must_use]
     pub fn new(seq: EulerSequence) -> Self {
         let extrinsic = !seq.intrinsic;
         let [i, j, k0] = if extrinsic {

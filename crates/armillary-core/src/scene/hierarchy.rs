@@ -58,6 +58,7 @@ pub struct Hierarchy<T> {
 
 impl<T: Real> Hierarchy<T> {
     /// An empty hierarchy.
+    #[must_use]
     pub fn new() -> Self {
         Self {
             parent: Vec::new(),
@@ -78,16 +79,19 @@ impl<T: Real> Hierarchy<T> {
     }
 
     /// Number of live nodes.
+    #[must_use]
     pub fn len(&self) -> usize {
         self.alive_count
     }
 
     /// True when there are no live nodes.
+    #[must_use]
     pub fn is_empty(&self) -> bool {
         self.alive_count == 0
     }
 
     /// Number of slots (live and free): the length of [`Self::world_matrices`].
+    #[must_use]
     pub fn slot_count(&self) -> usize {
         self.parent.len()
     }
@@ -105,11 +109,13 @@ impl<T: Real> Hierarchy<T> {
     }
 
     /// True when `id` names a live node.
+    #[must_use]
     pub fn is_alive(&self, id: NodeId) -> bool {
         self.index(id, "id").is_ok()
     }
 
     /// The id of the live node in slot `index`, if any.
+    #[must_use]
     pub fn id_at(&self, index: usize) -> Option<NodeId> {
         self.meta.get(index).filter(|m| m.alive).map(|m| NodeId {
             index: index as u32,
@@ -269,6 +275,7 @@ impl<T: Real> Hierarchy<T> {
     }
 
     /// The root nodes in sibling order.
+    #[must_use]
     pub fn roots(&self) -> Vec<NodeId> {
         self.roots.iter().map(|&c| self.id_of(c as usize)).collect()
     }
@@ -365,6 +372,7 @@ impl<T: Real> Hierarchy<T> {
     /// (`"Cube/Sphere"`). Without a leading `/` the first name may be any node (searched
     /// depth-first in sibling order); with a leading `/` it must be a root. `None` when
     /// nothing matches.
+    #[must_use]
     pub fn find(&self, path: &str) -> Option<NodeId> {
         let (root_only, path) = match path.strip_prefix('/') {
             Some(p) => (true, p),
