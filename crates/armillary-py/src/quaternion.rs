@@ -9,8 +9,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyFloat, PyTuple};
 
 use crate::args::{
-    component, is_tuple_or_list, quat, reject_nan, require_finite, scalar_operand, seq_operand,
-    type_name, vec3, Number,
+    is_tuple_or_list, quat, reject_nan, require_finite, scalar_operand, seq_operand, type_name,
+    vec3, Number,
 };
 use crate::vector3::PyVector3;
 
@@ -55,8 +55,10 @@ fn euler_args(x: &Bound<'_, PyAny>, y: Option<f64>, z: Option<f64>) -> PyResult<
     Ok(v)
 }
 
-#[pymethods]
-impl PyQuaternion {
+crate::value::value_methods! {
+PyQuaternion { q: Quat, name: "Quaternion", var: "q",
+    components: [x: 0 => with_x, y: 1 => with_y, z: 2 => with_z, w: 3 => with_w] }
+
     /// A quaternion from its components (x, y, z, w), stored as given (not normalised). NaN raises ValueError.
     #[new]
     fn new(x: f64, y: f64, z: f64, w: f64) -> PyResult<Self> {
@@ -346,86 +348,7 @@ impl PyQuaternion {
         let eq = uq::approx_eq(self.q, o.get().q);
         crate::value::eq_ne(py, op, eq)
     }
-    fn __len__(&self) -> usize {
-        4
-    }
-    fn __getitem__(&self, i: &Bound<'_, PyAny>) -> PyResult<f64> {
-        component(&self.q.to_array(), i, "Quaternion")
-    }
-    fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        crate::value::iter_floats(py, &self.q.to_array())
-    }
-    #[pyo3(signature = (dtype = None, copy = None))]
-    fn __array__<'py>(
-        &self,
-        py: Python<'py>,
-        dtype: Option<&Bound<'py, PyAny>>,
-        copy: Option<bool>,
-    ) -> PyResult<Bound<'py, PyAny>> {
-        let _ = copy;
-        crate::value::to_numpy(py, &self.q.to_array(), &[4], dtype)
-    }
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, (f64, f64, f64, f64))> {
-        let q = slf.get().q;
-        Ok((slf.get_type().into_any(), (q.x, q.y, q.z, q.w)))
-    }
-    fn __repr__(&self) -> String {
-        let q = self.q;
-        format!("Quaternion({:?}, {:?}, {:?}, {:?})", q.x, q.y, q.z, q.w)
-    }
-    /// `format(q, spec)`, `f"{q:.3f}"`: the spec applied to each component,
-    /// `"Quaternion(0.000, 0.000, 0.000, 1.000)"`; an empty spec gives `str(q)`.
-    fn __format__(&self, py: Python<'_>, spec: &str) -> PyResult<String> {
-        if spec.is_empty() {
-            return Ok(self.__repr__());
-        }
-        crate::value::format_components(py, "Quaternion", &self.q.to_array(), spec)
-    }
-    /// Unity's `q.x = 0.5` has no equivalent: the quaternion is immutable (`q.with_x(0.5)`).
-    fn __setattr__(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
-        Err(crate::value::read_only(
-            "Quaternion",
-            "q",
-            name,
-            Some(value),
-            &COMPONENTS,
-        ))
-    }
-    fn __delattr__(&self, name: &str) -> PyResult<()> {
-        Err(crate::value::read_only(
-            "Quaternion",
-            "q",
-            name,
-            None,
-            &COMPONENTS,
-        ))
-    }
-    /// A copy with `x` replaced (Unity's `q.x = 0.5`; not normalised). NaN raises ValueError.
-    fn with_x(&self, x: f64) -> PyResult<Self> {
-        reject_nan("Quaternion", &["x"], &[x])?;
-        Ok(w(Quat::new(x, self.q.y, self.q.z, self.q.w)))
-    }
-    /// A copy with `y` replaced (not normalised). NaN raises ValueError.
-    fn with_y(&self, y: f64) -> PyResult<Self> {
-        reject_nan("Quaternion", &["y"], &[y])?;
-        Ok(w(Quat::new(self.q.x, y, self.q.z, self.q.w)))
-    }
-    /// A copy with `z` replaced (not normalised). NaN raises ValueError.
-    fn with_z(&self, z: f64) -> PyResult<Self> {
-        reject_nan("Quaternion", &["z"], &[z])?;
-        Ok(w(Quat::new(self.q.x, self.q.y, z, self.q.w)))
-    }
-    /// A copy with `w` replaced (not normalised). NaN raises ValueError.
-    fn with_w(&self, w: f64) -> PyResult<Self> {
-        reject_nan("Quaternion", &["w"], &[w])?;
-        Ok(Self::wrap(Quat::new(self.q.x, self.q.y, self.q.z, w)))
-    }
 }
-
-/// The component names, for the message of `q.x = 0.5`.
-const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
 
 /// A tuple or list operand of `*` that is not a 3-vector: its 4 numbers (x, y, z, w); a
 /// `ValueError` for another length, naming both lengths that `*` takes.

@@ -131,3 +131,89 @@ pub fn read_only(
         "{what} is read-only ({type_name} is immutable: operations return new values)"
     ))
 }
+
+/// `Name(c0, c1, …)` with each component's shortest round-trip form (`repr(float)`).
+pub fn repr(type_name: &str, data: &[f64]) -> String {
+    let parts: Vec<String> = data.iter().map(|c| format!("{c:?}")).collect();
+    format!("{type_name}({})", parts.join(", "))
+}
+
+/// The value-type protocol of a frozen pyclass holding one core vector or quaternion,
+/// written once: `#[pymethods] impl Ty { …the class's own methods…; __len__, __getitem__,
+/// __iter__, __array__, __reduce__, __repr__, __format__, __setattr__, __delattr__ and a
+/// `with_<c>` copy per component }`.
+///
+/// `field: Core` names the field and its core type (with `to_array`/`from_array`), `name`
+/// the Python class, `var` a variable name for messages (`"v"`, `"q"`), `components` each
+/// component with its index and the name of its `with_` method.
+macro_rules! value_methods {
+    (
+        $ty:ident { $field:ident: $core:ident, name: $name:literal, var: $var:literal,
+            components: [$($c:ident: $i:literal => $with:ident),+] }
+        $($own:tt)*
+    ) => {
+        #[pymethods]
+        impl $ty {
+            $($own)*
+
+            fn __len__(&self) -> usize {
+                [$($i),+].len()
+            }
+            fn __getitem__(&self, i: &Bound<'_, PyAny>) -> PyResult<f64> {
+                crate::args::component(&self.$field.to_array(), i, $name)
+            }
+            fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+                crate::value::iter_floats(py, &self.$field.to_array())
+            }
+            #[pyo3(signature = (dtype = None, copy = None))]
+            fn __array__<'py>(
+                &self,
+                py: Python<'py>,
+                dtype: Option<&Bound<'py, PyAny>>,
+                copy: Option<bool>,
+            ) -> PyResult<Bound<'py, PyAny>> {
+                let _ = copy;
+                let a = self.$field.to_array();
+                crate::value::to_numpy(py, &a, &[a.len()], dtype)
+            }
+            fn __reduce__<'py>(
+                slf: &Bound<'py, Self>,
+            ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, pyo3::types::PyTuple>)> {
+                let a = slf.get().$field.to_array();
+                Ok((slf.get_type().into_any(), pyo3::types::PyTuple::new(slf.py(), a)?))
+            }
+            fn __repr__(&self) -> String {
+                crate::value::repr($name, &self.$field.to_array())
+            }
+            /// `format(v, spec)`, `f"{v:.2f}"`: the spec applied to each component,
+            /// `"Vector3(1.23, 2.00, 3.00)"`; an empty spec gives `str(v)`.
+            fn __format__(&self, py: Python<'_>, spec: &str) -> PyResult<String> {
+                if spec.is_empty() {
+                    return Ok(self.__repr__());
+                }
+                crate::value::format_components(py, $name, &self.$field.to_array(), spec)
+            }
+            /// Unity's `v.x = 5` has no equivalent: the value is immutable (`v = v.with_x(5)`).
+            fn __setattr__(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
+                Err(crate::value::read_only($name, $var, name, Some(value), &[$(stringify!($c)),+]))
+            }
+            fn __delattr__(&self, name: &str) -> PyResult<()> {
+                Err(crate::value::read_only($name, $var, name, None, &[$(stringify!($c)),+]))
+            }
+            $(
+                #[doc = concat!(
+                    "A copy with `", stringify!($c), "` replaced: Unity's `p.", stringify!($c),
+                    " = 5` is `p = p.", stringify!($with), "(5)` (a quaternion is not ",
+                    "normalised). NaN raises ValueError."
+                )]
+                fn $with(&self, $c: f64) -> PyResult<Self> {
+                    crate::args::reject_nan($name, &[stringify!($c)], &[$c])?;
+                    let mut a = self.$field.to_array();
+                    a[$i] = $c;
+                    Ok(Self::wrap($core::from_array(a)))
+                }
+            )+
+        }
+    };
+}
+pub(crate) use value_methods;

@@ -7,7 +7,7 @@ use pyo3::basic::CompareOp;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::args::{component, reject_nan, scalar_operand, seq_operand, vec3, Number};
+use crate::args::{reject_nan, scalar_operand, seq_operand, vec3, Number};
 
 /// A 3D vector (x, y, z) with Unity's `Vector3` semantics. Immutable: operations return new
 /// vectors (`v.with_x(5)` for Unity's `v.x = 5`). Unhashable: `==` is Unity's tolerant
@@ -30,8 +30,10 @@ fn w(v: Vec3<f64>) -> PyVector3 {
     PyVector3::wrap(v)
 }
 
-#[pymethods]
-impl PyVector3 {
+crate::value::value_methods! {
+PyVector3 { v: Vec3, name: "Vector3", var: "v",
+    components: [x: 0 => with_x, y: 1 => with_y, z: 2 => with_z] }
+
     /// A vector (x, y, z); `Vector3(x, y)` sets z = 0, as Unity. NaN raises ValueError.
     #[new]
     #[pyo3(signature = (x = 0.0, y = 0.0, z = 0.0))]
@@ -290,78 +292,7 @@ impl PyVector3 {
         let eq = uv::approx_eq(self.v, o.get().v);
         crate::value::eq_ne(py, op, eq)
     }
-    fn __len__(&self) -> usize {
-        3
-    }
-    fn __getitem__(&self, i: &Bound<'_, PyAny>) -> PyResult<f64> {
-        component(&self.v.to_array(), i, "Vector3")
-    }
-    fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        crate::value::iter_floats(py, &self.v.to_array())
-    }
-    #[pyo3(signature = (dtype = None, copy = None))]
-    fn __array__<'py>(
-        &self,
-        py: Python<'py>,
-        dtype: Option<&Bound<'py, PyAny>>,
-        copy: Option<bool>,
-    ) -> PyResult<Bound<'py, PyAny>> {
-        let _ = copy;
-        crate::value::to_numpy(py, &self.v.to_array(), &[3], dtype)
-    }
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (f64, f64, f64))> {
-        let v = slf.get().v;
-        Ok((slf.get_type().into_any(), (v.x, v.y, v.z)))
-    }
-    fn __repr__(&self) -> String {
-        format!("Vector3({:?}, {:?}, {:?})", self.v.x, self.v.y, self.v.z)
-    }
-    /// `format(v, spec)`, `f"{v:.2f}"`: the spec applied to each component,
-    /// `"Vector3(1.23, 2.00, 3.00)"`; an empty spec gives `str(v)`.
-    fn __format__(&self, py: Python<'_>, spec: &str) -> PyResult<String> {
-        if spec.is_empty() {
-            return Ok(self.__repr__());
-        }
-        crate::value::format_components(py, "Vector3", &self.v.to_array(), spec)
-    }
-    /// Unity's `v.x = 5` has no equivalent: the vector is immutable (`v = v.with_x(5)`).
-    fn __setattr__(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
-        Err(crate::value::read_only(
-            "Vector3",
-            "v",
-            name,
-            Some(value),
-            &COMPONENTS,
-        ))
-    }
-    fn __delattr__(&self, name: &str) -> PyResult<()> {
-        Err(crate::value::read_only(
-            "Vector3",
-            "v",
-            name,
-            None,
-            &COMPONENTS,
-        ))
-    }
-    /// A copy with `x` replaced: Unity's `p.x = 5` is `p = p.with_x(5)`. NaN raises ValueError.
-    fn with_x(&self, x: f64) -> PyResult<Self> {
-        reject_nan("Vector3", &["x"], &[x])?;
-        Ok(w(Vec3::new(x, self.v.y, self.v.z)))
-    }
-    /// A copy with `y` replaced (`p = p.with_y(5)`). NaN raises ValueError.
-    fn with_y(&self, y: f64) -> PyResult<Self> {
-        reject_nan("Vector3", &["y"], &[y])?;
-        Ok(w(Vec3::new(self.v.x, y, self.v.z)))
-    }
-    /// A copy with `z` replaced (`p = p.with_z(5)`). NaN raises ValueError.
-    fn with_z(&self, z: f64) -> PyResult<Self> {
-        reject_nan("Vector3", &["z"], &[z])?;
-        Ok(w(Vec3::new(self.v.x, self.v.y, z)))
-    }
 }
-
-/// The component names, for the message of `v.x = 5`.
-const COMPONENTS: [&str; 3] = ["x", "y", "z"];
 
 /// The result of `v ∘ o` for `+` and `-`: `f` of the other operand's vector when it is a
 /// Vector3 or a tuple or list of 3 numbers, else `NotImplemented`.

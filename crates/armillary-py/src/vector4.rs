@@ -5,7 +5,7 @@ use pyo3::basic::CompareOp;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use crate::args::{component, reject_nan, scalar_operand, seq_operand, vec3, vec4, Number};
+use crate::args::{reject_nan, scalar_operand, seq_operand, vec3, vec4, Number};
 use crate::vector3::PyVector3;
 
 /// A 4D vector (x, y, z, w), Unity's `Vector4`, used for homogeneous coordinates: a point
@@ -24,8 +24,10 @@ fn w(v: Vec4<f64>) -> PyVector4 {
 /// `Vector4.kEpsilon` (docs/unity-semantics.md §0.3).
 const K_EPSILON: f64 = 1e-5;
 
-#[pymethods]
-impl PyVector4 {
+crate::value::value_methods! {
+PyVector4 { v: Vec4, name: "Vector4", var: "v",
+    components: [x: 0 => with_x, y: 1 => with_y, z: 2 => with_z, w: 3 => with_w] }
+
     /// A 4-vector (x, y, z, w). NaN raises ValueError.
     #[new]
     #[pyo3(signature = (x = 0.0, y = 0.0, z = 0.0, w = 0.0))]
@@ -192,86 +194,7 @@ impl PyVector4 {
         let eq = d.dot(d) < K_EPSILON * K_EPSILON;
         crate::value::eq_ne(py, op, eq)
     }
-    fn __len__(&self) -> usize {
-        4
-    }
-    fn __getitem__(&self, i: &Bound<'_, PyAny>) -> PyResult<f64> {
-        component(&self.v.to_array(), i, "Vector4")
-    }
-    fn __iter__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        crate::value::iter_floats(py, &self.v.to_array())
-    }
-    #[pyo3(signature = (dtype = None, copy = None))]
-    fn __array__<'py>(
-        &self,
-        py: Python<'py>,
-        dtype: Option<&Bound<'py, PyAny>>,
-        copy: Option<bool>,
-    ) -> PyResult<Bound<'py, PyAny>> {
-        let _ = copy;
-        crate::value::to_numpy(py, &self.v.to_array(), &[4], dtype)
-    }
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyAny>, (f64, f64, f64, f64))> {
-        let v = slf.get().v;
-        Ok((slf.get_type().into_any(), (v.x, v.y, v.z, v.w)))
-    }
-    fn __repr__(&self) -> String {
-        let v = self.v;
-        format!("Vector4({:?}, {:?}, {:?}, {:?})", v.x, v.y, v.z, v.w)
-    }
-    /// `format(v, spec)`, `f"{v:.2f}"`: the spec applied to each component,
-    /// `"Vector4(1.00, 2.00, 3.00, 1.00)"`; an empty spec gives `str(v)`.
-    fn __format__(&self, py: Python<'_>, spec: &str) -> PyResult<String> {
-        if spec.is_empty() {
-            return Ok(self.__repr__());
-        }
-        crate::value::format_components(py, "Vector4", &self.v.to_array(), spec)
-    }
-    /// Unity's `v.x = 5` has no equivalent: the vector is immutable (`v = v.with_x(5)`).
-    fn __setattr__(&self, name: &str, value: &Bound<'_, PyAny>) -> PyResult<()> {
-        Err(crate::value::read_only(
-            "Vector4",
-            "v",
-            name,
-            Some(value),
-            &COMPONENTS,
-        ))
-    }
-    fn __delattr__(&self, name: &str) -> PyResult<()> {
-        Err(crate::value::read_only(
-            "Vector4",
-            "v",
-            name,
-            None,
-            &COMPONENTS,
-        ))
-    }
-    /// A copy with `x` replaced: Unity's `p.x = 5` is `p = p.with_x(5)`. NaN raises ValueError.
-    fn with_x(&self, x: f64) -> PyResult<Self> {
-        reject_nan("Vector4", &["x"], &[x])?;
-        Ok(w(Vec4::new(x, self.v.y, self.v.z, self.v.w)))
-    }
-    /// A copy with `y` replaced (`p = p.with_y(5)`). NaN raises ValueError.
-    fn with_y(&self, y: f64) -> PyResult<Self> {
-        reject_nan("Vector4", &["y"], &[y])?;
-        Ok(w(Vec4::new(self.v.x, y, self.v.z, self.v.w)))
-    }
-    /// A copy with `z` replaced (`p = p.with_z(5)`). NaN raises ValueError.
-    fn with_z(&self, z: f64) -> PyResult<Self> {
-        reject_nan("Vector4", &["z"], &[z])?;
-        Ok(w(Vec4::new(self.v.x, self.v.y, z, self.v.w)))
-    }
-    /// A copy with `w` replaced (`p = p.with_w(1)`). NaN raises ValueError.
-    fn with_w(&self, w: f64) -> PyResult<Self> {
-        reject_nan("Vector4", &["w"], &[w])?;
-        Ok(Self::wrap(Vec4::new(self.v.x, self.v.y, self.v.z, w)))
-    }
 }
-
-/// The component names, for the message of `v.x = 5`.
-const COMPONENTS: [&str; 4] = ["x", "y", "z", "w"];
 
 /// The result of `v ∘ o` for `+` and `-`: `f` of the other operand's vector when it is a
 /// Vector4 or a tuple or list of 4 numbers, else `NotImplemented`.
