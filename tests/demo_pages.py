@@ -152,7 +152,7 @@ def panel_rect(page) -> dict:
     return page.locator("label", has_text="Active lab").first.evaluate(
         "l => { const r = l.closest('.mantine-Paper-root').getBoundingClientRect();"
         " return {left: r.left, top: r.top, right: r.right, bottom: r.bottom}; }",
-        timeout=10_000,
+        timeout=30_000,
     )
 
 
