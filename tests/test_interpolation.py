@@ -361,3 +361,47 @@ def test_squad_stays_continuous_where_numpy_quaternion_jumps():
     theirs = quaternion.as_float_array(quaternion.squad(R, times, t))[:, [1, 2, 3, 0]]
     assert max_step_degrees(ours) < 0.05  # ~0.01° per step of 5e-5
     assert max_step_degrees(theirs) > 90
+
+
+def _evaluate(obj, x):
+    """In another process: the object, unpickled there, at ``x``."""
+    out = obj(x)
+    return tuple(np.asarray(o) for o in out) if isinstance(out, tuple) else np.asarray(out)
+
+
+def test_splines_tracks_and_paths_pickle_to_another_process():
+    """Everything a dask task graph may carry unpickles in a worker process (another
+    interpreter) and gives the same numbers there."""
+    import concurrent.futures
+    import multiprocessing
+    import pickle
+
+    from armillary import interpolation as interp
+
+    t = np.array([0.0, 1.0, 2.5, 4.0])
+    r = np.array([[0, 0, 0, 1], [0.5, 0.5, 0.5, 0.5], [0, 0.6, 0, 0.8], [0.6, 0, 0, 0.8]])
+    pts = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 1], [0, 0, 2]], dtype=float)
+    curve = interp.CatmullRom(pts, "centripetal", 0.1)
+    objects = [
+        (interp.SquadSpline(t, r), 1.7),
+        (interp.QuatRotationSpline(t, r, tol=1e-10), 1.7),
+        (curve, 1.3),
+        (interp.Vec3Track(t, pts[:4], "cubic", "loop"), 5.2),
+        (interp.QuatTrack(t, r, "cubic"), 2.2),
+        (interp.PathMotion(curve, 2.0, "keys", None, [0.0, 1.0], r[:2], True), 0.4),
+        (interp.PathMotion(curve, 2.0, "transport", (0, 0, 1)), 0.4),
+    ]
+    # the constructor's inputs are copied: a later change to the caller's array is not pickled
+    values = pts[:4].copy()
+    track = interp.Vec3Track(t, values)
+    values[:] = 0.0
+    assert np.array_equal(pickle.loads(pickle.dumps(track))(t), pts[:4])
+    ctx = multiprocessing.get_context("spawn")
+    with concurrent.futures.ProcessPoolExecutor(1, mp_context=ctx) as pool:
+        there = [pool.submit(_evaluate, o, x).result() for o, x in objects]
+    for (obj, x), got in zip(objects, there):
+        here = _evaluate(obj, x)
+        if isinstance(here, tuple):
+            assert all(np.array_equal(a, b) for a, b in zip(here, got))
+        else:
+            assert np.array_equal(here, got)

@@ -161,6 +161,8 @@ _TESTED_AS = {
     "__init__": "init",
     "_deprecated": "deprecated",
     "_snake_case": "snake_case",
+    "_batch_dask": "batch_dask",
+    "_batch_array_api": "batch_array_api",
     "rotations": "deprecated",
     "rotation": "deprecated",
     "scenes": "deprecated",

@@ -34,6 +34,10 @@ Rules common to every function
   also ``out``.
 - **Layouts**: non-contiguous, non-native-byte-order and broadcast (stride-0) inputs are
   accepted.
+- **Other arrays**: a dask array among the arguments makes the result a lazy dask array,
+  computed block by block (on a cluster too); arrays of other libraries (JAX, PyTorch,
+  ``array_api_strict`` … on the CPU) are read through DLPack and the result is returned
+  in their library (docs/arrays.md).
 - **Shapes**: a wrong trailing shape, or batch shapes that do not broadcast, raise
   ``ValueError`` naming the argument and its shape.
 - **NaN / infinity**: propagate. An element whose input holds NaN or ±∞ gives NaN (or
@@ -65,7 +69,7 @@ from typing import Any, Union
 import numpy as np
 import numpy.typing as npt
 
-from armillary import _core, _deprecated
+from armillary import _batch_array_api, _batch_dask, _core, _deprecated
 
 ArrayLike = Union[npt.ArrayLike, float]
 """Anything NumPy turns into a numeric array."""
@@ -141,6 +145,13 @@ def _is_f32(dtype: np.dtype) -> bool:
     return dtype.kind == "f" and dtype.itemsize == 4
 
 
+def _result_dtype(arrays: Sequence[Any], weak: Sequence[bool]) -> np.dtype:
+    """The result's dtype: float32 when every array argument (not a weak Python number) is
+    float32, else float64."""
+    strong = [a.dtype for a, w in zip(arrays, weak) if not w]
+    return _F32 if strong and all(_is_f32(d) for d in strong) else _F64
+
+
 def _options(seq: Any = "xyz", degrees: Any = False) -> None:
     """TypeError naming ``seq`` or ``degrees`` when it is not a str / a bool."""
     if not isinstance(seq, str):
@@ -168,20 +179,29 @@ def _general(
     converts, checks and broadcasts ``args`` (``(object, name, trailing shape)`` of each
     array input), then calls ``kernel(*inputs, *options, target, prepared=True)`` with
     arrays the kernel takes directly, and returns ``out`` (or a new array).
+
+    A dask array among the arguments makes the result lazy (``_batch_dask``); an array of
+    another library (JAX, PyTorch, ``array_api_strict`` …) is read through DLPack and the
+    result returned in that library (``_batch_array_api``).
     """
+    for x, _, _ in args:
+        if _batch_dask.is_dask(x):
+            return _batch_dask.call(
+                kernel, args, options, out_trailing, out, _as_array, _result_dtype
+            )
+    for x, _, _ in args:
+        if _batch_array_api.is_foreign(x):
+            return _batch_array_api.call(kernel, args, options, out)
     arrays = []
-    strong_f32 = True
-    any_strong = False
+    weak = []
     for x, name, trailing in args:
-        a, weak = _as_array(x, name)
+        a, w = _as_array(x, name)
         k = len(trailing)
         if a.ndim < k or a.shape[a.ndim - k :] != trailing:
             raise ValueError(f"{name} must have shape {_shape_text(trailing)}, got {a.shape}")
-        if not weak:
-            any_strong = True
-            strong_f32 = strong_f32 and _is_f32(a.dtype)
+        weak.append(w)
         arrays.append((a, name, trailing, a.shape[: a.ndim - k]))
-    dtype = np.dtype(np.float32 if (any_strong and strong_f32) else np.float64)
+    dtype = _result_dtype([a for a, _, _, _ in arrays], weak)
     try:
         full = np.broadcast_shapes(*(b for _, _, _, b in arrays))
     except ValueError:
@@ -816,7 +836,8 @@ def look_rotation(
     ndarray, shape (..., 4)
     """
     if up is None:
-        f32 = isinstance(forward, np.ndarray) and _is_f32(forward.dtype)
+        # float32 when forward is (a NumPy, dask, JAX … array of float32)
+        f32 = str(getattr(forward, "dtype", "")).endswith("float32")
         up = np.array([0.0, 1.0, 0.0], dtype=np.float32 if f32 else np.float64)
     return _core.batch_look_rotation(forward, up, out)
 

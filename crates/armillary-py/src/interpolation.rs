@@ -13,13 +13,44 @@ use armillary_core::{Quat, Vec3};
 use numpy::{PyArray1, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
+use pyo3::types::{PyDict, PyTuple};
+use pyo3::IntoPyObjectExt;
 
 use crate::args::{
     f64_array, floats_1d, quat, require_finite, rows, rows_array, type_name, vec3, OrValueError,
 };
 use crate::quaternion::PyQuaternion;
 use crate::vector3::PyVector3;
+
+/// The arguments that rebuild an object (`__getnewargs_ex__`, for pickling): copies of
+/// its inputs as converted (so that a later change to the caller's arrays does not change
+/// what is pickled), positional and by keyword.
+type NewArgs = (Py<PyTuple>, Py<PyDict>);
+
+fn new_args<'py>(
+    py: Python<'py>,
+    args: Vec<Bound<'py, PyAny>>,
+    kwargs: &[(&str, Bound<'py, PyAny>)],
+) -> PyResult<NewArgs> {
+    let d = PyDict::new(py);
+    for (k, v) in kwargs {
+        d.set_item(k, v)?;
+    }
+    Ok((PyTuple::new(py, args)?.unbind(), d.unbind()))
+}
+
+/// `x` as a new 1-D float64 array.
+fn floats_array<'py>(py: Python<'py>, x: &[f64]) -> Bound<'py, PyAny> {
+    PyArray1::from_slice(py, x).into_any()
+}
+
+fn quats_array<'py>(py: Python<'py>, q: &[Quat<f64>]) -> PyResult<Bound<'py, PyAny>> {
+    rows_array(py, q.iter().map(|q| q.to_array()))
+}
+
+fn vecs_array<'py>(py: Python<'py>, v: &[Vec3<f64>]) -> PyResult<Bound<'py, PyAny>> {
+    rows_array(py, v.iter().map(|v| v.to_array()))
+}
 
 /// Evaluates `f` at a scalar time (returning `scalar(f(t))`) or at every element of an array
 /// of times (returning an array of shape `t.shape + (K,)`, computed without the GIL).
@@ -236,17 +267,26 @@ fn unwrap_euler<'py>(
 #[pyclass(module = "armillary", name = "SquadSpline", frozen)]
 pub struct PySquadSpline {
     inner: iq::SquadSpline<f64>,
+    newargs: NewArgs,
 }
 
 #[pymethods]
 impl PySquadSpline {
     #[new]
-    fn new(times: &Bound<'_, PyAny>, rotations: &Bound<'_, PyAny>) -> PyResult<Self> {
+    fn new(
+        py: Python<'_>,
+        times: &Bound<'_, PyAny>,
+        rotations: &Bound<'_, PyAny>,
+    ) -> PyResult<Self> {
         let t = floats_1d(times, "times")?;
         let q = quats(rotations, "rotations")?;
         Ok(Self {
             inner: iq::SquadSpline::new(&t, &q).or_value_error()?,
+            newargs: new_args(py, vec![floats_array(py, &t), quats_array(py, &q)?], &[])?,
         })
+    }
+    fn __getnewargs_ex__(&self, py: Python<'_>) -> NewArgs {
+        (self.newargs.0.clone_ref(py), self.newargs.1.clone_ref(py))
     }
     /// The orientation at time(s) `t` (clamped to the key range).
     fn __call__<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
@@ -294,6 +334,7 @@ fn converge_arg(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
 #[pyclass(module = "armillary", name = "QuatRotationSpline", frozen)]
 pub struct PyRotationSpline {
     inner: RotationSpline<f64>,
+    newargs: NewArgs,
 }
 
 #[pymethods]
@@ -301,6 +342,7 @@ impl PyRotationSpline {
     #[new]
     #[pyo3(signature = (times, rotations, *, max_iter = 100, tol = 1e-9, converge = true))]
     fn new(
+        py: Python<'_>,
         times: &Bound<'_, PyAny>,
         rotations: &Bound<'_, PyAny>,
         #[pyo3(from_py_with = max_iter_arg)] max_iter: i64,
@@ -316,10 +358,23 @@ impl PyRotationSpline {
                 "tol must be a positive finite number, got {tol}"
             )));
         }
+        let newargs = new_args(
+            py,
+            vec![floats_array(py, &t), quats_array(py, &q)?],
+            &[
+                ("max_iter", max_iter.into_bound_py_any(py)?),
+                ("tol", tol.into_bound_py_any(py)?),
+                ("converge", converge.into_bound_py_any(py)?),
+            ],
+        )?;
         Ok(Self {
             inner: RotationSpline::with_iteration(&t, &q, max_iter, tol, converge)
                 .or_value_error()?,
+            newargs,
         })
+    }
+    fn __getnewargs_ex__(&self, py: Python<'_>) -> NewArgs {
+        (self.newargs.0.clone_ref(py), self.newargs.1.clone_ref(py))
     }
     /// Rotation (`order=0`), angular rate (1, rad per time unit) or angular acceleration (2)
     /// at time(s) `t`.
@@ -386,9 +441,9 @@ fn alpha_of(p: &Bound<'_, PyAny>) -> PyResult<f64> {
 
 /// A Catmull–Rom curve through control points.
 #[pyclass(module = "armillary", name = "CatmullRom", frozen)]
-#[derive(Clone)]
 pub struct PyCatmullRom {
     inner: CatmullRom<f64>,
+    newargs: NewArgs,
 }
 
 #[pymethods]
@@ -396,6 +451,7 @@ impl PyCatmullRom {
     #[new]
     #[pyo3(signature = (points, parameterization = None, tension = 0.0, closed = false))]
     fn new(
+        py: Python<'_>,
         points: &Bound<'_, PyAny>,
         parameterization: Option<&Bound<'_, PyAny>>,
         tension: f64,
@@ -406,9 +462,23 @@ impl PyCatmullRom {
             None => 0.0,
         };
         let pts = vecs(points, "points")?;
+        let newargs = new_args(
+            py,
+            vec![
+                vecs_array(py, &pts)?,
+                alpha.into_bound_py_any(py)?,
+                tension.into_bound_py_any(py)?,
+                closed.into_bound_py_any(py)?,
+            ],
+            &[],
+        )?;
         Ok(Self {
             inner: CatmullRom::new(&pts, alpha, tension, closed).or_value_error()?,
+            newargs,
         })
+    }
+    fn __getnewargs_ex__(&self, py: Python<'_>) -> NewArgs {
+        (self.newargs.0.clone_ref(py), self.newargs.1.clone_ref(py))
     }
     /// The point at curve parameter(s) `s` in [0, segments] (clamped).
     fn __call__<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
@@ -548,6 +618,7 @@ fn tangent_pairs<T>(
 #[pyclass(module = "armillary", name = "Vec3Track", frozen)]
 pub struct PyVec3Track {
     inner: Vec3Track<f64>,
+    newargs: NewArgs,
 }
 
 #[pymethods]
@@ -555,6 +626,7 @@ impl PyVec3Track {
     #[new]
     #[pyo3(signature = (times, values, interpolation = "linear", wrap = "clamp", in_tangents = None, out_tangents = None))]
     fn new(
+        py: Python<'_>,
         times: &Bound<'_, PyAny>,
         values: &Bound<'_, PyAny>,
         interpolation: &str,
@@ -565,6 +637,17 @@ impl PyVec3Track {
         let t = floats_1d(times, "times")?;
         let v = vecs(values, "values")?;
         let tangents = tangent_pairs(in_tangents, out_tangents, vecs)?;
+        let mut args = vec![
+            floats_array(py, &t),
+            vecs_array(py, &v)?,
+            interpolation.into_bound_py_any(py)?,
+            wrap.into_bound_py_any(py)?,
+        ];
+        if let Some(tan) = &tangents {
+            let (a, b): (Vec<_>, Vec<_>) = tan.iter().copied().unzip();
+            args.extend([vecs_array(py, &a)?, vecs_array(py, &b)?]);
+        }
+        let newargs = new_args(py, args, &[])?;
         let inner = Vec3Track::new(
             &t,
             &v,
@@ -573,7 +656,10 @@ impl PyVec3Track {
             tangents.as_deref(),
         )
         .or_value_error()?;
-        Ok(Self { inner })
+        Ok(Self { inner, newargs })
+    }
+    fn __getnewargs_ex__(&self, py: Python<'_>) -> NewArgs {
+        (self.newargs.0.clone_ref(py), self.newargs.1.clone_ref(py))
     }
     /// The value at time(s) `t`.
     fn __call__<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
@@ -594,6 +680,7 @@ impl PyVec3Track {
 #[pyclass(module = "armillary", name = "QuatTrack", frozen)]
 pub struct PyQuatTrack {
     inner: QuatTrack<f64>,
+    newargs: NewArgs,
 }
 
 #[pymethods]
@@ -603,6 +690,7 @@ impl PyQuatTrack {
     #[new]
     #[pyo3(signature = (times, rotations, interpolation = "linear", wrap = "clamp", in_tangents = None, out_tangents = None))]
     fn new(
+        py: Python<'_>,
         times: &Bound<'_, PyAny>,
         rotations: &Bound<'_, PyAny>,
         interpolation: &str,
@@ -613,7 +701,19 @@ impl PyQuatTrack {
         let t = floats_1d(times, "times")?;
         let q = quats(rotations, "rotations")?;
         let interp = interp_of(interpolation)?;
-        let inner = match tangent_pairs(in_tangents, out_tangents, quats)? {
+        let tangents = tangent_pairs(in_tangents, out_tangents, quats)?;
+        let mut args = vec![
+            floats_array(py, &t),
+            quats_array(py, &q)?,
+            interpolation.into_bound_py_any(py)?,
+            wrap.into_bound_py_any(py)?,
+        ];
+        if let Some(tan) = &tangents {
+            let (a, b): (Vec<_>, Vec<_>) = tan.iter().copied().unzip();
+            args.extend([quats_array(py, &a)?, quats_array(py, &b)?]);
+        }
+        let newargs = new_args(py, args, &[])?;
+        let inner = match tangents {
             None => QuatTrack::new(&t, &q, interp, wrap_of(wrap)?),
             Some(tan) => {
                 if interp != Interpolation::Cubic {
@@ -625,7 +725,10 @@ impl PyQuatTrack {
             }
         }
         .or_value_error()?;
-        Ok(Self { inner })
+        Ok(Self { inner, newargs })
+    }
+    fn __getnewargs_ex__(&self, py: Python<'_>) -> NewArgs {
+        (self.newargs.0.clone_ref(py), self.newargs.1.clone_ref(py))
     }
     /// The rotation at time(s) `t`.
     fn __call__<'py>(&self, py: Python<'py>, t: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
@@ -643,6 +746,7 @@ impl PyQuatTrack {
 #[pyclass(module = "armillary", name = "PathMotion", frozen)]
 pub struct PyPathMotion {
     inner: PathMotion<f64>,
+    newargs: NewArgs,
 }
 
 #[pymethods]
@@ -651,6 +755,7 @@ impl PyPathMotion {
     #[pyo3(signature = (curve, speed, orientation = "tangent", up = None, key_distances = None, key_rotations = None, looped = false))]
     #[allow(clippy::too_many_arguments)]
     fn new(
+        py: Python<'_>,
         curve: &Bound<'_, PyCatmullRom>,
         speed: f64,
         orientation: &str,
@@ -663,6 +768,12 @@ impl PyPathMotion {
             Some(u) => vec3(u, "up")?,
             None => Vec3::unit_y(),
         };
+        let mut args = vec![
+            curve.clone().into_any(),
+            speed.into_bound_py_any(py)?,
+            orientation.into_bound_py_any(py)?,
+            floats_array(py, &up.to_array()),
+        ];
         let o = match orientation {
             "tangent" => Orientation::Tangent { up },
             "transport" => Orientation::Transport { up },
@@ -674,6 +785,7 @@ impl PyPathMotion {
                 };
                 let d = floats_1d(d, "key_distances")?;
                 let r = quats(r, "key_rotations")?;
+                args.extend([floats_array(py, &d), quats_array(py, &r)?]);
                 Orientation::Keys(iq::SquadSpline::new(&d, &r).or_value_error()?)
             }
             other => {
@@ -684,7 +796,11 @@ impl PyPathMotion {
         };
         let inner =
             PathMotion::new(curve.get().inner.clone(), speed, looped, o).or_value_error()?;
-        Ok(Self { inner })
+        let newargs = new_args(py, args, &[("looped", looped.into_bound_py_any(py)?)])?;
+        Ok(Self { inner, newargs })
+    }
+    fn __getnewargs_ex__(&self, py: Python<'_>) -> NewArgs {
+        (self.newargs.0.clone_ref(py), self.newargs.1.clone_ref(py))
     }
     /// Distance travelled at time `t`.
     fn distance(&self, t: f64) -> f64 {

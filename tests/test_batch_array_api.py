@@ -1,0 +1,102 @@
+"""armillary.batch with arrays of other libraries (the array API, read through DLPack): the
+same numbers as NumPy's, returned in the caller's library; accelerators and gradients are
+refused with a TypeError that says what to do."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from batch_examples import example_calls
+
+from armillary import batch as B
+
+CALLS = example_calls(n=20)
+
+
+def _libraries():
+    out = []
+    try:
+        import array_api_strict as xps
+
+        out.append(pytest.param(xps, id="array_api_strict"))
+    except ImportError:
+        pass
+    try:
+        import jax
+
+        jax.config.update("jax_enable_x64", True)  # float64 arrays stay float64
+        import jax.numpy as jnp
+
+        out.append(pytest.param(jnp, id="jax"))
+    except ImportError:
+        pass
+    try:
+        import torch
+
+        out.append(pytest.param(torch, id="torch"))
+    except ImportError:
+        pass
+    return out
+
+
+LIBRARIES = _libraries()
+pytestmark = pytest.mark.skipif(not LIBRARIES, reason="no array library besides NumPy")
+
+
+def _to(xp, a):
+    return xp.asarray(a) if xp.__name__ != "torch" else xp.from_numpy(np.ascontiguousarray(a))
+
+
+@pytest.mark.parametrize("xp", LIBRARIES)
+@pytest.mark.parametrize("name", sorted(CALLS))
+def test_results_equal_numpys_in_the_callers_library(xp, name):
+    arrays, options = CALLS[name]
+    f = getattr(B, name)
+    want = f(*arrays, **options)
+    got = f(*(_to(xp, a) for a in arrays), **options)
+    assert type(got) is type(_to(xp, arrays[0]))
+    assert np.array_equal(np.asarray(got), want, equal_nan=True)
+    # float32 in, float32 out; NumPy arrays and numbers may be mixed in
+    got32 = f(
+        _to(xp, arrays[0].astype(np.float32)),
+        *(a.astype(np.float32) for a in arrays[1:]),
+        **options,
+    )
+    assert "float32" in str(got32.dtype)
+
+
+@pytest.mark.parametrize("xp", LIBRARIES)
+def test_out_is_refused(xp):
+    q = _to(xp, np.array([[0.0, 0.0, 0.0, 1.0]]))
+    with pytest.raises(TypeError, match="out= must be a NumPy array"):
+        B.quat_inverse(q, out=np.empty((1, 4)))
+
+
+def test_two_libraries_in_one_call_are_refused():
+    if len(LIBRARIES) < 2:
+        pytest.skip("needs two array libraries")
+    a, b = (p.values[0] for p in LIBRARIES[:2])
+    q = np.array([[0.0, 0.0, 0.0, 1.0]])
+    with pytest.raises(TypeError, match="arrays of different libraries in one call"):
+        B.quat_multiply(_to(a, q), _to(b, q))
+
+
+class _OnDevice:
+    """An array that DLPack says lives on a CUDA device (type 2)."""
+
+    def __dlpack__(self, **kwargs):
+        raise AssertionError("must not be read")
+
+    def __dlpack_device__(self):
+        return (2, 0)
+
+
+class _NeedsGrad(_OnDevice):
+    requires_grad = True
+
+
+def test_accelerator_arrays_and_gradients_are_type_errors_saying_what_to_do():
+    with pytest.raises(TypeError, match=r"q is on a CUDA device; armillary computes on the CPU"):
+        B.quat_inverse(_OnDevice())
+    with pytest.raises(TypeError, match=r"v requires gradients.*v\.detach\(\)"):
+        B.quat_rotate(np.array([0.0, 0.0, 0.0, 1.0]), _NeedsGrad())
