@@ -206,13 +206,12 @@ def test_file_bad_row_names_its_line(tmp_path, capsys):
     assert code != 0 and "row 2" in err
 
 
-def test_large_file_shows_a_progress_line(tmp_path, capsys):
+def test_no_progress_line_when_piped(tmp_path, capsys):
     n = 6000
     f = tmp_path / "r.npy"
     np.save(f, np.tile([0.1, 0.2, 0.3], (n, 1)))
     code, out, err = run(capsys, "convert", "rotvec", "--file", str(f), "--to", "quat")
-    assert code == 0
-    assert f"{n}/{n} rows (100%)" in err
+    assert code == 0 and err == ""  # standard error is not a terminal here
     assert len(out.splitlines()) == n + 1
 
 

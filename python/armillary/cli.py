@@ -61,8 +61,23 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="JSON output for scripts")
     p.add_argument("--digits", type=int, default=6, help="decimals in text output")
     p.add_argument("--file", help="convert every row of this .csv/.txt/.npy file")
-    p.add_argument("--output", help="with --file: write .csv, .json or .npy here (default: stdout)")
-    p.add_argument("--quiet", action="store_true", help="no progress line for large files")
+    p.add_argument(
+        "--output",
+        help="with --file: write .csv, .npy, .parquet or .json here (default: CSV on stdout); "
+        "files of any size are streamed",
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress line on a terminal")
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="with --file: convert on a local dask cluster of this many worker processes",
+    )
+    p.add_argument(
+        "--scheduler",
+        default=None,
+        help="with --file: convert on the dask.distributed cluster at this address",
+    )
     p.set_defaults(func=_run_convert)
 
 
@@ -74,6 +89,53 @@ def _run_bvh_to_gltf(src: str, rest: list[str]) -> int:
         raise cv.ConvertError("give one output file ending in .glb or .gltf: in.bvh out.glb")
     bvh2gltf.bvh_to_gltf(src, rest[0])
     print(f"wrote {rest[0]}")
+    return 0
+
+
+def _run_convert_file(
+    args: argparse.Namespace, degrees: bool, outputs: list[str], out_seq: str
+) -> int:
+    """``armillary convert KIND --file F [--output O]``: streamed, in bounded memory
+    (:mod:`armillary.cli_stream`), on a dask cluster with ``--workers`` or ``--scheduler``."""
+    from armillary import cli_stream
+
+    options = {
+        "kind": args.kind,
+        "seq": args.seq,
+        "out_seq": out_seq,
+        "order": args.order,
+        "degrees": degrees,
+        "outputs": outputs,
+    }
+    as_json = args.json or (args.output or "").lower().endswith(".json")
+    progress = cli_stream.Progress(None, force=False)
+    progress.on = progress.on and not args.quiet
+    if args.workers is None and args.scheduler is None:
+        cli_stream.convert_file(args.file, args.output, options, as_json=as_json, progress=progress)
+        return 0
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        raise cv.ConvertError(
+            "--workers and --scheduler need dask.distributed (pip install distributed)"
+        ) from None
+    if args.scheduler is not None:
+        with Client(args.scheduler) as client:
+            cli_stream.convert_file(
+                args.file, args.output, options, as_json=as_json, progress=progress, client=client
+            )
+        return 0
+    if args.workers < 1:
+        raise cv.ConvertError(f"--workers must be at least 1, got {args.workers}")
+    with (
+        LocalCluster(
+            n_workers=args.workers, threads_per_worker=1, dashboard_address=None
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        cli_stream.convert_file(
+            args.file, args.output, options, as_json=as_json, progress=progress, client=client
+        )
     return 0
 
 
@@ -94,35 +156,7 @@ def _run_convert(args: argparse.Namespace) -> int:
     if args.file is not None:
         if args.values:
             raise cv.ConvertError("give either numbers or --file, not both")
-        rows, lines = cv.read_rows(args.file, args.kind)
-        show = not args.quiet and len(rows) >= 5000
-
-        def progress(done: int, total: int) -> None:
-            if show:
-                sys.stderr.write(f"\rconvert: {done}/{total} rows ({100 * done // total}%)")
-                if done == total:
-                    sys.stderr.write("\n")
-                sys.stderr.flush()
-
-        try:
-            cols, res = cv.convert_rows(
-                args.kind,
-                rows,
-                lines=lines,
-                seq=args.seq,
-                out_seq=out_seq,
-                order=args.order,
-                degrees=degrees,
-                outputs=outputs,
-                progress=progress,
-            )
-        except cv.ConvertError as e:
-            if show:
-                sys.stderr.write("\n")
-            raise cv.ConvertError(f"{args.file}: {e}") from None
-        as_json = args.json or (args.output or "").lower().endswith(".json")
-        cv.write_rows(cols, res, args.output, as_json)
-        return 0
+        return _run_convert_file(args, degrees, outputs, out_seq)
     if not args.values:
         raise cv.ConvertError(f"give the numbers of the {args.kind} (or --file)")
     vals = cv.parse_numbers(args.values, what=args.kind)

@@ -1,0 +1,515 @@
+"""``armillary convert --file``, streamed: files of any size in bounded memory.
+
+A source yields chunks of rows (:class:`NpySource`: a memory-mapped ``.npy``;
+:class:`CsvSource`: CSV read by pyarrow's streaming reader, or line by line where the file
+has comments or blank lines, so that every error names its true line), the chunks are
+converted by :func:`armillary.cli_convert.convert_rows` (in this process, or on a
+``dask.distributed`` cluster, a bounded number of chunks at a time), and a sink writes
+them in order (:func:`open_sink`: ``.npy`` through a header rewritten at the end, CSV by
+pyarrow's writer, ``.parquet``, ``.json``, or CSV on standard output). Memory holds a few
+chunks, whatever the file's size. A progress line with rows/s and the time left is shown
+on a terminal (standard error), never when it is piped.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import sys
+import time
+from collections import deque
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+from typing import IO, Any
+
+import numpy as np
+import numpy.typing as npt
+
+from armillary import cli_convert as cv
+
+__all__ = [
+    "CHUNK_ROWS",
+    "OUTPUT_SUFFIXES",
+    "CsvSource",
+    "NpySource",
+    "Progress",
+    "convert_file",
+    "open_sink",
+    "open_source",
+]
+
+CHUNK_ROWS = 1 << 16
+"""Rows converted at a time (a few MiB per chunk)."""
+
+OUTPUT_SUFFIXES = (".csv", ".txt", ".npy", ".parquet", ".json")
+"""The output files :func:`open_sink` writes, by suffix."""
+
+Chunk = tuple[npt.NDArray[np.float64], list[int]]
+"""Rows ``(m, k)`` and the 1-based line (CSV) or row (NPY) number of each."""
+
+
+# ------------------------------------------------------------------ sources
+
+
+class NpySource:
+    """The rows of a ``.npy`` file, memory-mapped: ``(n, k)``, or ``(n, 3, 3)`` /
+    ``(n, 4, 4)`` for matrices."""
+
+    def __init__(self, path: Path, kind: str) -> None:
+        try:
+            a = np.load(path, mmap_mode="r", allow_pickle=False)
+        except (ValueError, OSError) as e:
+            raise cv.ConvertError(f"{path}: not a readable .npy file ({e})") from None
+        if not np.issubdtype(a.dtype, np.number):
+            raise cv.ConvertError(f"{path}: the array holds {a.dtype}, not numbers")
+        if a.ndim == 3:
+            a = a.reshape(len(a), -1)
+        counts = cv.row_columns(kind)
+        if a.ndim != 2 or a.shape[1] not in counts:
+            want = " or ".join(str(n) for n in counts)
+            raise cv.ConvertError(f"{path}: {kind} rows need {want} columns, array has {a.shape}")
+        self.array = a
+        self.total: int | None = len(a)
+
+    def chunks(self, rows: int) -> Iterator[Chunk]:
+        for start in range(0, len(self.array), rows):
+            part = np.asarray(self.array[start : start + rows], dtype=np.float64)
+            bad = np.flatnonzero(~np.isfinite(part).all(axis=1))
+            if bad.size:
+                raise cv.ConvertError(f"row {start + bad[0] + 1}: not a finite number")
+            yield part, list(range(start + 1, start + len(part) + 1))
+
+
+_DELIMITERS = (",", ";", "\t")
+
+
+class CsvSource:
+    """The rows of a CSV/text file: numbers separated by ``,``, ``;``, tabs or white space;
+    an optional first line of column names; ``#`` comments and blank lines.
+
+    A file without comments or blank lines, with one delimiter (``,``, ``;`` or a tab), is
+    read by pyarrow's streaming CSV reader (fast); any other by the line parser of
+    :func:`armillary.cli_convert.read_rows`, one chunk at a time. Either way every row's
+    line number is exact.
+    """
+
+    def __init__(self, path: Path, kind: str) -> None:
+        self.path = path
+        self.kind = kind
+        self.counts = cv.row_columns(kind)
+        lines, plain, first = _scan(path)
+        self.header = first is not None and all(cv._HEADER.match(p) for p in _fields(first) if p)
+        self.delimiter = _delimiter(first) if first is not None else None
+        self.fast = plain and self.delimiter is not None
+        self.total: int | None = (lines - int(self.header)) if plain else None
+
+    def chunks(self, rows: int) -> Iterator[Chunk]:
+        if self.fast:
+            try:
+                import pyarrow  # noqa: F401
+            except ImportError:  # pyarrow is optional: the line parser reads every file
+                self.fast = False
+        if self.fast:
+            yield from self._arrow_chunks(rows)
+        else:
+            yield from self._line_chunks(rows)
+
+    def _arrow_chunks(self, rows: int) -> Iterator[Chunk]:
+        import pyarrow as pa
+        import pyarrow.csv as pc
+
+        first_line = 1 + int(self.header)
+        with self.path.open("rb") as f:
+            head = f.readline()
+            if self.header:
+                head = f.readline()
+        width = len([p for p in _fields(head.decode("utf-8", "replace")) if p])
+        if width not in self.counts:
+            want = " or ".join(str(c) for c in self.counts)
+            raise cv.ConvertError(
+                f"{self.path}: line {first_line}: {self.kind} needs {want} numbers, got {width}"
+            )
+        names = [f"c{i}" for i in range(width)]
+        done = 0
+        buffered: list[npt.NDArray[np.float64]] = []
+        count = 0
+        try:
+            reader = pc.open_csv(
+                self.path,
+                read_options=pc.ReadOptions(
+                    column_names=names, skip_rows=int(self.header), block_size=1 << 22
+                ),
+                parse_options=pc.ParseOptions(delimiter=self.delimiter),
+                convert_options=pc.ConvertOptions(column_types={n: pa.float64() for n in names}),
+            )
+            for batch in reader:
+                block = np.column_stack([batch.column(i).to_numpy() for i in range(width)])
+                buffered.append(block)
+                count += len(block)
+                while count >= rows:
+                    part, buffered, count = _take(buffered, rows)
+                    yield part, list(range(first_line + done, first_line + done + rows))
+                    done += rows
+        except (pa.ArrowInvalid, ValueError):
+            # pyarrow's message does not always name the line: the line parser reads on
+            # from the rows already converted and stops at the bad line with its number
+            yield from self._line_chunks(rows, skip=done)
+            return
+        if count:
+            part, _, _ = _take(buffered, count)
+            yield part, list(range(first_line + done, first_line + done + count))
+
+    def _line_chunks(self, rows: int, skip: int = 0) -> Iterator[Chunk]:
+        """Chunks by the line parser, after the first ``skip`` rows (parsed, not yielded)."""
+        vals: list[list[float]] = []
+        nums: list[int] = []
+        width: int | None = None
+        header_allowed = True
+        with self.path.open(encoding="utf-8") as f:
+            for n, line in enumerate(f, 1):
+                s = line.strip()
+                if not s or s.startswith("#"):
+                    continue
+                fields = [p for p in _fields(s) if p]
+                if header_allowed and all(cv._HEADER.match(p) for p in fields):
+                    header_allowed = False
+                    continue
+                header_allowed = False
+                try:
+                    row = cv.parse_numbers(fields, what="value")
+                except cv.ConvertError as e:
+                    raise cv.ConvertError(f"{self.path}: line {n}: {e}") from None
+                if len(row) not in self.counts or (width is not None and len(row) != width):
+                    want = (
+                        str(width)
+                        if width is not None
+                        else " or ".join(str(c) for c in self.counts)
+                    )
+                    raise cv.ConvertError(
+                        f"{self.path}: line {n}: {self.kind} needs {want} numbers, got {len(row)}"
+                    )
+                width = len(row)
+                if skip:
+                    skip -= 1
+                    continue
+                vals.append(row)
+                nums.append(n)
+                if len(vals) == rows:
+                    yield np.asarray(vals, dtype=np.float64), nums
+                    vals, nums = [], []
+        if vals:
+            yield np.asarray(vals, dtype=np.float64), nums
+        elif width is None:
+            raise cv.ConvertError(f"{self.path}: no rows of numbers")
+
+
+def _fields(line: str) -> list[str]:
+    return re.split(r"[,;\s]+", line.strip())
+
+
+def _delimiter(line: str) -> str | None:
+    """The one delimiter of a line (``,``, ``;`` or a tab, and no spaces), else None."""
+    found = [d for d in _DELIMITERS if d in line]
+    if len(found) != 1 or (found[0] != "\t" and " " in line.strip()):
+        return None
+    return found[0]
+
+
+def _scan(path: Path) -> tuple[int, bool, str | None]:
+    """``(lines, plain, first line)``: the number of lines, whether the file has no
+    comments and no blank lines (a byte scan, about 1 GB/s), and its first line."""
+    lines = 0
+    plain = True
+    first: str | None = None
+    last = b"\n"
+    with path.open("rb") as f:
+        while block := f.read(1 << 24):
+            if first is None:
+                first = block.split(b"\n", 1)[0].decode("utf-8", "replace").strip()
+            lines += block.count(b"\n")
+            joined = last + block
+            if b"\n\n" in joined or b"\n#" in joined or b"\n\r\n" in joined or b"\n " in joined:
+                plain = False
+            last = block[-1:]
+    if last != b"\n" and first is not None:
+        lines += 1  # a last line without a newline
+    return lines, plain, first
+
+
+def _take(
+    blocks: list[npt.NDArray[np.float64]], rows: int
+) -> tuple[npt.NDArray[np.float64], list[npt.NDArray[np.float64]], int]:
+    """The first ``rows`` rows of ``blocks``, and the rest."""
+    whole = np.concatenate(blocks) if len(blocks) > 1 else blocks[0]
+    rest = whole[rows:]
+    return whole[:rows], ([rest] if len(rest) else []), len(rest)
+
+
+def open_source(path: str | Path, kind: str) -> NpySource | CsvSource:
+    """The rows of ``path`` (``.npy``: memory-mapped; anything else: CSV/text)."""
+    path = Path(path)
+    if not path.exists():
+        raise cv.ConvertError(f"{path}: no such file")
+    if path.suffix.lower() == ".npy":
+        return NpySource(path, kind)
+    return CsvSource(path, kind)
+
+
+# ------------------------------------------------------------------ sinks
+
+
+class _NpySink:
+    """A ``.npy`` file written chunk by chunk: a header for the largest shape first, of
+    the same length as the final one, rewritten with the real row count at the end."""
+
+    def __init__(self, path: Path, cols: Sequence[str]) -> None:
+        self.path, self.k, self.n = path, len(cols), 0
+        self.f = path.open("wb")
+        self.f.write(self._header(10**15))
+
+    def _header(self, n: int) -> bytes:
+        d = repr({"descr": "<f8", "fortran_order": False, "shape": (n, self.k)})
+        text = d.ljust(128 - 10 - 1) + "\n"  # magic (6) + version (2) + length (2)
+        return b"\x93NUMPY\x01\x00" + len(text).to_bytes(2, "little") + text.encode("latin1")
+
+    def write(self, rows: npt.NDArray[np.float64]) -> None:
+        self.f.write(np.ascontiguousarray(rows, dtype="<f8").tobytes())
+        self.n += len(rows)
+
+    def close(self) -> None:
+        self.f.seek(0)
+        self.f.write(self._header(self.n))
+        self.f.close()
+
+
+class _ArrowSink:
+    """CSV (pyarrow's writer: shortest round-trip numbers) or Parquet, chunk by chunk."""
+
+    def __init__(self, dest: Path | IO[bytes], cols: Sequence[str], parquet: bool) -> None:
+        import pyarrow as pa
+
+        self.pa, self.cols = pa, list(cols)
+        schema = pa.schema([(c, pa.float64()) for c in cols])
+        if parquet:
+            import pyarrow.parquet as pq
+
+            self.writer: Any = pq.ParquetWriter(dest, schema)
+        else:
+            import pyarrow.csv as pc
+
+            # the header as cli_convert writes it (pyarrow would quote the names)
+            self.file = dest.open("wb") if isinstance(dest, Path) else dest
+            self.file.write((",".join(cols) + "\n").encode())
+            options = pc.WriteOptions(include_header=False, quoting_style="none")
+            self.writer = pc.CSVWriter(self.file, schema, write_options=options)
+
+    def write(self, rows: npt.NDArray[np.float64]) -> None:
+        arrays = [self.pa.array(rows[:, i]) for i in range(rows.shape[1])]
+        self.writer.write(self.pa.record_batch(arrays, names=self.cols))
+
+    def close(self) -> None:
+        self.writer.close()
+        f = getattr(self, "file", None)
+        if f is not None:
+            f.flush()
+
+
+class _TextSink:
+    """JSON (a list of objects) or, without pyarrow, CSV text, chunk by chunk."""
+
+    def __init__(self, f: IO[str], cols: Sequence[str], as_json: bool, own: bool) -> None:
+        self.f, self.cols, self.json, self.own, self.first = f, list(cols), as_json, own, True
+        if as_json:
+            f.write("[")
+        else:
+            f.write(",".join(cols) + "\n")
+
+    def write(self, rows: npt.NDArray[np.float64]) -> None:
+        if self.json:
+            for r in rows:
+                self.f.write(
+                    ("" if self.first else ",") + json.dumps(dict(zip(self.cols, map(float, r))))
+                )
+                self.first = False
+        else:
+            self.f.write("".join(",".join(repr(float(x)) for x in r) + "\n" for r in rows))
+
+    def close(self) -> None:
+        if self.json:
+            self.f.write("]\n")
+        self.f.flush()
+        if self.own:
+            self.f.close()
+
+
+def open_sink(dest: str | Path | None, cols: Sequence[str], as_json: bool = False) -> Any:
+    """A writer of converted rows to ``dest`` (by suffix: ``.npy``, ``.csv``/``.txt``,
+    ``.parquet``, ``.json``), or CSV (JSON with ``as_json``) on standard output for None.
+
+    Raises
+    ------
+    ConvertError
+        For another suffix, listing the supported ones; for ``.parquet`` without pyarrow.
+    """
+    try:
+        import pyarrow  # noqa: F401
+
+        arrow = True
+    except ImportError:
+        arrow = False
+    if dest is None:
+        if as_json or not arrow:
+            return _TextSink(sys.stdout, cols, as_json, own=False)
+        return _ArrowSink(sys.stdout.buffer, cols, parquet=False)
+    path = Path(dest)
+    suffix = path.suffix.lower()
+    if suffix not in OUTPUT_SUFFIXES:
+        raise cv.ConvertError(
+            f"{dest}: unknown output format {suffix or '(no suffix)'!r}: use one of "
+            + ", ".join(OUTPUT_SUFFIXES)
+        )
+    if suffix == ".npy":
+        return _NpySink(path, cols)
+    if suffix == ".parquet":
+        if not arrow:
+            raise cv.ConvertError(f"{dest}: writing Parquet needs pyarrow (pip install pyarrow)")
+        return _ArrowSink(path, cols, parquet=True)
+    if suffix == ".json" or as_json:
+        return _TextSink(path.open("w", encoding="utf-8"), cols, True, own=True)
+    if arrow:
+        return _ArrowSink(path, cols, parquet=False)
+    return _TextSink(path.open("w", encoding="utf-8"), cols, False, own=True)
+
+
+# ------------------------------------------------------------------ progress
+
+
+class Progress:
+    """``convert: 1.2M/10.0M rows (12%), 3.4M rows/s, 0:00:03 left`` on standard error,
+    rewritten in place; nothing unless ``stream`` is a terminal (or ``force``)."""
+
+    def __init__(self, total: int | None, stream: IO[str] | None = None, force: bool = False):
+        self.stream = stream if stream is not None else sys.stderr
+        self.on = force or self.stream.isatty()
+        self.total, self.done, self.start, self.last = total, 0, time.monotonic(), 0.0
+
+    def __call__(self, rows: int) -> None:
+        self.done += rows
+        now = time.monotonic()
+        if not self.on or now - self.last < 0.2:
+            return
+        self.last = now
+        self.stream.write("\r" + self.text(now) + " ")
+        self.stream.flush()
+
+    def text(self, now: float | None = None) -> str:
+        now = time.monotonic() if now is None else now
+        rate = self.done / max(now - self.start, 1e-9)
+        line = f"convert: {_si(self.done)}"
+        if self.total:
+            left = (self.total - self.done) / rate if rate > 0 else 0.0
+            pct = 100 * self.done // self.total
+            line += f"/{_si(self.total)} rows ({pct}%), {_si(rate)} rows/s, "
+            line += f"{time.strftime('%H:%M:%S', time.gmtime(max(left, 0.0)))} left"
+        else:
+            line += f" rows, {_si(rate)} rows/s"
+        return line
+
+    def close(self) -> None:
+        if self.on:
+            self.stream.write("\r" + self.text() + "\n")
+            self.stream.flush()
+
+
+def _si(x: float) -> str:
+    for unit, size in (("G", 1e9), ("M", 1e6), ("k", 1e3)):
+        if x >= size:
+            return f"{x / size:.1f}{unit}"
+    return f"{x:.0f}"
+
+
+# ------------------------------------------------------------------ the pipeline
+
+
+def _convert_chunk(options: dict[str, Any], rows: npt.NDArray[np.float64], lines: list[int]) -> Any:
+    """One task: ``convert_rows`` of one chunk (module level, so that it pickles)."""
+    return cv.convert_rows(rows=rows, lines=lines, chunk=len(rows) or 1, **options)
+
+
+def convert_file(
+    src: str | Path,
+    dest: str | Path | None,
+    options: dict[str, Any],
+    *,
+    as_json: bool = False,
+    chunk_rows: int = CHUNK_ROWS,
+    progress: Progress | None = None,
+    client: Any = None,
+    in_flight: int | None = None,
+) -> int:
+    """Convert every row of ``src`` into ``dest``, a chunk at a time; the number of rows.
+
+    Parameters
+    ----------
+    src, dest : path
+        As :func:`open_source` and :func:`open_sink` take them.
+    options : dict
+        :func:`armillary.cli_convert.convert_rows`'s keywords (``kind``, ``seq``,
+        ``out_seq``, ``order``, ``degrees``, ``outputs``).
+    client : dask.distributed.Client, optional
+        Convert the chunks on its workers, at most ``in_flight`` (default twice the
+        workers' threads) at a time, written in order.
+
+    Raises
+    ------
+    ConvertError
+        Naming the file and the line (or row) of the first row that fails.
+    """
+    source = open_source(src, options["kind"])
+    cols = cv._columns(
+        options.get("outputs", cv.OUTPUTS), options.get("out_seq") or options.get("seq", "unity")
+    )
+    progress = progress if progress is not None else Progress(source.total)
+    if progress.total is None:
+        progress.total = source.total
+    sink = None
+    done = 0
+    ok = False
+    try:
+        for _, res in _results(source.chunks(chunk_rows), options, client, in_flight):
+            if sink is None:  # opened once the first chunk converted: no output on an early error
+                sink = open_sink(dest, cols, as_json)
+            sink.write(res)
+            progress(len(res))
+            done += len(res)
+        if sink is None:
+            sink = open_sink(dest, cols, as_json)
+        ok = True
+    except cv.ConvertError as e:
+        text = str(e)
+        raise cv.ConvertError(text if text.startswith(str(src)) else f"{src}: {text}") from None
+    finally:
+        if sink is not None:
+            sink.close()
+            if not ok and dest is not None:
+                Path(dest).unlink(missing_ok=True)  # no partial file behind an error
+        progress.close()
+    return done
+
+
+def _results(
+    chunks: Iterator[Chunk], options: dict[str, Any], client: Any, in_flight: int | None
+) -> Iterator[Any]:
+    if client is None:
+        for rows, lines in chunks:
+            yield _convert_chunk(options, rows, lines)
+        return
+    if in_flight is None:
+        in_flight = max(2, 2 * sum(client.nthreads().values()))
+    pending: deque[Any] = deque()
+    for rows, lines in chunks:
+        pending.append(client.submit(_convert_chunk, options, rows, lines, pure=False))
+        if len(pending) >= in_flight:
+            yield pending.popleft().result()
+    while pending:
+        yield pending.popleft().result()

@@ -1,0 +1,137 @@
+"""`armillary convert --file`, streamed: the same rows as the in-memory conversion, in
+bounded memory, every error naming its line, on a dask cluster too."""
+
+from __future__ import annotations
+
+import io
+import json
+import tracemalloc
+
+import numpy as np
+import pytest
+
+from armillary import cli_convert as cv
+from armillary import cli_stream as cs
+from armillary.cli import main
+
+OPTIONS = {"kind": "euler", "seq": "ZXY", "out_seq": "xyz", "order": "xyzw", "degrees": True,
+           "outputs": ["quat", "euler", "matrix"]}  # fmt: skip
+
+
+def _rows(n: int, seed: int = 0) -> np.ndarray:
+    return np.random.default_rng(seed).uniform(-170, 170, size=(n, 3))
+
+
+def _want(rows: np.ndarray) -> np.ndarray:
+    kind = OPTIONS["kind"]
+    rest = {k: v for k, v in OPTIONS.items() if k != "kind"}
+    return cv.convert_rows(kind, rows, **rest)[1]
+
+
+def _read(path) -> np.ndarray:
+    if path.suffix == ".npy":
+        return np.load(path)
+    if path.suffix == ".parquet":
+        import pyarrow.parquet as pq
+
+        t = pq.read_table(path)
+        return np.column_stack([t.column(i).to_numpy() for i in range(t.num_columns)])
+    if path.suffix == ".json":
+        return np.array([list(r.values()) for r in json.loads(path.read_text())])
+    return np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
+@pytest.mark.parametrize("suffix", [".npy", ".csv", ".parquet", ".json"])
+@pytest.mark.parametrize("delimiter", [",", ";", "\t"])
+def test_every_output_equals_the_in_memory_conversion(tmp_path, suffix, delimiter):
+    if suffix == ".parquet":
+        pytest.importorskip("pyarrow")
+    rows = _rows(1000)
+    src = tmp_path / "in.csv"
+    src.write_text("x y z\n".replace(" ", delimiter) + "".join(
+        delimiter.join(repr(float(x)) for x in r) + "\n" for r in rows
+    ))  # fmt: skip
+    dest = tmp_path / f"out{suffix}"
+    n = cs.convert_file(src, dest, OPTIONS, chunk_rows=77, progress=cs.Progress(None))
+    assert n == 1000
+    got = _read(dest)
+    assert np.array_equal(got, _want(rows))  # exact: shortest round-trip numbers
+    if suffix == ".csv":
+        assert dest.read_text().splitlines()[0] == ",".join(cv._columns(OPTIONS["outputs"], "xyz"))
+
+
+def test_comments_and_blank_lines_take_the_line_parser_with_true_line_numbers(tmp_path):
+    src = tmp_path / "in.csv"
+    src.write_text("# a capture\n10 20 30\n\n40, 50, 60\n# end\n70;80;90\n")
+    dest = tmp_path / "out.npy"
+    assert cs.convert_file(src, dest, OPTIONS, chunk_rows=2) == 3
+    assert np.array_equal(
+        np.load(dest), _want(np.array([[10, 20, 30], [40, 50, 60], [70, 80, 90.0]]))
+    )
+    src.write_text("# a capture\n10 20 30\n\n40 oops 60\n")
+    with pytest.raises(cv.ConvertError, match=r"in\.csv: line 4: .*'oops'"):
+        cs.convert_file(src, tmp_path / "o.npy", OPTIONS)
+    assert not (tmp_path / "o.npy").exists()  # no partial file behind an error
+
+
+def test_a_bad_line_deep_in_a_fast_file_is_named(tmp_path):
+    rows = _rows(3000)
+    lines = [",".join(repr(float(x)) for x in r) for r in rows]
+    lines[2500] = "1,2"
+    src = tmp_path / "in.csv"
+    src.write_text("\n".join(lines) + "\n")
+    with pytest.raises(cv.ConvertError, match=r"line 2501: euler needs 3 numbers, got 2"):
+        cs.convert_file(src, tmp_path / "out.csv", OPTIONS, chunk_rows=500)
+    lines[2500] = "1,2,nan"
+    src.write_text("\n".join(lines) + "\n")
+    with pytest.raises(cv.ConvertError, match=r"line 2501: .*finite"):
+        cs.convert_file(src, tmp_path / "out.csv", OPTIONS, chunk_rows=500)
+
+
+def test_memory_stays_bounded_for_a_large_npy(tmp_path):
+    n = 1_500_000  # 36 MB in, 48 MB out; a chunk is 1.5 MB in and 2 MB out
+    src, dest = tmp_path / "in.npy", tmp_path / "out.npy"
+    np.save(src, np.tile([0.1, 0.2, 0.3], (n, 1)))
+    options = {**OPTIONS, "kind": "rotvec", "outputs": ["quat"]}
+    tracemalloc.start()
+    try:
+        cs.convert_file(src, dest, options)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 24e6, f"peak {peak / 1e6:.1f} MB"
+    out = np.load(dest, mmap_mode="r")
+    assert out.shape == (n, 4)
+    assert np.array_equal(
+        out[-1], cv.convert_rows("rotvec", [[0.1, 0.2, 0.3]], outputs=["quat"])[1][0]
+    )
+
+
+def test_progress_shows_rows_per_second_and_time_left_on_a_terminal():
+    out = io.StringIO()
+    p = cs.Progress(1000, stream=out, force=True)
+    p.last = -1.0
+    p(250)
+    text = out.getvalue()
+    assert "convert: 250/1.0k rows (25%)" in text and "rows/s" in text and "left" in text
+    assert not cs.Progress(10, stream=io.StringIO()).on  # not a terminal: nothing
+
+
+def test_unknown_output_suffix_lists_the_supported_ones(tmp_path):
+    src = tmp_path / "in.csv"
+    src.write_text("1,2,3\n")
+    with pytest.raises(
+        cv.ConvertError, match=r"unknown output format '\.xlsx'.*\.csv, .*\.parquet"
+    ):
+        cs.convert_file(src, tmp_path / "out.xlsx", OPTIONS)
+
+
+def test_on_a_local_cluster_the_rows_come_back_in_order(tmp_path, capsys):
+    pytest.importorskip("distributed")
+    rows = _rows(5000, seed=3)
+    src, dest = tmp_path / "in.npy", tmp_path / "out.npy"
+    np.save(src, rows)
+    args = ["convert", "euler", "--seq", "ZXY", "--out-seq", "xyz", "--to", "quat,euler,matrix"]
+    code = main([*args, "--file", str(src), "--output", str(dest), "--workers", "2"])
+    assert code == 0, capsys.readouterr().err
+    assert np.array_equal(np.load(dest), _want(rows))
