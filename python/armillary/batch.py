@@ -167,23 +167,45 @@ def _contiguous(a: np.ndarray, dtype: np.dtype) -> np.ndarray:
     return c if c.flags.c_contiguous and c.flags.aligned else c.copy(order="C")
 
 
+_PLAIN = frozenset({np.ndarray, list, tuple, float, int})
+"""Argument types that are neither dask arrays nor other libraries' arrays."""
+
+
 def _general(
-    kernel: str,
-    args: Sequence[tuple[Any, str, tuple[int, ...]]],
+    spec: tuple[str, tuple[tuple[str, tuple[int, ...]], ...], tuple[int, ...]],
+    objects: tuple[Any, ...],
     options: tuple[Any, ...],
-    out_trailing: tuple[int, ...],
     out: np.ndarray | None,
-) -> FloatArray:
-    """The general path of every function, called by the compiled kernel ``_core.<kernel>``
-    itself when its arguments need any conversion (crates/armillary-py/src/batch.rs): it
-    converts, checks and broadcasts ``args`` (``(object, name, trailing shape)`` of each
-    array input), then calls ``kernel(*inputs, *options, target, prepared=True)`` with
-    arrays the kernel takes directly, and returns ``out`` (or a new array).
+) -> Any:
+    """The general path of every function, called by the compiled kernel itself when its
+    arguments need any conversion (crates/armillary-py/src/batch.rs): ``spec`` is the
+    kernel's ``(name, ((input name, trailing shape), …), result's trailing shape)`` and
+    ``objects`` its array arguments as given. It converts, checks and broadcasts them, then
+    calls ``_core.<name>(*inputs, *options, target, prepared=True)`` with arrays the
+    kernel takes directly, and returns ``out`` (or a new array).
 
     A dask array among the arguments makes the result lazy (``_batch_dask``); an array of
     another library (JAX, PyTorch, ``array_api_strict`` …) is read through DLPack and the
     result returned in that library (``_batch_array_api``).
     """
+    kernel, specs, out_trailing = spec
+    for x in objects:
+        if type(x) not in _PLAIN:
+            return _foreign(kernel, specs, objects, options, out_trailing, out)
+    return _numpy(kernel, zip(objects, specs), options, out_trailing, out)
+
+
+def _foreign(
+    kernel: str,
+    specs: tuple[tuple[str, tuple[int, ...]], ...],
+    objects: tuple[Any, ...],
+    options: tuple[Any, ...],
+    out_trailing: tuple[int, ...],
+    out: np.ndarray | None,
+) -> Any:
+    """The general path when an argument is not a NumPy array, list, tuple or number:
+    dask arrays, other libraries' arrays, or anything else NumPy converts (``Vector3``)."""
+    args = [(x, name, trailing) for x, (name, trailing) in zip(objects, specs)]
     for x, _, _ in args:
         if _batch_dask.is_dask(x):
             return _batch_dask.call(
@@ -192,16 +214,30 @@ def _general(
     for x, _, _ in args:
         if _batch_array_api.is_foreign(x):
             return _batch_array_api.call(kernel, args, options, out)
+    return _numpy(kernel, zip(objects, specs), options, out_trailing, out)
+
+
+def _numpy(
+    kernel: str,
+    args: Any,
+    options: tuple[Any, ...],
+    out_trailing: tuple[int, ...],
+    out: np.ndarray | None,
+) -> FloatArray:
+    """The general path over NumPy: ``args`` yields ``(object, (name, trailing shape))``."""
     arrays = []
-    weak = []
-    for x, name, trailing in args:
-        a, w = _as_array(x, name)
+    strong_f32 = True
+    any_strong = False
+    for x, (name, trailing) in args:
+        a, weak = _as_array(x, name)
         k = len(trailing)
         if a.ndim < k or a.shape[a.ndim - k :] != trailing:
             raise ValueError(f"{name} must have shape {_shape_text(trailing)}, got {a.shape}")
-        weak.append(w)
+        if not weak:  # the rule of _result_dtype, inline (the general path of small calls)
+            any_strong = True
+            strong_f32 = strong_f32 and _is_f32(a.dtype)
         arrays.append((a, name, trailing, a.shape[: a.ndim - k]))
-    dtype = _result_dtype([a for a, _, _, _ in arrays], weak)
+    dtype = _F32 if (any_strong and strong_f32) else _F64
     try:
         full = np.broadcast_shapes(*(b for _, _, _, b in arrays))
     except ValueError:

@@ -175,17 +175,17 @@ fn small_int(obj: &Bound<'_, PyAny>) -> bool {
 /// Output sizes (numbers) below which a kernel runs without releasing the GIL.
 const SMALL: usize = 4096;
 
-/// The general path: `armillary.batch._general(kernel, args, options, out_trailing, out)`,
-/// where `args` lists `(object, name, trailing shape)` of each array input as the user gave
-/// it. It converts, broadcasts and checks them, then calls `_core.<kernel>` again with
-/// prepared arrays and `prepared=True`; its errors (`TypeError`, `ValueError` naming the
-/// argument) propagate from here.
+/// The general path: `armillary.batch._general(spec, objects, options, out)`, with
+/// `objects` the array inputs as the user gave them and `spec` the kernel's
+/// `(name, ((input name, trailing shape), …), result's trailing shape)`. It converts,
+/// broadcasts and checks them, then calls `_core.<name>` again with prepared arrays and
+/// `prepared=True`; its errors (`TypeError`, `ValueError` naming the argument) propagate
+/// from here.
 fn general<'py>(
     py: Python<'py>,
-    kernel: &str,
-    inputs: &[Input<'_, 'py>],
+    spec: &Bound<'py, PyTuple>,
+    objects: Bound<'py, PyTuple>,
     options: Bound<'py, PyTuple>,
-    out_trailing: &[usize],
     out: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     static GENERAL: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
@@ -194,12 +194,30 @@ fn general<'py>(
             .getattr("_general")
             .map(Bound::unbind)
     })?;
-    let args = inputs
-        .iter()
-        .map(|(obj, name, trailing)| (obj, *name, PyTuple::new(py, trailing.iter()).ok()))
-        .collect::<Vec<_>>();
-    f.bind(py)
-        .call1((kernel, args, options, PyTuple::new(py, out_trailing)?, out))
+    f.bind(py).call1((spec, objects, options, out))
+}
+
+/// A kernel's `spec` for [`general`], made once.
+fn spec<'py>(
+    py: Python<'py>,
+    cell: &'static PyOnceLock<Py<PyTuple>>,
+    kernel: &'static str,
+    inputs: &[Input<'_, 'py>],
+    out_trailing: &[usize],
+) -> PyResult<Bound<'py, PyTuple>> {
+    let spec = cell.get_or_try_init(py, || -> PyResult<Py<PyTuple>> {
+        let args = inputs
+            .iter()
+            .map(|(_, name, trailing)| Ok((*name, PyTuple::new(py, trailing.iter())?)))
+            .collect::<PyResult<Vec<_>>>()?;
+        let t = (
+            kernel,
+            PyTuple::new(py, args)?,
+            PyTuple::new(py, out_trailing)?,
+        );
+        Ok(t.into_pyobject(py)?.unbind())
+    })?;
+    Ok(spec.bind(py).clone())
 }
 
 /// The return of the direct path's `run`: `out` (allocated if not given), or `None` when
@@ -287,9 +305,12 @@ macro_rules! elementwise {
                         "time (a data race in the caller), or the prepared arrays were refused"
                     )));
                 }
+                static SPEC: PyOnceLock<Py<PyTuple>> = PyOnceLock::new();
+                let spec = spec(py, &SPEC, stringify!($name), inputs, $out_shape)?;
+                let objects = PyTuple::new(py, [$(&$inp),+])?;
                 let options: Vec<Bound<'py, PyAny>> = vec![$($($opt.into_bound_py_any(py)?,)+)?];
                 let options = PyTuple::new(py, options)?;
-                general(py, stringify!($name), inputs, options, $out_shape, out.as_ref())
+                general(py, &spec, objects, options, out.as_ref())
             }
         )+
 
