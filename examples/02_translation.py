@@ -1,4 +1,9 @@
-"""Slide "Translation": T = Matrix4x4.Translate((dx, dy, dz)), T^-1 negates the column."""
+"""
+Translation and its inverse
+===========================
+
+Slide "Translation": T = Matrix4x4.Translate((dx, dy, dz)), T^-1 negates the column.
+"""
 # needs: Matrix4x4
 
 import numpy as np

@@ -1,4 +1,8 @@
-"""Slide "Scale": S = diag(sx, sy, sz, 1). The slide prints S^-1 = diag(1/sx, 1/sx, 1/sx, 1);
+"""
+Scale and its inverse
+=====================
+
+Slide "Scale": S = diag(sx, sy, sz, 1). The slide prints S^-1 = diag(1/sx, 1/sx, 1/sx, 1);
 the right inverse is diag(1/sx, 1/sy, 1/sz, 1) (erratum E2 in docs/lecture.md).
 """
 # needs: Matrix4x4

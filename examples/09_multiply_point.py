@@ -1,4 +1,9 @@
-"""Slide "MultiplyPoint": MultiplyPoint (generic), MultiplyPoint3x4 (fast), MultiplyVector."""
+"""
+MultiplyPoint, MultiplyPoint3x4, MultiplyVector
+===============================================
+
+Slide "MultiplyPoint": MultiplyPoint (generic), MultiplyPoint3x4 (fast), MultiplyVector.
+"""
 # needs: Matrix4x4
 
 import armillary as am

@@ -1,5 +1,9 @@
-"""Slides "Quaternions (Imaginary Space)", "Identity/Unit Quaternions", "Quaternion
-Multiplication" and "Basic Quaternion Mathematics" (the inverse is q*/|q|^2, erratum E11).
+"""
+Quaternion algebra
+==================
+
+Slides "Quaternions (Imaginary Space)", "Identity/Unit Quaternions", "Quaternion
+Multiplication" and "Basic Quaternion Mathematics" (the inverse is ``q* / |q|^2``, erratum E11).
 """
 
 import armillary as am

@@ -1,4 +1,8 @@
-"""Slides "Quaternions as Rotations", "Quaternion to Matrix", "Quaternion to Axis/Angle",
+"""
+Quaternion conversions
+======================
+
+Slides "Quaternions as Rotations", "Quaternion to Matrix", "Quaternion to Axis/Angle",
 "Matrix to Quaternion" (the slide's indices are transposed, z has a typo: erratum E9).
 """
 # needs: quat_to_matrix

@@ -1,4 +1,8 @@
-"""Slides "Unity Quaternion": Dot, Euler, AngleAxis (the slide writes AxisAngle: erratum E16),
+"""
+Unity's Quaternion API
+======================
+
+Slides "Unity Quaternion": Dot, Euler, AngleAxis (the slide writes AxisAngle: erratum E16),
 LookRotation, FromToRotation, Slerp, Lerp.
 """
 
