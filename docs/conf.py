@@ -34,7 +34,7 @@ version = release = armillary.__version__
 extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
-    "sphinx.ext.mathjax",
+    "_mathml",  # formulas as MathML at build time: no MathJax from a CDN
     "sphinx.ext.intersphinx",
     "numpydoc",
     "myst_parser",
@@ -127,6 +127,7 @@ sphinx_gallery_conf = {
 }
 
 # -- HTML --------------------------------------------------------------------------------
+html_math_renderer = "mathml"
 html_theme = "pydata_sphinx_theme"
 html_title = "armillary"
 html_static_path = ["_static"]
@@ -288,9 +289,12 @@ def _resolve_alias(app, env, node, contnode):
                 cand = ".".join([ALIASES[head], *parts[i:]])
                 break
         if cand in py.objects:
-            return py.resolve_xref(
-                env, node["refdoc"], app.builder, node["reftype"], cand, node, contnode
-            ) or py.resolve_any_xref(env, node["refdoc"], app.builder, cand, node, contnode)[0][1]
+            return (
+                py.resolve_xref(
+                    env, node["refdoc"], app.builder, node["reftype"], cand, node, contnode
+                )
+                or py.resolve_any_xref(env, node["refdoc"], app.builder, cand, node, contnode)[0][1]
+            )
     return None
 
 

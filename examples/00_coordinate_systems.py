@@ -1,6 +1,6 @@
 """
-Coordinate systems: Unity's left-handed frame and a right-handed one
-=====================================================================
+Coordinate systems: left- and right-handed frames
+=================================================
 
 Slide "LHS (Unity) / RHS coordinate systems". Unity's frame is left-handed: +X right,
 +Y up, +Z forward (into the screen). glTF, OpenGL and three.js are right-handed with +Y
