@@ -145,7 +145,10 @@ html_theme_options = {
     # no version switcher, no external icons: the site works from disk, offline
     "icon_links": [],
 }
-html_sidebars = {"index": [], "install": []}
+# the pages without sections of their own get the whole width
+html_sidebars = {
+    page: [] for page in ("index", "install", "demo", "tour", "unity-names", "scipy")
+}
 
 
 # -- Docstrings that docutils cannot parse -------------------------------------------------

@@ -54,7 +54,6 @@ for i, (title, to_mpl, sense) in enumerate(panels):
     a = to_mpl(arc * 0.8)
     ax.plot(a[:, 0], a[:, 1], a[:, 2], color="k", lw=2)
     ax.quiver(*a[-2], *(a[-1] - a[-2]) * 4, color="k", lw=2, arrow_length_ratio=1.0)
-    ax.text(*to_mpl((0.2, 0.1, -1.05)), "+90° about +Y", fontsize=9)
     ax.set(xlim=(-1.2, 1.2), ylim=(-1.2, 1.2), zlim=(-1.2, 1.2), xticks=[], yticks=[], zticks=[])
     ax.set_box_aspect((1, 1, 1))
     ax.view_init(elev=22, azim=-60)
