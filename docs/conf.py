@@ -134,6 +134,9 @@ html_static_path = ["_static"]
 html_css_files = ["armillary.css"]
 html_show_sourcelink = False
 html_copy_source = False
+# The search page would fetch each result's page for a summary, which a browser refuses
+# for file:// pages: results are listed without summaries, and the site works from disk.
+html_show_search_summary = False
 html_theme_options = {
     "navigation_with_keys": False,
     "show_toc_level": 2,

@@ -6,8 +6,9 @@ text). The others check the site that ``bash scripts/docs`` built (it runs this 
 ``ARMILLARY_DOCS_BUILT=1`` after the build; elsewhere they are skipped): every public name
 of every module's ``__all__``, and every public member of the value types, is an entry of
 the reference (``objects.inv``); every internal link and anchor resolves
-(``docs/_linkcheck.py``); and the index, a guide page and a gallery page, opened from disk
-in headless Chromium, show text, their figures and their formulas.
+(``docs/_linkcheck.py``); and the index, guide pages and a gallery page, opened from disk in
+headless Chromium, show text, their figures and their formulas, and the search finds a
+Unity name and a scipy name.
 """
 
 from __future__ import annotations
@@ -146,6 +147,15 @@ def test_pages_render_in_chromium():
                 assert maths >= formulas, f"{name}: {maths} formulas, {formulas} expected"
                 nav = page.locator("nav a.nav-link").count()
                 assert nav >= 5, f"{name}: the navigation bar is missing"
+            # the search, from disk: a Unity name and a scipy name find their pages
+            for query, expected in (
+                ("AngleAxis", "Unity names → armillary"),
+                ("from_euler", "armillary.scipy_transform.Rotation.from_euler"),
+            ):
+                page.goto((BUILD / "search.html").as_uri() + f"?q={query}")
+                page.wait_for_selector("#search-results li a", timeout=20_000)
+                found = page.locator("#search-results li a").all_inner_texts()
+                assert expected in found, f"searching {query!r} finds {found}"
             assert not errors, f"script errors: {errors}"
         finally:
             browser.close()
