@@ -61,7 +61,12 @@ for i, middle in enumerate((0, 90)):
     state = am.gimbal_lock(q_here, "XYZ")
     ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1), xticks=[], yticks=[], zticks=[])
     ax.set_box_aspect((1, 1, 1))
-    ax.view_init(elev=20, azim=-40)
+    ax.view_init(elev=50, azim=-65)
     verdict = "LOCKED" if state.locked else f"free ({state.margin_degrees:.0f}° from lock)"
     ax.set_title(f"XYZ (30, {middle}, 0): {verdict}", fontsize=11)
+fig.suptitle(
+    "rings: x outer (red, solid), y middle (green, dotted), z inner (blue, dashed);"
+    " arrows: each ring's axis",
+    fontsize=10,
+)
 plt.show()

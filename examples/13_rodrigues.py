@@ -40,7 +40,7 @@ def to_mpl(p):
     return np.asarray(p, dtype=float)[..., [0, 2, 1]]
 
 
-v = np.array([1.0, 0.2, -0.4])
+v = np.array([1.0, 0.8, 0.2])
 along = a.dot(v) * a
 across = v - along
 cross = np.cross(a, v)  # the component formula, as Vector3.cross
@@ -48,10 +48,9 @@ turned = r @ v
 circle = np.array(
     [along + across * math.cos(t) + cross * math.sin(t) for t in np.linspace(0, 2 * math.pi, 90)]
 )
-fig = plt.figure(figsize=(7.5, 6), layout="constrained")
+fig = plt.figure(figsize=(9, 6), layout="constrained")
 ax = fig.add_subplot(projection="3d")
 arrows = (
-    ((0, 0, 0), a * 1.5, "k", "axis a"),
     ((0, 0, 0), v, "tab:blue", "v"),
     ((0, 0, 0), turned, "tab:red", "R v"),
     ((0, 0, 0), along, "0.4", "(a·v) a"),
@@ -59,14 +58,19 @@ arrows = (
     (along, cross, "tab:green", "a × v"),
     (along, turned - along, "tab:orange", "v⊥ cos θ + (a × v) sin θ"),
 )
+line = to_mpl(np.array([-0.9 * a, 1.5 * a]))
+ax.plot(*line.T, color="k", lw=1.2, ls="-.", label="axis a")
 for start, vec, colour, label in arrows:
     s, d = to_mpl(start), to_mpl(vec)
-    ax.quiver(*s, *d, color=colour, lw=2.2, arrow_length_ratio=0.1, label=label)
+    ax.quiver(
+        *s, *d, color=colour, lw=3 if colour == "0.4" else 2.2, arrow_length_ratio=0.1, label=label
+    )
 c = to_mpl(circle)
 ax.plot(c[:, 0], c[:, 1], c[:, 2], color="0.5", lw=1, ls="--", label="path of the tip")
-ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1), xlabel="x", ylabel="z", zlabel="y")
+ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1), xlabel="x", ylabel="z", zlabel="y (up)")
+ax.set(xticks=[-1, 0, 1], yticks=[-1, 0, 1], zticks=[-1, 0, 1])
 ax.set_box_aspect((1, 1, 1))
 ax.view_init(elev=25, azim=-50)
-ax.legend(loc="upper left", fontsize=9)
+fig.legend(loc="outside right center", fontsize=9)
 ax.set_title("R v = v cos θ + (a × v) sin θ + a (a · v)(1 − cos θ), θ = 60°")
 plt.show()
