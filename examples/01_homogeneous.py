@@ -28,7 +28,9 @@ print("m[0, 3] =", m[0, 3], " m[12] =", m[12], "  (column-major: position in the
 # (x, w) plane: every point of the ray through the origin, (kx, kw), is the same 3D point
 # x/w, read off where the ray meets the line w = 1.
 
-fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), layout="constrained")
+fig, (left, right) = plt.subplots(
+    1, 2, figsize=(10, 4), layout="constrained", width_ratios=(1.6, 1)
+)
 point, direction = am.Vector4(2, 6, -3, 1), am.Vector4(2, 6, -3, 0)
 for v, colour in ((point, "tab:blue"), (direction, "tab:orange")):
     moved = m * v
@@ -37,8 +39,15 @@ for v, colour in ((point, "tab:blue"), (direction, "tab:orange")):
         left.annotate(
             "", (moved.x, moved.y), (v.x, v.y), arrowprops={"arrowstyle": "->", "color": "0.5"}
         )
-        left.text(v.x, v.y + 0.4, f"point {tuple(v)}", color=colour, ha="center")
-        left.text(moved.x, moved.y + 0.4, f"M·point = {tuple(moved)}", color=colour, ha="center")
+        left.text(v.x + 0.6, v.y - 1.0, f"point {tuple(v)}", color=colour, fontsize=9)
+        left.text(
+            moved.x,
+            moved.y + 0.5,
+            f"M·point = {tuple(moved)}",
+            color=colour,
+            ha="center",
+            fontsize=9,
+        )
     else:
         for base in ((0.0, 0.0), (10.0, 0.0)):
             left.annotate(
@@ -47,8 +56,8 @@ for v, colour in ((point, "tab:blue"), (direction, "tab:orange")):
                 base,
                 arrowprops={"arrowstyle": "-|>", "color": colour, "lw": 2},
             )
-        left.text(11, 3, f"M·direction = {tuple(moved)}\n(unchanged)", color=colour)
-left.set(xlim=(-1, 17), ylim=(-1, 8), aspect="equal", xlabel="x", ylabel="y")
+        left.text(12.8, 1.0, f"M·direction = {tuple(moved)}\n(unchanged)", color=colour)
+left.set(xlim=(-3, 19), ylim=(-1, 8), aspect="equal", xlabel="x", ylabel="y")
 left.set_title("M = translate(10, 0, 0), seen in the x-y plane")
 left.grid(alpha=0.3)
 xs = np.linspace(0, 3, 2)

@@ -24,7 +24,8 @@ for key in (a, b):
 # %%
 # The angle turned from the start (0, 0, 0) against t, blending the Euler angles
 # component-wise toward each of the two (equal) keys, and along Slerp. The two Euler
-# blends end at the same orientation but travel different paths; Slerp turns at a
+# blends end at the same orientation but travel different paths (the first is Slerp's
+# path here, a turn about y alone; the second is not); Slerp turns at a
 # constant rate along the shortest one.
 
 ts = np.linspace(0, 1, 101)
