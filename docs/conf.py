@@ -14,6 +14,7 @@ default build needs no network (CI has none). Without it those names render as p
 from __future__ import annotations
 
 import os
+import re
 import sys
 import warnings
 from pathlib import Path
@@ -149,9 +150,7 @@ html_theme_options = {
     "icon_links": [],
 }
 # the pages without sections of their own get the whole width
-html_sidebars = {
-    page: [] for page in ("index", "install", "demo", "tour", "unity-names", "scipy")
-}
+html_sidebars = {page: [] for page in ("index", "install", "demo", "tour", "unity-names", "scipy")}
 
 
 # -- Docstrings that docutils cannot parse -------------------------------------------------
@@ -159,6 +158,34 @@ html_sidebars = {
 # "Malformed table"). Until they are fixed, the table is shown as the plain text it is
 # (a literal block), so the build stays free of warnings. Remove a name once its table is.
 LITERAL_TABLES = {"armillary.viewer.frames", "armillary.scene.lecture"}
+
+
+# Docstrings name the reference pages by their paths in the repository
+# ("docs/conventions.md", as help() shows them); in the site each becomes a link to the page.
+_PAGE_PATH = re.compile(r"(`{0,2})docs/([a-z-]+)\.md\1")
+
+
+def _link_pages(app, what, name, obj, options, lines):
+    in_literal = False
+    for i, line in enumerate(lines):
+        stripped = line.strip()
+        if stripped.startswith(">>>") or stripped.startswith("..."):
+            continue
+        if in_literal and stripped and not line.startswith((" ", "\t")):
+            in_literal = False
+        if stripped.endswith("::"):
+            in_literal = True
+            continue
+        if in_literal:
+            continue
+        lines[i] = _PAGE_PATH.sub(
+            lambda m: (
+                f":doc:`docs/{m.group(2)}.md </{m.group(2)}>`"
+                if (DOCS / f"{m.group(2)}.md").is_file()
+                else m.group(0)
+            ),
+            line,
+        )
 
 
 def _is_border(line: str) -> bool:
@@ -307,6 +334,7 @@ def _resolve_alias(app, env, node, contnode):
 def setup(app):
     app.connect("missing-reference", _resolve_alias)
     app.connect("autodoc-process-docstring", _tables_as_literal, priority=400)
+    app.connect("autodoc-process-docstring", _link_pages, priority=450)
     app.connect("autodoc-skip-member", _skip_unity_spellings)
     app.connect("include-read", _root_links)
     app.connect("source-read", _page_figures)
