@@ -138,11 +138,13 @@ html_copy_source = False
 # The search page would fetch each result's page for a summary, which a browser refuses
 # for file:// pages: results are listed without summaries, and the site works from disk.
 html_show_search_summary = False
+# light by default: the figures are drawn on white
+html_context = {"default_mode": "light"}
 html_theme_options = {
     "navigation_with_keys": False,
     "show_toc_level": 2,
     "navbar_align": "left",
-    "header_links_before_dropdown": 6,
+    "header_links_before_dropdown": 7,
     "secondary_sidebar_items": ["page-toc"],
     "footer_start": ["copyright"],
     "footer_end": ["sphinx-version"],

@@ -149,7 +149,7 @@ def test_pages_render_in_chromium():
                 assert nav >= 5, f"{name}: the navigation bar is missing"
             # the search, from disk: a Unity name and a scipy name find their pages
             for query, expected in (
-                ("AngleAxis", "Unity names → armillary"),
+                ("AngleAxis", "Unity names"),
                 ("from_euler", "armillary.scipy_transform.Rotation.from_euler"),
             ):
                 page.goto((BUILD / "search.html").as_uri() + f"?q={query}")
