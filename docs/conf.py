@@ -72,6 +72,12 @@ API_ENTRIES = _api.write_pages(DOCS / "api")
 UNITY_SPELLINGS = _api.unity_spellings_table(DOCS / "api" / "unity_spellings.md.inc")
 ALIASES = _api.aliases()
 autosummary_generate = True
+# Each entry's page lists the gallery examples that use it (sphinx-gallery's
+# backreferences), by its documented name and by the names it is re-exported under.
+_ALIASES_OF: dict[str, list[str]] = {}
+for _alias, _target in ALIASES.items():
+    _ALIASES_OF.setdefault(_target, []).append(_alias)
+autosummary_context = {"aliases_of": {k: " ".join(v) for k, v in _ALIASES_OF.items()}}
 autosummary_imported_members = True
 autodoc_default_options = {"member-order": "bysource"}
 autodoc_typehints = "none"  # numpydoc's "Parameters" sections say the types
@@ -123,7 +129,7 @@ sphinx_gallery_conf = {
     "image_srcset": ["2x"],
     "reference_url": {"armillary": None},
     "doc_module": ("armillary",),
-    "backreferences_dir": None,
+    "backreferences_dir": "_backrefs",
     "write_computation_times": False,
 }
 
