@@ -35,6 +35,7 @@ MODULES: list[tuple[str, str, str]] = [
     ("armillary.tour", "The text tour", "tools"),
     ("armillary.cli", "The armillary command", "tools"),
     ("armillary.cli_convert", "armillary convert", "tools"),
+    ("armillary.cli_stream", "armillary convert --file, streamed", "tools"),
     ("armillary.viewer", "The browser demo", "viewer"),
     ("armillary.viewer.app", "The demo server", "viewer"),
     ("armillary.viewer.client_view", "One browser tab's demo", "viewer"),
