@@ -215,3 +215,22 @@ def test_objects_release_their_type(make) -> None:  # type: ignore[no-untyped-de
     assert sys.getrefcount(cls) == before + 100
     del kept
     assert sys.getrefcount(cls) == before
+
+
+@pytest.mark.parametrize("cls", [Vector3, Vector4, Quaternion, Matrix4x4])
+def test_the_classes_constants_and_methods_cannot_be_rebound(cls):
+    """The value classes are frozen like built-in types: `Vector3.zero = 1` would change
+    every later `Vector3.zero` in the process."""
+    if sys.version_info < (3, 10):
+        pytest.skip("CPython 3.10+ has immutable types")
+    name = "zero" if hasattr(cls, "zero") else "identity"
+    before = getattr(cls, name)
+    with pytest.raises(TypeError, match="immutable type"):
+        setattr(cls, name, 1)
+    with pytest.raises(TypeError, match="immutable type"):
+        delattr(cls, name)
+    with pytest.raises(TypeError, match="immutable type"):
+        cls.new_attribute = 1
+    assert getattr(cls, name) == before
+    with pytest.raises(TypeError, match="value classes"):
+        core._freeze_value_class(type("Other", (), {}))

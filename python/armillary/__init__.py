@@ -17,6 +17,7 @@ module names (``armillary.rotations``, ``armillary.rotation``, ``armillary.scene
 """
 
 from armillary import (
+    _core,
     _deprecated,
     _snake_case,
     batch,
@@ -61,9 +62,11 @@ from armillary.interpolation import *  # noqa: F403  (names listed in interpolat
 from armillary.scene import Behaviour, GameObject, Scene, Space, Transform
 from armillary.scipy_transform import Rotation, RotationSpline, Slerp
 
-# Unity's spellings (Quaternion.Euler, v.sqrMagnitude) raise an AttributeError naming ours.
+# Unity's spellings (Quaternion.Euler, v.sqrMagnitude) raise an AttributeError naming ours;
+# then the classes are frozen: `Vector3.zero = 1` is a TypeError, as for built-in types.
 for _cls in (Vector3, Vector4, Quaternion, Matrix4x4):
     _snake_case.install(_cls)
+    _core._freeze_value_class(_cls)
 del _cls
 
 __all__ = [

@@ -37,5 +37,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     batch::register(m)?;
     scene::register(m)?;
     interop::register(m)?;
+    m.add_function(wrap_pyfunction!(value::_freeze_value_class, m)?)?;
     Ok(())
 }

@@ -217,3 +217,38 @@ macro_rules! value_methods {
     };
 }
 pub(crate) use value_methods;
+
+/// `Py_TPFLAGS_IMMUTABLETYPE` (CPython 3.10+): the type's attributes cannot be set or deleted.
+const IMMUTABLE_TYPE: core::ffi::c_ulong = 1 << 8;
+
+/// `_core._freeze_value_class(cls)`: makes a value class immutable, so that its constants
+/// and methods cannot be rebound (`Vector3.zero = 1` is a `TypeError`, as for `int`). This is
+/// what PyO3's `#[pyclass(immutable_type)]` does (the flag and `PyType_Modified`), done
+/// after `armillary._snake_case` has added Unity's spellings, which an immutable type would
+/// refuse. Only the four value classes are accepted; on CPython before 3.10 (no such flag)
+/// it does nothing.
+#[pyfunction]
+pub fn _freeze_value_class(cls: &Bound<'_, pyo3::types::PyType>) -> PyResult<()> {
+    let py = cls.py();
+    let ours = cls.is(py.get_type::<crate::vector3::PyVector3>())
+        || cls.is(py.get_type::<crate::vector4::PyVector4>())
+        || cls.is(py.get_type::<crate::quaternion::PyQuaternion>())
+        || cls.is(py.get_type::<crate::matrix4x4::PyMatrix4x4>());
+    if !ours {
+        return Err(pyo3::exceptions::PyTypeError::new_err(
+            "only armillary's value classes can be frozen",
+        ));
+    }
+    if py.version_info() < (3, 10) {
+        return Ok(());
+    }
+    let ty = cls.as_type_ptr();
+    // SAFETY: `ty` is one of this module's live heap types; setting the flag with the GIL
+    // held and then invalidating the type's attribute cache is CPython's own sequence (and
+    // PyO3's for `immutable_type` before 3.14).
+    unsafe {
+        (*ty).tp_flags |= IMMUTABLE_TYPE;
+        pyo3::ffi::PyType_Modified(ty);
+    }
+    Ok(())
+}
