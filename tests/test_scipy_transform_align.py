@@ -119,6 +119,39 @@ def test_sensitivity_vs_scipy(n: int, seed: int, weighted: bool) -> None:
     assert np.allclose(sa, ss, atol=1e-9 * scale, rtol=0), np.abs(sa - ss).max() / scale
 
 
+def test_near_infinite_weight_near_a_half_turn_vs_scipy() -> None:
+    """A weight 1e10 against 1 (scipy's stand-in for an infinite one) within 1e-4 rad of a
+    half turn: the SVD of B keeps the small pair's 1e-10 relative share (an eigen solver of
+    the 4x4 q-method matrix lost it: 3e-6), so the fit equals the infinite weight's and
+    scipy's to 1e-14."""
+    rng = np.random.default_rng(0)
+    small = SR.from_rotvec(SR.random(200, rng=rng).as_rotvec() * 1e-4)
+    b = np.array([[-1.0, 0, 0], [0, 1, 0]])
+    worst = 0.0
+    for d in small:
+        a = np.array([d.apply(X), Y])
+        inf_fit, _ = AR.align_vectors(a, b, weights=[np.inf, 1])
+        near, _ = AR.align_vectors(a, b, weights=[1e10, 1])
+        ref, _ = SR.align_vectors(a, b, weights=[1e10, 1])
+        worst = max(
+            worst,
+            np.abs(near.as_matrix() - inf_fit.as_matrix()).max(),
+            np.abs(near.as_matrix() - ref.as_matrix()).max(),
+        )
+    assert worst < 1e-13, worst
+
+
+@pytest.mark.parametrize("w0", [1e6, 1e10, 1e14])
+def test_graded_weights_vs_scipy(w0: float) -> None:
+    g = np.random.default_rng(int(w0) % 1000)
+    for _ in range(50):
+        r = SR.random(rng=g)
+        b = np.concatenate([np.eye(3)[:1], g.normal(size=(3, 3))])
+        a = r.apply(b) + 1e-3 * g.normal(size=b.shape)
+        w = [w0, 1, 2, 3]
+        same_rot(AR.align_vectors(a, b, w)[0], scipy_quiet(a, b, w)[0], 1e-11)
+
+
 @settings(max_examples=80, deadline=None)
 @given(st.integers(1, 8), st.integers(0, 10_000))
 def test_infinite_weight_vs_scipy(n: int, seed: int) -> None:

@@ -186,6 +186,38 @@ def test_degrees_ambiguous_array_vs_scipy(name: str, call: Callable[[Any, Any], 
     assert isinstance(e, ValueError) and "ambiguous" in str(e)
 
 
+@pytest.mark.parametrize(
+    "shapes", [((2, 3), (3, 2)), ((2,), (3,)), ((0,), (2,)), ((2,), (0,)), ((2,), (2, 3))]
+)
+def test_approx_equal_unbroadcastable_message_vs_scipy(shapes: Any) -> None:
+    def call(R: Any) -> Any:
+        p, q = (R.from_quat(np.ones(s + (4,))) if s != (0,) else R.identity(0) for s in shapes)
+        return p.approx_equal(q)
+
+    e = raises_same(call)
+    assert isinstance(e, ValueError)
+    assert str(e) == str(raised(call, SR))
+
+
+def test_approx_equal_of_empty_stacks_vs_scipy() -> None:
+    for R in (AR, SR):
+        empty = R.identity(0)
+        assert empty.approx_equal(R.identity(0)).shape == (0,)
+        assert empty.approx_equal(R.identity()).shape == (0,)
+        assert R.identity().approx_equal(empty).shape == (0,)
+
+
+@pytest.mark.parametrize("n", [np.asarray([1, 2]), np.asarray([[1], [2]]), np.ones((2, 2))])
+def test_pow_array_exponent_must_be_a_scalar_vs_scipy(n: np.ndarray) -> None:
+    e = raises_same(lambda R: R.from_quat(QUATS[0]) ** n)
+    assert isinstance(e, ValueError) and str(e) == "Array exponent must be a scalar"
+
+
+@pytest.mark.parametrize("n", [np.asarray(2.5), np.asarray([2.5]), np.asarray([0]), 3])
+def test_pow_scalar_array_exponents_vs_scipy(n: Any) -> None:
+    same_rot(AR.from_quat(QUATS[:3]) ** n, SR.from_quat(QUATS[:3]) ** n)
+
+
 def test_approx_equal_degrees_without_atol_warns_vs_scipy() -> None:
     for R in (AR, SR):
         with pytest.warns(UserWarning, match="atol must be set to use the degrees flag"):

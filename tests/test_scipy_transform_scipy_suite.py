@@ -37,17 +37,6 @@ XFAIL: dict[str, dict[str, str]] = {
             "asserts scipy's private backend modules (Rotation._backend is "
             "scipy.spatial.transform._rotation_cy); armillary has one backend, Rust"
         ),
-        "test_align_vectors_antiparallel[numpy]": (
-            "an infinite primary weight within 1e-4 rad of a half turn differs from the "
-            "weight-1e10 fit by 1e-7 (the test wants 1e-12)"
-        ),
-        "test_approx_equal_batched_input_validation[numpy]": (
-            "approx_equal words the broadcast error as __mul__ does, not as scipy"
-        ),
-        "test_zero_rotation_approx_equal[numpy]": (
-            "approx_equal words the broadcast error as __mul__ does, not as scipy"
-        ),
-        "test_pow_errors[numpy]": "an array exponent is not refused with scipy's message",
     },
     "test_rotation_spline.py": {},
     "test_rotation_groups.py": {},

@@ -17,15 +17,15 @@ Like scipy, a ``Rotation`` holds float64 unit quaternions ``(..., 4)``, scalar l
 Within 1e-7 rad of gimbal lock ``as_euler`` gives scipy's angles (third angle 0); the same
 rotation's angles from ``armillary.batch.quat_to_euler``, which takes the lock only within
 64 ulp, are the more accurate decomposition there.
-Differences from scipy (documented, tested):
+Differences from scipy (documented, tested; docs/scipy-compatibility.md collects them):
 
-- ``mean`` and ``align_vectors`` solve scipy's eigen / SVD problem by a 4x4 Jacobi
-  eigen solver (Davenport's q-method for ``align_vectors``, whose four eigenvalues give
-  the signed singular values scipy's sensitivity matrix and uniqueness warning use): the
-  same rotation to rounding; the *sign* of ``mean``'s quaternion may differ from scipy's
-  (LAPACK's choice). Where the fit is not unique (e.g. parallel vectors) the rotation
-  returned may differ from scipy's (both are optimal), and whether the warning fires can
-  differ when scipy's ``s₂ + s₃ < 1e-16 s₁`` rule is decided by rounding noise.
+- ``mean`` solves scipy's eigenproblem by a 4x4 Jacobi eigen solver: the same rotation to
+  rounding; the *sign* of its quaternion may differ from scipy's (LAPACK's choice).
+  ``align_vectors`` is Kabsch's SVD method as scipy's, with a one-sided Jacobi SVD of the
+  3x3 matrix (accurate also for weights far apart, e.g. 1e10 against 1). Where the fit is
+  not unique (e.g. parallel vectors) the rotation returned may differ from scipy's (both
+  are optimal), and whether the warning fires can differ when scipy's
+  ``s₂ + s₃ < 1e-16 s₁`` rule is decided by rounding noise.
 - ``align_vectors`` and ``from_matrix`` raise ``numpy.linalg.LinAlgError`` (a
   ``ValueError``) for non-finite input everywhere; scipy raises it only where it reaches an
   SVD and otherwise returns NaN (or, for an infinite matrix entry, does not return).
@@ -539,7 +539,7 @@ class Rotation:
     ) -> tuple[Rotation, np.float64] | tuple[Rotation, np.float64, Array]:
         """The rotation ``R`` minimising ``Σ wᵢ |aᵢ − R bᵢ|²`` (Wahba's problem), as scipy.
 
-        Solved in Rust by Davenport's q-method (``armillary_core::batch::align``): the
+        Solved in Rust by Kabsch's SVD method (``armillary_core::rotation::fit``): the
         same rotation, ``rssd`` and sensitivity matrix as scipy's Kabsch SVD, to rounding.
         As scipy, two cases are special:
 
@@ -809,6 +809,11 @@ class Rotation:
         """``self`` composed with itself ``n`` times: ``from_rotvec(n * as_rotvec())``."""
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
+        if isinstance(n, np.ndarray):  # scipy: a scalar array, or one of shape (1,)
+            if n.shape == (1,):
+                n = n[0]
+            elif n.ndim != 0:
+                raise ValueError("Array exponent must be a scalar")
         if n == 0:
             return Rotation.identity(shape=self._quat.shape[:-1])
         if n == -1:
@@ -848,6 +853,16 @@ class Rotation:
             atol = 1e-8
         elif degrees:
             atol = np.deg2rad(atol)
+        p, q = self._quat, other._quat
+        if not _broadcastable(p.shape, q.shape):
+            # scipy's wording: lengths for two 1-D stacks, shapes otherwise
+            first, second = (
+                (p.shape[0], q.shape[0]) if p.ndim == q.ndim == 2 else (p.shape[:-1], q.shape[:-1])
+            )
+            raise ValueError(
+                f"Expected broadcastable shapes in both rotations, got {first} rotations in "
+                f"first and {second} rotations in second object."
+            )
         d = (other * self.inv()).magnitude()
         return np.atleast_1d(d < atol)  # scipy: an array, also for two single rotations
 

@@ -39,7 +39,7 @@ fn array(py: Python<'_>, v: Vec<f64>, shape: &[usize]) -> PyResult<Py<PyAny>> {
         .unbind())
 }
 
-/// Wahba's problem over all the pairs (Davenport's q-method, `fit::wahba`).
+/// Wahba's problem over all the pairs (Kabsch's SVD method, `fit::wahba`).
 #[pyfunction]
 fn align_vectors(
     py: Python<'_>,

@@ -6,11 +6,10 @@
 //! Sets of vectors are slices of rows of 3 (`a[3i..3i+3]` is `aᵢ`); weights are one per row
 //! or one for all.
 
-use crate::linalg::sym4_eigen;
 use crate::rotation::axis_angle::rotvec_to_quat;
 use crate::{Error, Mat3, Quat, Real, Vec3};
 
-/// The solution of Wahba's problem `min_R Σ wᵢ |aᵢ − R bᵢ|²` by Davenport's q-method.
+/// The solution of Wahba's problem `min_R Σ wᵢ |aᵢ − R bᵢ|²` by Kabsch's SVD method.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Wahba<T> {
     /// The optimal rotation, with the sign scipy's `from_matrix` gives it (Shoemake's
@@ -96,16 +95,16 @@ fn pairs<T>(a: &[T], b: &[T], w: &[T]) -> crate::Result<usize> {
     Ok(n)
 }
 
-/// Solves Wahba's problem by Davenport's q-method: `q` is the eigenvector of the largest
-/// eigenvalue λ₁ of the symmetric 4x4 matrix `N` built from `B = Σ wᵢ aᵢ bᵢᵀ` (Horn 1987,
-/// "Closed-form solution of absolute orientation using unit quaternions", the matrix `N`),
-/// and the minimum is `Σ wᵢ (|aᵢ|² + |bᵢ|²) − 2λ₁`; `rssd` is computed as the residual
-/// `sqrt(Σ wᵢ |aᵢ − R bᵢ|²)` itself, the same number without the cancellation.
-///
-/// The eigenvalues of `N` are `s₁+s₂+s₃, s₁−s₂−s₃, −s₁+s₂−s₃, −s₁−s₂+s₃` in terms of the
-/// signed singular values of `B` (Horn 1987, §5; with Kabsch's sign correction `s₃ < 0`
-/// when `det B < 0`), so that in descending order `sⱼ = (λ₁ + λⱼ₊₁) / 2`: the same
-/// numbers scipy's SVD gives, from the one eigen decomposition.
+/// Solves Wahba's problem by Kabsch's method, as scipy: with the singular value decomposition
+/// `B = U S Vᵀ` of `B = Σ wᵢ aᵢ bᵢᵀ`, `R = U diag(1, 1, d) Vᵀ`, `d = det(U Vᵀ)` (Kabsch
+/// 1976, "A solution for the best rotation to relate two sets of vectors"; Markley 1988,
+/// "Attitude determination using vector observations and the singular value
+/// decomposition"). The SVD is one-sided Jacobi ([`kabsch`]), which keeps the relative
+/// accuracy of columns of very different sizes (one weight far above the others, e.g.
+/// scipy's "nearly infinite" weight 1e10 against 1) where an eigen decomposition of the
+/// 4x4 matrix of Davenport's q-method loses it to the largest entry (measured: 3e-6 against
+/// scipy's SVD, now 1e-15). `rssd` is computed as the residual
+/// `sqrt(Σ wᵢ |aᵢ − R bᵢ|²)` itself.
 ///
 /// A non-finite `B` or sum of squares is an error naming the argument that holds a
 /// non-finite number (`a` when the numbers overflow).
@@ -151,30 +150,11 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> crate::Result<Wahba<T>> {
         };
         return Err(Error::NonFinite { arg });
     }
-    // s[i][j] = Σ w b_i a_j = Bᵀ (source b, target a), Horn's S
-    let s = |i: usize, j: usize| bm[j][i];
-    let (sxx, sxy, sxz) = (s(0, 0), s(0, 1), s(0, 2));
-    let (syx, syy, syz) = (s(1, 0), s(1, 1), s(1, 2));
-    let (szx, szy, szz) = (s(2, 0), s(2, 1), s(2, 2));
-    // Horn's N in the order (x, y, z, w) (his is (w, x, y, z))
-    let nm = [
-        [sxx - syy - szz, sxy + syx, szx + sxz, syz - szy],
-        [sxy + syx, -sxx + syy - szz, syz + szy, szx - sxz],
-        [szx + sxz, syz + szy, -sxx - syy + szz, sxy - syx],
-        [syz - szy, szx - sxz, sxy - syx, sxx + syy + szz],
-    ];
-    let (vectors, l) = sym4_eigen(nm);
+    let (r, singular) = kabsch(&bm);
     // the sign scipy's `from_matrix` picks (Shoemake's pivot > 0), as the SVD method gives
-    let quat = Quat::from_mat3(&Quat::from_array(vectors[0]).to_mat3()).to_array();
-    let half = T::lit(0.5);
-    let singular = [
-        (l[0] + l[1]) * half,
-        (l[0] + l[2]) * half,
-        (l[0] + l[3]) * half,
-    ];
+    let quat = Quat::from_mat3(&r).to_array();
     // The residual summed directly: the same number as scipy's `Σ wᵢ(|aᵢ|² + |bᵢ|²) − 2λ₁`
     // but without its cancellation (which leaves about sqrt(ε Σ wᵢ|aᵢ|²) for an exact fit).
-    let r = Quat::from_array(quat).to_mat3();
     let mut ssd = T::zero();
     for k in 0..n {
         let d = vec_row(a, k) - r.mul_vec(vec_row(b, k));
@@ -188,6 +168,96 @@ pub fn wahba<T: Real>(a: &[T], b: &[T], w: &[T]) -> crate::Result<Wahba<T>> {
         b: bm,
         mean_weight: wsum / T::lit(n as f64),
     })
+}
+
+/// The rotation `R = U diag(1, 1, d) Vᵀ` of Kabsch's method and the signed singular
+/// values `(s₁, s₂, d·s₃)` of `b` (rows `b[i][k]`), from a one-sided Jacobi SVD (Hestenes
+/// 1958; Demmel & Veselić 1992, "Jacobi's method is more accurate than QR", for its
+/// accuracy on columns of different scales): plane rotations `V` applied to the columns of
+/// `B` until they are orthogonal, `B V = [s₁u₁, s₂u₂, s₃u₃]`, sorted by length; `u₃ = u₁ ×
+/// u₂` (so `det U = 1`; `s₃ = w₃·u₃` carries the sign) and `d = det V`. A zero `B` gives the
+/// identity and zero singular values; a rank-one `B` any rotation taking `V`'s first column
+/// to `u₁` (the fit is not unique there, and the caller warns).
+fn kabsch<T: Real>(b: &[[T; 3]; 3]) -> (Mat3<T>, [T; 3]) {
+    let mut w = [
+        Vec3::new(b[0][0], b[1][0], b[2][0]),
+        Vec3::new(b[0][1], b[1][1], b[2][1]),
+        Vec3::new(b[0][2], b[1][2], b[2][2]),
+    ];
+    let mut v = [
+        Vec3::new(T::one(), T::zero(), T::zero()),
+        Vec3::new(T::zero(), T::one(), T::zero()),
+        Vec3::new(T::zero(), T::zero(), T::one()),
+    ];
+    for _sweep in 0..40 {
+        let mut rotated = false;
+        for (p, q) in [(0, 1), (0, 2), (1, 2)] {
+            let (alpha, beta, gamma) = (w[p].dot(w[p]), w[q].dot(w[q]), w[p].dot(w[q]));
+            if gamma == T::zero() || gamma.abs() <= T::EPS * (alpha.sqrt() * beta.sqrt()) {
+                continue;
+            }
+            rotated = true;
+            let zeta = (beta - alpha) / (gamma + gamma);
+            let t = if zeta.abs() > T::lit(1e15) {
+                T::lit(0.5) / zeta
+            } else {
+                zeta.signum() / (zeta.abs() + (T::one() + zeta * zeta).sqrt())
+            };
+            let c = T::one() / (T::one() + t * t).sqrt();
+            let sn = c * t;
+            let (wp, wq) = (w[p], w[q]);
+            w[p] = wp * c - wq * sn;
+            w[q] = wp * sn + wq * c;
+            let (vp, vq) = (v[p], v[q]);
+            v[p] = vp * c - vq * sn;
+            v[q] = vp * sn + vq * c;
+        }
+        if !rotated {
+            break;
+        }
+    }
+    let mut order = [0usize, 1, 2];
+    let len = |i: usize| w[i].length();
+    order.sort_by(|&i, &k| {
+        len(k)
+            .partial_cmp(&len(i))
+            .unwrap_or(core::cmp::Ordering::Equal)
+    });
+    let (w, v) = (order.map(|i| w[i]), order.map(|i| v[i]));
+    let (s1, s2) = (w[0].length(), w[1].length());
+    if s1 == T::zero() {
+        return (Mat3::identity(), [T::zero(); 3]);
+    }
+    let u1 = w[0] * (T::one() / s1);
+    let u2 = if s2 > T::zero() {
+        w[1] * (T::one() / s2)
+    } else {
+        // any unit vector normal to u₁: the cross product with the axis least along it
+        let a = u1.to_array().map(|x| x.abs());
+        let e = if a[0] <= a[1] && a[0] <= a[2] {
+            Vec3::new(T::one(), T::zero(), T::zero())
+        } else if a[1] <= a[2] {
+            Vec3::new(T::zero(), T::one(), T::zero())
+        } else {
+            Vec3::new(T::zero(), T::zero(), T::one())
+        };
+        let c = u1.cross(e);
+        c * (T::one() / c.length())
+    };
+    let u3 = u1.cross(u2);
+    let s3 = w[2].dot(u3);
+    let d = Mat3::from_cols(v[0], v[1], v[2]).determinant().signum();
+    // R = Σ dᵢ uᵢ vᵢᵀ with d = (1, 1, d)
+    let u = [u1, u2, u3 * d];
+    let mut rows = [[T::zero(); 3]; 3];
+    for (i, row) in rows.iter_mut().enumerate() {
+        for (k, x) in row.iter_mut().enumerate() {
+            let ui = |j: usize| u[j].to_array()[i];
+            let vk = |j: usize| v[j].to_array()[k];
+            *x = ui(0) * vk(0) + ui(1) * vk(1) + ui(2) * vk(2);
+        }
+    }
+    (Mat3::from_rows(rows), [s1, s2, s3 * d])
 }
 
 /// The shortest-arc rotation taking the unit vector `from` to the unit vector `to`:
@@ -515,6 +585,43 @@ mod tests {
         // zero primary
         let e = align_with_primary(&[0.0; 3], &b[..3], &[1.0], 0).unwrap_err();
         assert_eq!(e, Error::ZeroLength { arg: "a" });
+    }
+
+    #[test]
+    fn near_infinite_weight_equals_the_constraint_near_a_half_turn() {
+        // a 1e10 weight on x₀ → −x (about 1e-4 rad from a half turn) against 1 on y → y:
+        // the Wahba fit must equal the constrained fit to rounding (the graded columns of
+        // B are what one-sided Jacobi keeps accurate)
+        let t = 1e-4_f64;
+        let a0 = [t.cos(), t.sin() * 0.6, t.sin() * 0.8];
+        let a = [a0[0], a0[1], a0[2], 0.0, 1.0, 0.0];
+        let b = [-1.0, 0.0, 0.0, 0.0, 1.0, 0.0];
+        let near = wahba(&a, &b, &[1e10, 1.0]).unwrap();
+        let exact = align_with_primary(&a, &b, &[f64::INFINITY, 1.0], 0).unwrap();
+        let (m1, m2) = (Quat::from_array(near.quat).to_mat3(), exact.quat.to_mat3());
+        let d = (0..9)
+            .map(|i| (m1.m[i] - m2.m[i]).abs())
+            .fold(0.0, f64::max);
+        assert!(d < 1e-13, "{d}");
+        assert!(!near.is_poorly_defined());
+    }
+
+    #[test]
+    fn kabsch_signed_singular_values_and_reflection() {
+        // B = diag(3, 2, −1): det < 0, so the proper fit flips the smallest: s = (3, 2, −1)
+        let (r, s) = kabsch(&[[3.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, -1.0_f64]]);
+        assert_eq!(s, [3.0, 2.0, -1.0]);
+        assert_eq!(r, Mat3::identity());
+        // zero B: the identity; rank one: a rotation taking x to u₁
+        assert_eq!(kabsch(&[[0.0_f64; 3]; 3]), (Mat3::identity(), [0.0; 3]));
+        let (r, s) = kabsch(&[[0.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 0.0, 0.0_f64]]);
+        assert_eq!(s, [2.0, 0.0, 0.0]);
+        assert!(close(
+            &r.mul_vec(Vec3::new(1.0, 0.0, 0.0)).to_array(),
+            &[0.0, 1.0, 0.0],
+            1e-15
+        ));
+        assert!((r.determinant() - 1.0).abs() < 1e-15);
     }
 
     #[test]
