@@ -195,6 +195,11 @@ def test_scipys_rotation_suite(tmp_path: Path) -> None:
     assert counts.get("passed", 0) > 250
 
 
+def test_scipys_rigid_transform_suite(tmp_path: Path) -> None:
+    counts = run_suite(tmp_path, "test_rigid_transform.py")
+    assert counts.get("passed", 0) > 80
+
+
 def test_scipys_rotation_groups_suite(tmp_path: Path) -> None:
     counts = run_suite(tmp_path, "test_rotation_groups.py")
     assert counts.get("passed", 0) > 10

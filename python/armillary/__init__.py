@@ -25,6 +25,7 @@ from armillary import (
     interpolation,
     primitives,
     profiles,
+    rigid_transform,
     scene,
     scipy_transform,
 )
@@ -58,6 +59,7 @@ from armillary.conversions import (
     symmetric,
 )
 from armillary.interpolation import *  # noqa: F403  (names listed in interpolation.__all__)
+from armillary.rigid_transform import RigidTransform
 from armillary.scene import Behaviour, GameObject, Scene, Space, Transform
 from armillary.scipy_transform import Rotation, RotationSpline, Slerp
 
@@ -76,6 +78,7 @@ __all__ = [
     "Orbit",
     "PathFollower",
     "Quaternion",
+    "RigidTransform",
     "Rotation",
     "RotationSpline",
     "Scene",
@@ -92,6 +95,7 @@ __all__ = [
     "interpolation",
     "primitives",
     "profiles",
+    "rigid_transform",
     "scene",
     "scipy_transform",
     # the conversions without angles (the others: armillary.conversions, "Names")

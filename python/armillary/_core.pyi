@@ -476,6 +476,26 @@ class Matrix4x4:
         """``(True, inverse)`` or ``(False, copy of self)`` for a singular 3x3 block."""
     def transform_plane(self, normal: _Vec3Like, distance: float) -> tuple[Vector3, float]:
         """Map the plane ``normal . p + distance = 0`` by the inverse-transpose."""
+    def to_dual_quat(self) -> list[float]:
+        """The unit dual quaternion ``[real x, y, z, w, dual x, y, z, w]`` of a rigid motion.
+
+        ``real`` is the rotation's quaternion (pivot component positive), ``dual = ½ t
+        real``. Raises ValueError unless the matrix is rigid (last row exactly (0, 0, 0,
+        1), a proper rotation within 1e-6, finite).
+        """
+    @staticmethod
+    def from_dual_quat(dual_quat: Sequence[float]) -> Matrix4x4:
+        """The rigid motion of a dual quaternion (8 numbers), normalised as scipy's.
+
+        Raises ValueError for a zero real part or a non-finite number.
+        """
+    def screw_parameters(self) -> tuple[Vector3, Vector3, float, float]:
+        """``(axis, moment, angle, pitch)`` of a rigid motion (Chasles' screw).
+
+        A rotation by ``angle`` degrees (in [0, 180]) about the line with unit direction
+        ``axis`` and moment ``moment`` (``p × axis`` for a point ``p`` on it), with a
+        translation ``pitch`` along it. Raises ValueError unless the matrix is rigid.
+        """
     def decompose_projection(self) -> tuple[float, float, float, float, float, float]:
         """``(left, right, bottom, top, z_near, z_far)`` (model, unverified)."""
     def equals(self, other: Matrix4x4) -> bool:
@@ -787,6 +807,25 @@ def batch_mrp_to_quat(mrp: _In, out: _Arr | None = None, *, prepared: bool = Fal
 def batch_quat_to_mrp(q: _In, out: _Arr | None = None, *, prepared: bool = False) -> _Arr: ...
 def batch_quat_magnitude(q: _In, out: _Arr | None = None, *, prepared: bool = False) -> _Arr: ...
 def batch_quat_canonical(q: _In, out: _Arr | None = None, *, prepared: bool = False) -> _Arr: ...
+def batch_exp_coords_to_matrix(
+    exp_coords: _In, out: _Arr | None = None, *, prepared: bool = False
+) -> _Arr: ...
+def batch_matrix_to_exp_coords(
+    m: _In, out: _Arr | None = None, *, prepared: bool = False
+) -> _Arr: ...
+def batch_dual_quat_to_matrix(
+    dual_quat: _In, out: _Arr | None = None, *, prepared: bool = False
+) -> _Arr: ...
+def batch_matrix_to_dual_quat(
+    m: _In, out: _Arr | None = None, *, prepared: bool = False
+) -> _Arr: ...
+def batch_dual_quat_multiply(
+    a: _In, b: _In, out: _Arr | None = None, *, prepared: bool = False
+) -> _Arr: ...
+def batch_matrix_multiply(
+    a: _In, b: _In, out: _Arr | None = None, *, prepared: bool = False
+) -> _Arr: ...
+def batch_rigid_inverse(m: _In, out: _Arr | None = None, *, prepared: bool = False) -> _Arr: ...
 def batch_quat_mean(q: _In, weights: _In, out: _In) -> None: ...
 def batch_quat_to_davenport(q: _In, axes: _In, extrinsic: bool, out: _In) -> None: ...
 def batch_matrix_to_quat_orthogonalized(m: _In, out: _In) -> int | None:

@@ -10,6 +10,8 @@ quaternion              ``(..., 4)``       ``(x, y, z, w)``, scalar last
 vector, point, angles   ``(..., 3)``
 3x3 matrix              ``(..., 3, 3)``    ``m[..., row, column]``
 4x4 matrix              ``(..., 4, 4)``    ``m[..., row, column]`` (as ``np.asarray(Matrix4x4)``)
+exp coordinates         ``(..., 6)``       ``(ωx, ωy, ωz, vx, vy, vz)`` of a rigid motion
+dual quaternion         ``(..., 8)``       ``(real x, y, z, w, dual x, y, z, w)``
 parameter ``t``         ``(...)``          a number per batch element
 ======================  =================  ==========================================
 
@@ -75,9 +77,15 @@ FloatArray = npt.NDArray[np.floating[Any]]
 __all__ = [
     "affine_inverse",
     "axis_angle_to_quat",
+    "dual_quat_multiply",
+    "dual_quat_to_matrix",
     "euler_to_quat",
+    "exp_coords_to_matrix",
     "from_to_rotation",
     "look_rotation",
+    "matrix_multiply",
+    "matrix_to_dual_quat",
+    "matrix_to_exp_coords",
     "matrix_to_quat",
     "mrp_to_quat",
     "quat_conjugate",
@@ -98,6 +106,7 @@ __all__ = [
     "quat_to_mrp",
     "quat_to_rotvec",
     "quat_to_unity_euler",
+    "rigid_inverse",
     "rotvec_to_quat",
     "transform_points",
     "transform_vectors",
@@ -838,6 +847,135 @@ def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = Non
     ndarray, shape (..., 4)
     """
     return _core.batch_from_to_rotation(a, b, out)
+
+
+# ------------------------------------------------------------------ rigid motions (SE(3))
+
+
+def exp_coords_to_matrix(exp_coords: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Rigid motions ``exp(ω, v)`` from exponential coordinates, as 4x4 matrices.
+
+    The rotation is ``exp([ω]×)`` (``ω`` a rotation vector, radians) and the translation
+    ``V(ω) v`` with ``V = I + k₁[ω]× + k₂[ω]×²`` (Lynch & Park, "Modern Robotics",
+    eq. 3.88; small-angle series below 1e-3 rad): scipy's
+    ``RigidTransform.from_exp_coords``.
+
+    Parameters
+    ----------
+    exp_coords : array_like, shape (..., 6)
+        Rows ``(ωx, ωy, ωz, vx, vy, vz)``.
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+    """
+    return _core.batch_exp_coords_to_matrix(exp_coords, out)
+
+
+def matrix_to_exp_coords(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Exponential coordinates ``(ω, v)`` of rigid 4x4 matrices (``|ω| ≤ π``).
+
+    The inverse of :func:`exp_coords_to_matrix`: ``ω`` the rotation vector of the upper
+    3x3 (taken as a rotation: Shoemake's conversion, no orthogonalisation), ``v = V(ω)⁻¹ t``.
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 4, 4)
+    out : ndarray, shape (..., 6), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 6)
+    """
+    return _core.batch_matrix_to_exp_coords(m, out)
+
+
+def dual_quat_to_matrix(dual_quat: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """The rigid 4x4 matrices of dual quaternions, normalised as scipy's.
+
+    Rows ``(real x, y, z, w, dual x, y, z, w)``; each is first normalised as scipy's
+    ``normalize_dual_quaternion`` (divided by the real part's norm, the dual part made
+    orthogonal to the real one; a zero real part is the identity rotation), then
+    ``R = R(real)``, ``t = 2 (dual real*)``.
+
+    Parameters
+    ----------
+    dual_quat : array_like, shape (..., 8)
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+    """
+    return _core.batch_dual_quat_to_matrix(dual_quat, out)
+
+
+def matrix_to_dual_quat(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Unit dual quaternions ``(real, ½ t real)`` of rigid 4x4 matrices.
+
+    The real part is the quaternion of the upper 3x3 (Shoemake's conversion, pivot component
+    positive, as scipy's ``as_dual_quat``).
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 4, 4)
+    out : ndarray, shape (..., 8), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+    """
+    return _core.batch_matrix_to_dual_quat(m, out)
+
+
+def dual_quat_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Dual-quaternion products ``a b = (ra rb, ra db + da rb)``: the motion ``b``, then
+    ``a``.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., 8)
+    out : ndarray, shape (..., 8), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+    """
+    return _core.batch_dual_quat_multiply(a, b, out)
+
+
+def matrix_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """4x4 matrix products ``a @ b`` (``b`` applied first), for arrays.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., 4, 4)
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+    """
+    return _core.batch_matrix_multiply(a, b, out)
+
+
+def rigid_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Inverses of rigid 4x4 matrices: ``[Rᵀ, −Rᵀ t; 0 0 0 1]``.
+
+    The upper 3x3 is taken as a rotation (transposed, not inverted; see
+    :func:`affine_inverse` for general affine matrices); the last row is ignored.
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 4, 4)
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+    """
+    return _core.batch_rigid_inverse(m, out)
 
 
 __getattr__ = _deprecated.module_getattr(

@@ -1198,3 +1198,13 @@ class RotationSpline:
         if single:
             r = r[0]
         return Rotation._raw(r) if order == 0 else r
+
+
+def __getattr__(name: str) -> Any:
+    # scipy.spatial.transform's fourth class, in its own module (which imports Rotation
+    # from here): ``from armillary.scipy_transform import RigidTransform`` works too
+    if name == "RigidTransform":
+        from armillary.rigid_transform import RigidTransform
+
+        return RigidTransform
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -114,7 +114,11 @@ pub fn component(data: &[f64], i: &Bound<'_, PyAny>, what: &str) -> PyResult<f64
 /// A fixed number of floats from a sequence (tuple, list, NumPy array, our own types);
 /// NaN is refused, as by the value types' constructors (a matrix argument keeps NaN: its
 /// predicates answer False for it, and its functions check what they need).
-fn floats<const N: usize>(obj: &Bound<'_, PyAny>, arg: &str, what: &str) -> PyResult<[f64; N]> {
+pub(crate) fn floats<const N: usize>(
+    obj: &Bound<'_, PyAny>,
+    arg: &str,
+    what: &str,
+) -> PyResult<[f64; N]> {
     let a = floats_any::<N>(obj, arg, what)?;
     if a.iter().any(|x| x.is_nan()) {
         return Err(PyValueError::new_err(format!("{arg} contains NaN")));

@@ -24,7 +24,8 @@
 //! ([`run_into`]), declared by [`grouped!`].
 
 use armillary_core::batch::{
-    axis_angle as ba, interp as bi, mean as bm, rotation as br, transform as bt, BatchError,
+    axis_angle as ba, interp as bi, mean as bm, rigid as brg, rotation as br, transform as bt,
+    BatchError,
 };
 use armillary_core::rotation::euler::EulerSequence;
 use armillary_core::Real;
@@ -50,6 +51,10 @@ const Q: &[usize] = &[4];
 const V: &[usize] = &[3];
 const M3: &[usize] = &[3, 3];
 const M4: &[usize] = &[4, 4];
+/// Exponential coordinates `(ω, v)` of a rigid motion.
+const E6: &[usize] = &[6];
+/// A dual quaternion `(real xyzw, dual xyzw)`.
+const DQ: &[usize] = &[8];
 /// A number per element (`t`, a magnitude).
 const NUM: &[usize] = &[];
 
@@ -340,6 +345,13 @@ elementwise! {
     fn batch_affine_inverse(m: M4) -> M4 => bt::affine_inverse;
     fn batch_from_to_rotation(a: V, b: V) -> Q => br::from_to_rotation;
     fn batch_look_rotation(forward: V, up: V) -> Q => br::look_rotation;
+    fn batch_exp_coords_to_matrix(exp_coords: E6) -> M4 => brg::exp_coords_to_matrix;
+    fn batch_matrix_to_exp_coords(m: M4) -> E6 => brg::matrix_to_exp_coords;
+    fn batch_dual_quat_to_matrix(dual_quat: DQ) -> M4 => brg::dual_quat_to_matrix;
+    fn batch_matrix_to_dual_quat(m: M4) -> DQ => brg::matrix_to_dual_quat;
+    fn batch_dual_quat_multiply(a: DQ, b: DQ) -> DQ => brg::dual_quat_multiply;
+    fn batch_matrix_multiply(a: M4, b: M4) -> M4 => brg::matrix_multiply;
+    fn batch_rigid_inverse(m: M4) -> M4 => brg::rigid_inverse;
 }
 
 /// The strict runner of the kernels whose rows are not one element each (the means and

@@ -2,6 +2,7 @@
 //! reflection, shear and an exact decomposition (`armillary.Decomposition`).
 
 use armillary_core::affine;
+use armillary_core::rotation::dual_quat;
 use armillary_core::unity::matrix4x4 as um;
 use armillary_core::{deg_to_rad, Mat4, Quat, Vec3, Vec4};
 use pyo3::basic::CompareOp;
@@ -9,7 +10,7 @@ use pyo3::exceptions::{PyIndexError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::args::{mat4, quat, seq_operand, type_name, vec3, vec4, OrValueError};
+use crate::args::{floats, mat4, quat, seq_operand, type_name, vec3, vec4, OrValueError};
 use crate::quaternion::PyQuaternion;
 use crate::vector3::PyVector3;
 use crate::vector4::PyVector4;
@@ -250,6 +251,41 @@ impl PyMatrix4x4 {
     fn decompose(&self) -> PyResult<PyDecomposition> {
         let d = affine::decompose(&self.m).or_value_error()?;
         Ok(PyDecomposition { d })
+    }
+
+    /// The unit dual quaternion `[real x, y, z, w, dual x, y, z, w]` (a list) of a rigid motion
+    /// (rotation then translation): `real` the rotation's quaternion (Shoemake's sign,
+    /// the pivot component positive), `dual = ½ t real`. ValueError unless the matrix is
+    /// rigid: last row exactly (0, 0, 0, 1), a proper rotation within 1e-6, finite.
+    fn to_dual_quat(&self) -> PyResult<[f64; 8]> {
+        Ok(dual_quat::rigid_matrix_to_dual_quat(&self.m, 1e-6)
+            .or_value_error()?
+            .to_array())
+    }
+    /// The rigid motion of a dual quaternion `(real x, y, z, w, dual x, y, z, w)`,
+    /// normalised as scipy's `RigidTransform.from_dual_quat`. ValueError for a zero real
+    /// part or a non-finite number.
+    #[staticmethod]
+    fn from_dual_quat(dual_quat: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = floats::<8>(dual_quat, "dual_quat", "a sequence of 8 floats")?;
+        Ok(w(dual_quat::dual_quat_to_rigid_matrix(d).or_value_error()?))
+    }
+    /// The screw parameters `(axis, moment, angle, pitch)` of a rigid motion (Chasles): a
+    /// rotation by `angle` DEGREES (in [0, 180], the Unity-typed API's unit) about the line
+    /// with unit direction `axis` and moment `moment` (`p × axis` for a point `p` on it),
+    /// and a translation `pitch` along it. A pure translation has angle 0, `axis` its
+    /// direction and `moment` zero. ValueError unless the matrix is rigid (as
+    /// `to_dual_quat`).
+    fn screw_parameters(&self) -> PyResult<(PyVector3, PyVector3, f64, f64)> {
+        let s = dual_quat::rigid_matrix_to_dual_quat(&self.m, 1e-6)
+            .or_value_error()?
+            .screw();
+        Ok((
+            PyVector3::wrap(s.axis),
+            PyVector3::wrap(s.moment),
+            s.angle.to_degrees(),
+            s.pitch,
+        ))
     }
 
     // ------------------------------------------------------------ properties

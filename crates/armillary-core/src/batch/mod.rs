@@ -27,6 +27,7 @@ pub mod axis_angle;
 pub mod interp;
 mod map;
 pub mod mean;
+pub mod rigid;
 pub mod rotation;
 pub mod simd;
 mod stream;

@@ -1,0 +1,136 @@
+//! Batch rigid motions (SE(3)), the kernels under `armillary.RigidTransform`: exponential
+//! coordinates, dual quaternions, products and inverses of rigid 4x4 matrices.
+//!
+//! 4x4 matrices are rows of 16 in row order (as in [`super::transform`]); exponential
+//! coordinates rows of 6 `(ω, v)`; dual quaternions rows of 8 `(real xyzw, dual xyzw)`.
+//! Each row is computed by the core function named in the doc comment. See [`crate::batch`]
+//! for the broadcasting and error rules.
+
+use super::{map1, map2, BatchResult};
+use crate::rotation::{dual_quat, se3};
+use crate::{Mat4, Real};
+
+/// A row-major 4x4 row as a `Mat4`.
+#[inline(always)]
+fn mat4_from_row<T: Real>(a: [T; 16]) -> Mat4<T> {
+    let r = |i: usize| [a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]];
+    Mat4::from_rows([r(0), r(1), r(2), r(3)])
+}
+
+/// A `Mat4` as a row-major row of 16.
+#[inline(always)]
+fn mat4_to_row<T: Real>(m: &Mat4<T>) -> [T; 16] {
+    let mut o = [T::zero(); 16];
+    for (r, row) in m.to_rows().iter().enumerate() {
+        o[4 * r..4 * r + 4].copy_from_slice(row);
+    }
+    o
+}
+
+/// `exp(ω, v)` as 4x4 matrices, by [`se3::exp_coords_to_matrix`].
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::rigid::exp_coords_to_matrix;
+/// let mut m = [0.0_f64; 16];
+/// exp_coords_to_matrix(&[0.0, 0.0, 0.0, 1.0, 2.0, 3.0], &mut m).unwrap();
+/// assert_eq!((m[3], m[7], m[11], m[15]), (1.0, 2.0, 3.0, 1.0));
+/// ```
+pub fn exp_coords_to_matrix<T: Real>(e: &[T], out: &mut [T]) -> BatchResult {
+    map1(e, "exp_coords", out, move |e: [T; 6]| {
+        Ok(mat4_to_row(&se3::exp_coords_to_matrix(e)?))
+    })
+}
+
+/// The exponential coordinates of rigid 4x4 matrices, by [`se3::matrix_to_exp_coords`].
+pub fn matrix_to_exp_coords<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
+    map1(m, "m", out, move |m: [T; 16]| {
+        se3::matrix_to_exp_coords(&mat4_from_row(m))
+    })
+}
+
+/// The 4x4 matrices of dual quaternions, normalised as scipy, by
+/// [`dual_quat::dual_quat_to_matrix`].
+pub fn dual_quat_to_matrix<T: Real>(dq: &[T], out: &mut [T]) -> BatchResult {
+    map1(dq, "dual_quat", out, move |d: [T; 8]| {
+        Ok(mat4_to_row(&dual_quat::dual_quat_to_matrix(d)))
+    })
+}
+
+/// The unit dual quaternions of rigid 4x4 matrices, by [`dual_quat::matrix_to_dual_quat`].
+pub fn matrix_to_dual_quat<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
+    map1(m, "m", out, move |m: [T; 16]| {
+        Ok(dual_quat::matrix_to_dual_quat(&mat4_from_row(m)))
+    })
+}
+
+/// Dual-quaternion products `a b` (the motion `b`, then `a`), by
+/// `DualQuat`'s product.
+pub fn dual_quat_multiply<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> BatchResult {
+    map2((a, "a"), (b, "b"), out, move |a: [T; 8], b: [T; 8]| {
+        let (a, b) = (
+            dual_quat::DualQuat::from_array(a),
+            dual_quat::DualQuat::from_array(b),
+        );
+        Ok((a * b).to_array())
+    })
+}
+
+/// 4x4 matrix products `a b` (`b` applied first), by `Mat4`'s product.
+pub fn matrix_multiply<T: Real>(a: &[T], b: &[T], out: &mut [T]) -> BatchResult {
+    map2((a, "a"), (b, "b"), out, move |a: [T; 16], b: [T; 16]| {
+        Ok(mat4_to_row(&(mat4_from_row(a) * mat4_from_row(b))))
+    })
+}
+
+/// Inverses of rigid 4x4 matrices, `[Rᵀ, −Rᵀ t; 0 0 0 1]` (the upper 3x3 taken as a
+/// rotation: no matrix inverse, so no singular case).
+pub fn rigid_inverse<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
+    map1(m, "m", out, move |a: [T; 16]| {
+        let m = mat4_from_row(a);
+        let rt = m.upper3().transpose();
+        let t = -rt.mul_vec(m.translation());
+        Ok(mat4_to_row(&Mat4::from_mat3_translation(&rt, t)))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kernels_round_trip_and_invert() {
+        let e = [
+            0.3, -0.2, 1.1, 1.0, -2.0, 0.5, 0.0, 0.0, 1e-9, 0.0, 0.0, 0.0_f64,
+        ];
+        let mut m = [0.0; 32];
+        exp_coords_to_matrix(&e, &mut m).unwrap();
+        let mut back = [0.0; 12];
+        matrix_to_exp_coords(&m, &mut back).unwrap();
+        assert!(back.iter().zip(e).all(|(a, b)| (a - b).abs() < 1e-14));
+        let mut dq = [0.0; 16];
+        matrix_to_dual_quat(&m, &mut dq).unwrap();
+        let mut m2 = [0.0; 32];
+        dual_quat_to_matrix(&dq, &mut m2).unwrap();
+        assert!(m.iter().zip(m2).all(|(a, b)| (a - b).abs() < 1e-14));
+        let mut inv = [0.0; 32];
+        rigid_inverse(&m, &mut inv).unwrap();
+        let mut id = [0.0; 32];
+        matrix_multiply(&m, &inv, &mut id).unwrap();
+        for (i, x) in id.iter().enumerate() {
+            let want = if (i % 16) % 5 == 0 { 1.0 } else { 0.0 };
+            assert!((x - want).abs() < 1e-15);
+        }
+        // the dual-quaternion product is the matrix product
+        let mut dq2 = [0.0; 16];
+        dual_quat_multiply(&dq, &dq, &mut dq2).unwrap();
+        let mut mm = [0.0; 32];
+        matrix_multiply(&m, &m, &mut mm).unwrap();
+        dual_quat_to_matrix(&dq2, &mut m2).unwrap();
+        assert!(mm.iter().zip(m2).all(|(a, b)| (a - b).abs() < 1e-14));
+        let bad = [f64::NAN, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+        // NaN propagates (the batch rule)
+        dual_quat_to_matrix(&bad, &mut m2[..16]).unwrap();
+        assert!(m2[..12].iter().all(|x| x.is_nan()));
+    }
+}
