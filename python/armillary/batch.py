@@ -62,7 +62,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any, Union
+from typing import Any, NamedTuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -82,6 +82,7 @@ __all__ = [
     "euler_to_quat",
     "exp_coords_to_matrix",
     "from_to_rotation",
+    "gimbal_margin",
     "look_rotation",
     "matrix_multiply",
     "matrix_to_dual_quat",
@@ -91,6 +92,7 @@ __all__ = [
     "quat_conjugate",
     "quat_canonical",
     "quat_exp",
+    "quat_geodesic_mean",
     "quat_inverse",
     "quat_log",
     "quat_magnitude",
@@ -106,6 +108,7 @@ __all__ = [
     "quat_to_mrp",
     "quat_to_rotvec",
     "quat_to_unity_euler",
+    "quat_unflip",
     "rigid_inverse",
     "rotvec_to_quat",
     "transform_points",
@@ -976,6 +979,173 @@ def rigid_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     ndarray, shape (..., 4, 4)
     """
     return _core.batch_rigid_inverse(m, out)
+
+
+# ------------------------------------------------------------------ sequences and diagnostics
+
+
+class GimbalMargin(NamedTuple):
+    """Result of :func:`gimbal_margin`: per rotation, ``margin`` (the distance of the
+    middle angle from the nearest singular value, radians or degrees) and ``locked``
+    (``margin <= tol``, a bool array)."""
+
+    margin: FloatArray
+    locked: npt.NDArray[np.bool_]
+
+
+def gimbal_margin(
+    q: ArrayLike, seq: str, *, tol: float | None = None, degrees: bool = False
+) -> GimbalMargin:
+    """Per-rotation gimbal-lock diagnostics: the numbers of :func:`armillary.gimbal_lock`,
+    for arrays, so that locked rows can be masked (scipy's ``as_euler`` warns once for the
+    whole array instead).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions (normalised here; a zero one raises ``ValueError``).
+    seq : str
+        Euler sequence (docs/conventions.md): the singular middle angles are ±90° for
+        Tait–Bryan sequences, 0° and 180° for proper Euler ones.
+    tol : float, optional
+        ``locked`` where the margin is at most ``tol`` (radians, or degrees with
+        ``degrees=True``); default 0.1°, as :func:`armillary.gimbal_lock`.
+    degrees : bool, default False
+        ``margin`` and ``tol`` in degrees.
+
+    Returns
+    -------
+    GimbalMargin
+        ``margin`` and ``locked``, each of shape (...).
+
+    Examples
+    --------
+    >>> g = gimbal_margin(euler_to_quat([[0, math.pi / 2, 0], [0, 0, 0]], "XYZ"), "XYZ")
+    >>> g.locked.tolist(), round(float(g.margin[1]), 6)
+    ([True, False], 1.570796)
+    """
+    _options(seq, degrees)
+    if tol is None:
+        tol_rad = math.radians(0.1)
+    else:
+        number = isinstance(tol, (int, float, np.floating, np.integer))
+        if not (number and math.isfinite(tol) and tol >= 0):
+            raise ValueError(f"tol must be a finite number >= 0, got {tol!r}")
+        tol_rad = math.radians(tol) if degrees else float(tol)
+    r = _core.batch_gimbal_margin(q, seq, tol_rad, bool(degrees))
+    return GimbalMargin(r[..., 0], r[..., 1] != 0)
+
+
+def _quats(q: ArrayLike, name: str = "q") -> np.ndarray:
+    """``q`` as a C-contiguous float32 (if it is float32) or float64 array of shape (..., 4)."""
+    a, _ = _as_array(q, name)
+    if a.ndim == 0 or a.shape[-1] != 4:
+        raise ValueError(f"{name} must have shape (..., 4), got {a.shape}")
+    return _contiguous(a, _F32 if _is_f32(a.dtype) else _F64)
+
+
+def _batch_axis(axis: Any, nd: int) -> int:
+    if isinstance(axis, bool) or not isinstance(axis, (int, np.integer)):
+        raise TypeError(f"axis must be an int, got {type(axis).__name__}")
+    if not -nd <= axis < nd:
+        raise ValueError(f"axis {axis} is out of range for {nd} batch dimensions")
+    return int(axis) % nd
+
+
+def quat_unflip(q: ArrayLike, axis: int = 0) -> FloatArray:
+    """Sign continuity of quaternion sequences along ``axis``: each quaternion negated
+    where it lies on the other hemisphere from the previous one (dot product < 0), so that
+    consecutive keys are the nearest of their two signs (the same rotations; what keyed
+    interpolation needs to take the short way). The first along ``axis`` is kept.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    axis : int, default 0
+        The batch axis along which the sequences run.
+
+    Returns
+    -------
+    ndarray, shape of ``q``
+        A new array (float32 for float32 input, else float64).
+
+    Examples
+    --------
+    >>> quat_unflip([[0, 0, 0, 1], [0, 0, 0.1, -1], [0, 0, -0.2, 1]]).tolist()
+    [[0.0, 0.0, 0.0, 1.0], [-0.0, -0.0, -0.1, 1.0], [0.0, 0.0, -0.2, 1.0]]
+    """
+    a = _quats(q)
+    if a.ndim == 1:
+        return a.copy()
+    ax = _batch_axis(axis, a.ndim - 1)
+    moved = np.ascontiguousarray(np.moveaxis(a, ax, 0))
+    out = np.empty_like(moved)
+    if moved.size:
+        _core.batch_quat_unflip(moved, moved.shape[0], out)
+    return np.moveaxis(out, 0, ax)
+
+
+def quat_geodesic_mean(
+    q: ArrayLike, weights: ArrayLike | None = None, *, axis: int | None = None
+) -> FloatArray:
+    """The geodesic (Karcher) mean of rotations: the rotation minimising the weighted sum
+    of squared rotation angles to them, beside scipy's chordal ``Rotation.mean``.
+
+    The Riemannian gradient iteration from the chordal mean, to 1e-15 rad (float64) or
+    1e-7 rad (float32); unique and found when the rotations lie within a ball of radius
+    π/2 (Hartley et al. 2013, "Rotation averaging"). ``q`` and ``−q`` count alike.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions (normalised here).
+    weights : array_like, shape broadcastable to (...), optional
+        Non-negative, not all zero. Default: all 1.
+    axis : int, optional
+        The batch axis to average over (the others are kept); default: all of them.
+
+    Returns
+    -------
+    ndarray, shape (4,) or the kept batch shape + (4,)
+        With ``w >= 0``.
+
+    Examples
+    --------
+    >>> m = quat_geodesic_mean(rotvec_to_quat([[0, 0, 0.2], [0, 0, 0.6]]), [3, 1])
+    >>> round(float(quat_to_rotvec(m)[2]), 12)
+    0.3
+    """
+    a = _quats(q)
+    if a.ndim == 1:
+        a = a[None]
+    nb = a.ndim - 1
+    if weights is None:
+        w = np.ones(a.shape[:-1], dtype=a.dtype)
+    else:
+        w0, _ = _as_array(weights, "weights")
+        try:
+            w = np.broadcast_to(w0, a.shape[:-1])
+        except ValueError:
+            raise ValueError(
+                f"weights must broadcast to the batch shape {a.shape[:-1]}, got {w0.shape}"
+            ) from None
+        if not np.all(np.isfinite(w)) or np.any(w < 0):
+            raise ValueError("weights must be finite and non-negative")
+    if axis is None:
+        keep: tuple[int, ...] = ()
+        over = tuple(range(nb))
+    else:
+        ax = _batch_axis(axis, nb)
+        keep, over = tuple(i for i in range(nb) if i != ax), (ax,)
+    kept_shape = tuple(a.shape[i] for i in keep)
+    if math.prod(a.shape[i] for i in over) == 0:
+        raise ValueError("the mean of no rotations is undefined")
+    order = keep + over
+    qa = np.ascontiguousarray(np.moveaxis(a, order, tuple(range(nb)))).reshape(-1, 4)
+    wa = np.ascontiguousarray(np.moveaxis(w, order, tuple(range(nb))), dtype=a.dtype).reshape(-1)
+    out = np.empty((math.prod(kept_shape), 4), dtype=a.dtype)
+    _core.batch_quat_geodesic_mean(qa, wa, out)
+    return out.reshape(kept_shape + (4,))
 
 
 __getattr__ = _deprecated.module_getattr(

@@ -75,8 +75,7 @@ def _last_row_error(m: np.ndarray) -> None:
     idx = tuple(int(i[0]) for i in np.nonzero(~ok))
     vals = m[idx][3]
     raise ValueError(
-        f"Expected last row of transformation matrix {idx} to be exactly [0, 0, 0, 1], "
-        f"got {vals}"
+        f"Expected last row of transformation matrix {idx} to be exactly [0, 0, 0, 1], got {vals}"
     )
 
 

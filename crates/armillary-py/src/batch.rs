@@ -55,6 +55,8 @@ const M4: &[usize] = &[4, 4];
 const E6: &[usize] = &[6];
 /// A dual quaternion `(real xyzw, dual xyzw)`.
 const DQ: &[usize] = &[8];
+/// Two numbers per element (a margin and a flag).
+const TWO: &[usize] = &[2];
 /// A number per element (`t`, a magnitude).
 const NUM: &[usize] = &[];
 
@@ -352,6 +354,8 @@ elementwise! {
     fn batch_dual_quat_multiply(a: DQ, b: DQ) -> DQ => brg::dual_quat_multiply;
     fn batch_matrix_multiply(a: M4, b: M4) -> M4 => brg::matrix_multiply;
     fn batch_rigid_inverse(m: M4) -> M4 => brg::rigid_inverse;
+    fn batch_gimbal_margin(q: Q; seq: &str, tol: f64, degrees: bool) -> TWO
+        { let s = seq_arg(seq)?; } => |q, o| br::gimbal_margin(q, s, Real::lit(tol), degrees, o);
 }
 
 /// The strict runner of the kernels whose rows are not one element each (the means and
@@ -447,6 +451,10 @@ macro_rules! grouped {
 grouped! {
     // chordal means over equal groups of rows (Rotation.mean)
     fn batch_quat_mean(q, weights) => bm::quat_mean;
+    // geodesic (Karcher) means over equal groups of rows (batch.quat_geodesic_mean)
+    fn batch_quat_geodesic_mean(q, weights) => bm::quat_geodesic_mean;
+    // sign continuity along the first axis of (len, m, 4) (batch.quat_unflip)
+    fn batch_quat_unflip(q; len: usize) => |q, o| br::quat_unflip(q, len, o);
     // Davenport angles about per-row axes (Rotation.as_davenport)
     fn batch_quat_to_davenport(q, axes; extrinsic: bool)
         => |q, axes, o| br::quat_to_davenport(q, axes, extrinsic, o);

@@ -51,6 +51,38 @@ pub fn quat_mean<T: Real>(q: &[T], w: &[T], out: &mut [T]) -> BatchResult {
     })
 }
 
+/// Geodesic (Karcher) means over `m = out.len() / 4` equal groups of rows of `q`, as
+/// [`quat_mean`]'s groups, by [`crate::rotation::mean::quat_geodesic_mean`].
+pub fn quat_geodesic_mean<T: Real>(q: &[T], w: &[T], out: &mut [T]) -> BatchResult {
+    let m = out.len() / 4;
+    let n = q.len() / 4;
+    if m == 0
+        || !out.len().is_multiple_of(4)
+        || !q.len().is_multiple_of(4)
+        || !n.is_multiple_of(m)
+        || n == 0
+    {
+        return Err(BatchError {
+            index: None,
+            error: Error::Invalid {
+                arg: "q",
+                detail: format!("{n} rows cannot be split into {m} equal groups"),
+            },
+        });
+    }
+    check_rows(w, 1, n, "weights")?;
+    let k = n / m;
+    for_each_row::<T, 4, _>(out, |j| {
+        let group = &q[4 * j * k..4 * (j + 1) * k];
+        let weights = if w.len() == 1 {
+            w
+        } else {
+            &w[j * k..(j + 1) * k]
+        };
+        Ok(crate::rotation::mean::quat_geodesic_mean(group, weights)?.to_array())
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

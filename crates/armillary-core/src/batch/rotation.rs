@@ -489,6 +489,92 @@ pub fn quat_to_davenport<T: Real>(
     })
 }
 
+/// Per-rotation gimbal diagnostics in `seq` (rows of 2: the margin, i.e. the distance of
+/// the middle angle from the nearest singular value, in radians or degrees, and 1 where
+/// the margin is ≤ `tol` (radians), else 0), by [`euler::gimbal_lock`]: the numbers of the
+/// scalar diagnostic. Quaternions are normalised first; a zero one is an error.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::rotation::gimbal_margin;
+/// use armillary_core::rotation::euler::EulerSequence;
+/// let seq = EulerSequence::parse("XYZ").unwrap();
+/// let h = 0.5_f64.sqrt();
+/// let mut out = [0.0; 4];
+/// // the identity (90° from the lock), and 90° about y (at the lock)
+/// gimbal_margin(&[0.0, 0.0, 0.0, 1.0, 0.0, h, 0.0, h], seq, 1e-6, false, &mut out).unwrap();
+/// assert!((out[0] - core::f64::consts::FRAC_PI_2).abs() < 1e-15 && out[1] == 0.0);
+/// assert!(out[2] < 1e-7 && out[3] == 1.0);
+/// ```
+pub fn gimbal_margin<T: Real>(
+    q: &[T],
+    seq: EulerSequence,
+    tol: T,
+    degrees: bool,
+    out: &mut [T],
+) -> BatchResult {
+    map1(q, "q", out, move |a: [T; 4]| {
+        let q = q4(a)
+            .try_normalize()
+            .ok_or(Error::ZeroLength { arg: "q" })?;
+        let g = euler::gimbal_lock(q, seq, tol)?;
+        let margin = if degrees {
+            rad_to_deg(g.margin)
+        } else {
+            g.margin
+        };
+        Ok([margin, if g.locked { T::one() } else { T::zero() }])
+    })
+}
+
+/// Sign continuity of quaternion sequences: `q` holds `len` steps of `m = q.len() / (4 len)`
+/// sequences (step-major: step `i` of sequence `j` is row `i m + j`); each row is negated
+/// where its dot product with the previous step's (already continued) row is negative, so
+/// that consecutive rows lie on the same hemisphere (the same rotations, the shortest
+/// interpolation paths). The first step is kept as it is.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::rotation::quat_unflip;
+/// let q = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.1, -1.0, 0.0, 0.0, -0.2, 1.0_f64];
+/// let mut out = [0.0; 12];
+/// quat_unflip(&q, 3, &mut out).unwrap();
+/// assert_eq!(out[4..8], [-0.0, -0.0, -0.1, 1.0]);
+/// assert_eq!(out[8..], [0.0, 0.0, -0.2, 1.0]);
+/// ```
+pub fn quat_unflip<T: Real>(q: &[T], len: usize, out: &mut [T]) -> BatchResult {
+    if len == 0 || q.len() != out.len() || !q.len().is_multiple_of(4 * len) {
+        return Err(super::BatchError {
+            index: None,
+            error: Error::Invalid {
+                arg: "q",
+                detail: format!("{} numbers are not {len} steps of quaternions", q.len()),
+            },
+        });
+    }
+    let m = q.len() / (4 * len);
+    let w = 4 * m;
+    out[..w].copy_from_slice(&q[..w]);
+    for i in 1..len {
+        let (done, rest) = out.split_at_mut(i * w);
+        let prev = &done[(i - 1) * w..];
+        let cur = &mut rest[..w];
+        let src = &q[i * w..(i + 1) * w];
+        for ((p, c), s) in prev
+            .chunks_exact(4)
+            .zip(cur.chunks_exact_mut(4))
+            .zip(src.chunks_exact(4))
+        {
+            let d = p[0] * s[0] + p[1] * s[1] + p[2] * s[2] + p[3] * s[3];
+            let sign = if d < T::zero() { -T::one() } else { T::one() };
+            for k in 0..4 {
+                c[k] = sign * s[k];
+            }
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
