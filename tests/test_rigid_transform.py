@@ -127,6 +127,18 @@ def test_algebra_vs_scipy() -> None:
         assert (ma.rotation * rs.inv()).magnitude() < 1e-12
 
 
+def test_from_components_broadcasts_vs_scipy() -> None:
+    g = np.random.default_rng(8)
+    q, t = g.normal(size=(5, 4)), g.normal(size=(5, 3))
+    for tt, qq in ((t, q), (t[0], q), (t, q[0]), (t[0], q[0]), (t[:1], q), (t[None], q)):
+        a = AT.from_components(tt, AR.from_quat(qq))
+        s = ST.from_components(tt, SR.from_quat(qq))
+        close(a.as_matrix(), s.as_matrix(), 1e-15)
+        assert a.single == s.single and a.shape == s.shape
+    ea, es = raises_same(lambda T: T.from_components(t[:2], (AR if T is AT else SR).from_quat(q)))
+    assert str(ea) == str(es)
+
+
 def test_small_angles_exp_coords_vs_scipy() -> None:
     """Across the series threshold (1e-3 rad) the coordinates agree with scipy's."""
     for scale in (1e-2, 1e-3, 3e-4, 1e-8, 0.0):

@@ -152,8 +152,25 @@ class RigidTransform:
 
     @staticmethod
     def from_components(translation: npt.ArrayLike, rotation: Rotation) -> RigidTransform:
-        """The rotation, then the translation: ``from_translation(t) * from_rotation(r)``."""
-        return RigidTransform.from_translation(translation) * RigidTransform.from_rotation(rotation)
+        """The rotation, then the translation: ``from_translation(t) * from_rotation(r)``,
+        which is ``[[R, t], [0, 1]]`` (built as that, without the product)."""
+        t = _f64(translation)
+        if t.ndim == 0 or t.shape[-1] != 3:
+            raise ValueError(f"Expected `translation` to have shape (..., 3), got {t.shape}.")
+        if not isinstance(rotation, Rotation):
+            raise TypeError(
+                f"Expected `rotation` to be a `Rotation` instance, got {type(rotation)}."
+            )
+        r = rotation.as_matrix()
+        try:
+            shape = np.broadcast_shapes(t.shape[:-1], r.shape[:-2])
+        except ValueError:
+            ts = t.shape[:-1] if t.ndim > 1 else (1,)
+            rs = r.shape[:-2] if r.ndim > 2 else (1,)
+            raise ValueError(
+                f"Cannot broadcast {ts} transforms in first to {rs} transforms in second object."
+            ) from None
+        return RigidTransform._raw(_embed(np.broadcast_to(r, shape + (3, 3)), t))
 
     @staticmethod
     def from_exp_coords(exp_coords: npt.ArrayLike) -> RigidTransform:
