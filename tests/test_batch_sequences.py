@@ -1,17 +1,19 @@
 """``armillary.batch``'s functions over sequences and sets of rotations: ``quat_unflip``
-(sign continuity), ``gimbal_margin`` (per-row gimbal diagnostics, the scalar
+(sign continuity), ``angular_velocity``, ``gimbal_margin`` (per-row gimbal diagnostics, the scalar
 ``gimbal_lock``'s numbers) and ``quat_geodesic_mean`` (the Karcher mean): known answers,
 properties, agreement with the scalar API and scipy, bad input."""
 
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation as SR
+from scipy.spatial.transform import RotationSpline as SSpline
 
 import armillary as am
 from armillary import batch as B
@@ -172,5 +174,94 @@ def test_geodesic_mean_axis_and_f32() -> None:
     ],
 )
 def test_geodesic_mean_bad_input(call, message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+# ------------------------------------------------------------------ angular_velocity
+
+
+def fixed_axis_motion(times: np.ndarray, w0: float, acc: float) -> tuple[np.ndarray, np.ndarray]:
+    axis = np.array([0.48, 0.6, 0.64])
+    r0 = SR.from_rotvec([0.3, -1.0, 0.2])
+    theta = w0 * times + 0.5 * acc * times**2
+    return (SR.from_rotvec(np.outer(theta, axis)) * r0).as_quat(), axis
+
+
+@pytest.mark.parametrize("frame", ["world", "body"])
+def test_golden_constant_acceleration_about_a_fixed_axis_is_exact(frame: str) -> None:
+    """θ = ω₀ t + ½ α t² about a fixed world axis, uneven times: the central differences are
+    exact (the axis in the body frame is R₀ᵀ a, also fixed)."""
+    t = np.array([0.0, 0.05, 0.3, 0.32, 0.7, 1.0, 1.5])
+    q, axis = fixed_axis_motion(t, 0.3, 0.8)
+    m = B.angular_velocity(t, q, frame=frame)
+    ax = axis if frame == "world" else SR.from_rotvec([0.3, -1.0, 0.2]).inv().apply(axis)
+    interior = slice(1, -1)
+    assert np.allclose(m.velocity[interior], np.outer(0.3 + 0.8 * t, ax)[interior], atol=1e-12)
+    assert np.allclose(m.acceleration, 0.8 * ax, atol=1e-10)
+    # the ends are one-sided (first order): the first and last steps' mean rates
+    assert np.allclose(m.velocity[0], (0.3 + 0.8 * 0.025) * ax, atol=1e-12)
+
+
+def test_central_differences_are_second_order_on_uneven_grids() -> None:
+    """A general motion R(t) = exp(t a) exp(t² b) on a smoothly uneven grid: halving the
+    steps quarters the error at the interior samples (against the exact world rate)."""
+    a, b = np.array([0.4, -0.2, 0.9]), np.array([-0.3, 0.5, 0.1])
+
+    def rot(t: np.ndarray) -> Any:
+        return SR.from_rotvec(np.outer(t, a)) * SR.from_rotvec(np.outer(t * t, b))
+
+    def exact_world(t: np.ndarray) -> np.ndarray:
+        # ω_world = a + exp(t a) (2 t b)
+        return a + SR.from_rotvec(np.outer(t, a)).apply(2 * t[:, None] * b)
+
+    errors = []
+    for k in (40, 80, 160):
+        u = np.linspace(0, 1, k + 1)
+        t = u + 0.1 * np.sin(2 * np.pi * u)  # smoothly uneven steps (ratio up to 1.9)
+        m = B.angular_velocity(t, rot(t).as_quat())
+        inner = (t > 0.2) & (t < 0.8)
+        errors.append(np.abs(m.velocity[inner] - exact_world(t)[inner]).max())
+    assert errors[2] < errors[0] / 12, errors  # 16 for exactly second order
+
+
+def test_spline_method_equals_rotation_splines_derivatives() -> None:
+    g = np.random.default_rng(3)
+    t = np.cumsum(g.uniform(0.1, 0.5, 12))
+    q = SR.random(12, rng=g).as_quat()
+    ref = SSpline(t, SR.from_quat(q))
+    body = B.angular_velocity(t, q, frame="body", method="spline")
+    assert np.allclose(body.velocity, ref(t, 1), atol=1e-9)
+    assert np.allclose(body.acceleration, ref(t, 2), atol=1e-8)
+    world = B.angular_velocity(t, q, method="spline")
+    assert np.allclose(world.velocity, SR.from_quat(q).apply(ref(t, 1)), atol=1e-9)
+
+
+def test_angular_velocity_shapes_signs_and_dtype() -> None:
+    t = np.linspace(0, 1, 5)
+    q = np.stack([fixed_axis_motion(t, 1.0, 0.0)[0], fixed_axis_motion(t, 2.0, 0.5)[0]], axis=1)
+    m = B.angular_velocity(t, q)
+    assert m.velocity.shape == m.acceleration.shape == (5, 2, 3)
+    flipped = q * np.array([1, -1, 1, -1, 1])[:, None, None]
+    assert np.allclose(B.angular_velocity(t, flipped).velocity, m.velocity, atol=1e-14)
+    assert np.allclose(B.angular_velocity(t, q[:, 1]).velocity, m.velocity[:, 1])
+    m32 = B.angular_velocity(t.astype(np.float32), q.astype(np.float32))
+    assert m32.velocity.dtype == np.float32
+    assert np.allclose(m32.velocity, m.velocity, atol=1e-4)
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: B.angular_velocity([0, 0], np.eye(4)[[3, 3]]), "strictly increasing"),
+        (lambda: B.angular_velocity([0, np.nan], np.eye(4)[[3, 3]]), "times must be finite"),
+        (lambda: B.angular_velocity([0], np.eye(4)[[3]]), "at least two"),
+        (lambda: B.angular_velocity([0, 1, 2], np.eye(4)[[3, 3]]), "N = len"),
+        (lambda: B.angular_velocity([0, 1], np.zeros((2, 4))), "q"),
+        (lambda: B.angular_velocity([0, 1], np.eye(4)[[3, 3]], frame="x"), "frame must be"),
+        (lambda: B.angular_velocity([0, 1], np.eye(4)[[3, 3]], method="x"), "method must be"),
+    ],
+)
+def test_angular_velocity_bad_input(call, message: str) -> None:
     with pytest.raises(ValueError, match=message):
         call()

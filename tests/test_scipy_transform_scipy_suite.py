@@ -4,7 +4,7 @@ Each suite is copied from the installed scipy into a temporary directory with on
 the names under test (``Rotation``, ``Slerp``, ``RotationSpline``, ``RigidTransform``) are
 imported from armillary instead of scipy. scipy's array-API decorators
 (``make_xp_test_case``, ``make_xp_pytest_marks``) keep scipy's functions, which they use as
-keys of scipy's tables, and scipy's private helpers (``_rotation_spline``'s functions,
+keys of scipy's tables, and scipy's private functions (``_rotation_spline``'s,
 ``normalize_dual_quaternion``) stay scipy's. The suites run in a child pytest with scipy's
 ``conftest`` as a plugin and ``SCIPY_ARRAY_API`` unset, so the ``xp`` fixture is NumPy only.
 

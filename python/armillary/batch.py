@@ -76,6 +76,7 @@ FloatArray = npt.NDArray[np.floating[Any]]
 
 __all__ = [
     "affine_inverse",
+    "angular_velocity",
     "axis_angle_to_quat",
     "dual_quat_multiply",
     "dual_quat_to_matrix",
@@ -1034,6 +1035,87 @@ def gimbal_margin(
         tol_rad = math.radians(tol) if degrees else float(tol)
     r = _core.batch_gimbal_margin(q, seq, tol_rad, bool(degrees))
     return GimbalMargin(r[..., 0], r[..., 1] != 0)
+
+
+class AngularMotion(NamedTuple):
+    """Result of :func:`angular_velocity`: ``velocity`` (rad per unit time) and
+    ``acceleration`` (rad per unit time²), each of shape ``q.shape[:-1] + (3,)``."""
+
+    velocity: FloatArray
+    acceleration: FloatArray
+
+
+def angular_velocity(
+    times: ArrayLike,
+    q: ArrayLike,
+    *,
+    frame: str = "world",
+    method: str = "central",
+) -> AngularMotion:
+    """Angular velocity and acceleration of sampled rotations, at the sample times.
+
+    Parameters
+    ----------
+    times : array_like, shape (N,)
+        Strictly increasing, finite sample times (uneven spacing is fine), N ≥ 2.
+    q : array_like, shape (N, ..., 4)
+        The rotations at ``times`` (along the first axis; further batch axes are further
+        sequences), normalised here; their signs do not matter.
+    frame : {"world", "body"}
+        ``"world"``: ``Ṙ Rᵀ = [ω]×`` (fixed axes); ``"body"``: ``Rᵀ Ṙ = [ω]×`` (the rotating
+        body's axes, ``Rᵀ ω_world``; scipy's ``RotationSpline`` rates are these).
+    method : {"central", "spline"}
+        ``"central"``: three-point differences on the rotation group (the relative rotations
+        of neighbours, weighted for uneven steps; ``armillary_core::rotation::velocity``):
+        exact for rotations about a fixed axis at constant rate or constant angular
+        acceleration, second order in the step otherwise; at the two ends first order (the
+        first or last step's rate, the neighbour's acceleration). ``"spline"``: the
+        derivatives of the C² rotation spline through the samples
+        (:class:`armillary.interpolation.QuatRotationSpline`, scipy's ``RotationSpline``
+        method, iterated to convergence), one sequence ``(N, 4)`` only.
+
+    Returns
+    -------
+    AngularMotion
+        ``velocity`` and ``acceleration``, shape ``q.shape[:-1] + (3,)``.
+
+    Examples
+    --------
+    >>> t = np.array([0.0, 0.1, 0.35, 0.4])
+    >>> m = angular_velocity(t, rotvec_to_quat(np.outer(0.5 * t, [0, 0, 1])))
+    >>> np.allclose(m.velocity, [0, 0, 0.5]), np.allclose(m.acceleration, 0)
+    (True, True)
+    """
+    if frame not in ("world", "body"):
+        raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
+    if method not in ("central", "spline"):
+        raise ValueError(f"method must be 'central' or 'spline', got {method!r}")
+    a = _quats(q)
+    t, _ = _as_array(times, "times")
+    if t.ndim != 1:
+        raise ValueError(f"times must have shape (N,), got {t.shape}")
+    if a.ndim < 2 or a.shape[0] != t.shape[0]:
+        raise ValueError(
+            f"q must have shape (N, ..., 4) with N = len(times) = {t.shape[0]}, got {a.shape}"
+        )
+    t = _contiguous(t, a.dtype)
+    if method == "spline":
+        if a.ndim != 2:
+            raise ValueError(
+                f"method='spline' takes one sequence, q of shape (N, 4), got {a.shape}"
+            )
+        spline = _core.QuatRotationSpline(
+            np.asarray(t, np.float64), np.asarray(a, np.float64), converge=True
+        )
+        w = np.asarray(spline(np.asarray(t, np.float64), 1), dtype=a.dtype)
+        acc = np.asarray(spline(np.asarray(t, np.float64), 2), dtype=a.dtype)
+        if frame == "world":  # the spline's rates are the body's
+            qn = quat_normalize(a)
+            w, acc = quat_rotate(qn, w), quat_rotate(qn, acc)
+        return AngularMotion(w, acc)
+    out = np.empty(a.shape[:-1] + (6,), dtype=a.dtype)
+    _core.batch_angular_velocity(t, a, frame == "body", out)
+    return AngularMotion(out[..., :3], out[..., 3:])
 
 
 def _quats(q: ArrayLike, name: str = "q") -> np.ndarray:

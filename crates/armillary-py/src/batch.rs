@@ -455,6 +455,9 @@ grouped! {
     fn batch_quat_geodesic_mean(q, weights) => bm::quat_geodesic_mean;
     // sign continuity along the first axis of (len, m, 4) (batch.quat_unflip)
     fn batch_quat_unflip(q; len: usize) => |q, o| br::quat_unflip(q, len, o);
+    // angular velocity and acceleration by central differences (batch.angular_velocity)
+    fn batch_angular_velocity(times, q; body: bool)
+        => |t, q, o| br::angular_velocity(t, q, body, o);
     // Davenport angles about per-row axes (Rotation.as_davenport)
     fn batch_quat_to_davenport(q, axes; extrinsic: bool)
         => |q, axes, o| br::quat_to_davenport(q, axes, extrinsic, o);

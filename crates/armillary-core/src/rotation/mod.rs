@@ -20,3 +20,4 @@ pub mod handedness;
 pub mod mean;
 pub mod mrp;
 pub mod se3;
+pub mod velocity;
