@@ -221,14 +221,30 @@ impl<T: Real> core::ops::Mul for DualQuat<T> {
     }
 }
 
-/// The motion of a unit dual quaternion as a row-major 4x4 matrix, after scipy's
-/// normalisation ([`DualQuat::normalize_as_scipy`]).
+/// The motion of a dual quaternion as a 4x4 matrix, after scipy's normalisation
+/// ([`DualQuat::normalize_as_scipy`]; a zero real part is the identity rotation).
+///
+/// # Examples
+/// ```
+/// use armillary_core::rotation::dual_quat::dual_quat_to_matrix;
+/// // 1 + ε (1, 0, 0, 0): the translation 2 along x
+/// let m = dual_quat_to_matrix([0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0_f64]);
+/// assert_eq!((m.get(0, 3), m.get(0, 0)), (2.0, 1.0));
+/// ```
 #[must_use]
 pub fn dual_quat_to_matrix<T: Real>(dq: [T; 8]) -> Mat4<T> {
     DualQuat::from_array(dq).normalize_as_scipy().to_mat4()
 }
 
 /// The unit dual quaternion of a rigid 4x4 matrix ([`DualQuat::from_mat4`]).
+///
+/// # Examples
+/// ```
+/// use armillary_core::rotation::dual_quat::matrix_to_dual_quat;
+/// use armillary_core::{Mat4, Vec3};
+/// let dq = matrix_to_dual_quat(&Mat4::from_translation(Vec3::new(0.0, 4.0, 0.0_f64)));
+/// assert_eq!(dq, [0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 0.0]);
+/// ```
 #[must_use]
 pub fn matrix_to_dual_quat<T: Real>(m: &Mat4<T>) -> [T; 8] {
     DualQuat::from_mat4(m).to_array()

@@ -132,6 +132,15 @@ pub fn motion_to_exp_coords<T: Real>(q: Quat<T>, t: Vec3<T>) -> Result<[T; 6]> {
 }
 
 /// The 4x4 matrix `[[R, t], [0, 1]]` of `exp(ω, v)` ([`exp_coords_to_motion`]).
+///
+/// # Examples
+/// ```
+/// use armillary_core::rotation::se3::exp_coords_to_matrix;
+/// // a half turn about z with v = (0, 1, 0): t = V v = (−2/π, 0, 0)
+/// let pi = core::f64::consts::PI;
+/// let m = exp_coords_to_matrix([0.0, 0.0, pi, 0.0, 1.0, 0.0]).unwrap();
+/// assert!((m.get(0, 3) + 2.0 / pi).abs() < 1e-15 && (m.get(0, 0) + 1.0).abs() < 1e-15);
+/// ```
 pub fn exp_coords_to_matrix<T: Real>(e: [T; 6]) -> Result<Mat4<T>> {
     let (q, t) = exp_coords_to_motion(e)?;
     Ok(Mat4::from_mat3_translation(&q.to_mat3(), t))
@@ -139,6 +148,15 @@ pub fn exp_coords_to_matrix<T: Real>(e: [T; 6]) -> Result<Mat4<T>> {
 
 /// The exponential coordinates of a rigid 4x4 matrix (the rotation of its upper 3x3 by
 /// Shoemake's method, which assumes it orthonormal; [`motion_to_exp_coords`]).
+///
+/// # Examples
+/// ```
+/// use armillary_core::rotation::se3::matrix_to_exp_coords;
+/// use armillary_core::{Mat4, Vec3};
+/// // a pure translation: ω = 0, v = t
+/// let e = matrix_to_exp_coords(&Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0_f64))).unwrap();
+/// assert_eq!(e, [0.0, 0.0, 0.0, 1.0, 2.0, 3.0]);
+/// ```
 pub fn matrix_to_exp_coords<T: Real>(m: &Mat4<T>) -> Result<[T; 6]> {
     motion_to_exp_coords(Quat::from_mat3(&m.upper3()), m.translation())
 }
