@@ -193,7 +193,9 @@ class RigidTransform:
         return RigidTransform._raw(batch.dual_quat_to_matrix(d))
 
     @staticmethod
-    def identity(num: int | None = None, *, shape: int | tuple[int, ...] | None = None) -> Any:
+    def identity(
+        num: int | None = None, *, shape: int | tuple[int, ...] | None = None
+    ) -> RigidTransform:
         """The identity: single, ``num`` of them, or a stack of ``shape`` (as scipy)."""
         if num is not None and shape is not None:
             raise ValueError("Only one of `num` and `shape` can be specified.")
