@@ -26,6 +26,7 @@ from armillary import (
     interpolation,
     primitives,
     profiles,
+    rigid_transform,
     scene,
     scipy_transform,
 )
@@ -59,6 +60,7 @@ from armillary.conversions import (
     symmetric,
 )
 from armillary.interpolation import *  # noqa: F403  (names listed in interpolation.__all__)
+from armillary.rigid_transform import RigidTransform
 from armillary.scene import Behaviour, GameObject, Scene, Space, Transform
 from armillary.scipy_transform import Rotation, RotationSpline, Slerp
 
@@ -79,6 +81,7 @@ __all__ = [
     "Orbit",
     "PathFollower",
     "Quaternion",
+    "RigidTransform",
     "Rotation",
     "RotationSpline",
     "Scene",
@@ -95,6 +98,7 @@ __all__ = [
     "interpolation",
     "primitives",
     "profiles",
+    "rigid_transform",
     "scene",
     "scipy_transform",
     # the conversions without angles (the others: armillary.conversions, "Names")

@@ -10,6 +10,8 @@ quaternion              ``(..., 4)``       ``(x, y, z, w)``, scalar last
 vector, point, angles   ``(..., 3)``
 3x3 matrix              ``(..., 3, 3)``    ``m[..., row, column]``
 4x4 matrix              ``(..., 4, 4)``    ``m[..., row, column]`` (as ``np.asarray(Matrix4x4)``)
+exp coordinates         ``(..., 6)``       ``(ωx, ωy, ωz, vx, vy, vz)`` of a rigid motion
+dual quaternion         ``(..., 8)``       ``(real x, y, z, w, dual x, y, z, w)``
 parameter ``t``         ``(...)``          a number per batch element
 ======================  =================  ==========================================
 
@@ -64,7 +66,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any, Union
+from typing import Any, NamedTuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -78,15 +80,24 @@ FloatArray = npt.NDArray[np.floating[Any]]
 
 __all__ = [
     "affine_inverse",
+    "angular_velocity",
     "axis_angle_to_quat",
+    "dual_quat_multiply",
+    "dual_quat_to_matrix",
     "euler_to_quat",
+    "exp_coords_to_matrix",
     "from_to_rotation",
+    "gimbal_margin",
     "look_rotation",
+    "matrix_multiply",
+    "matrix_to_dual_quat",
+    "matrix_to_exp_coords",
     "matrix_to_quat",
     "mrp_to_quat",
     "quat_conjugate",
     "quat_canonical",
     "quat_exp",
+    "quat_geodesic_mean",
     "quat_inverse",
     "quat_log",
     "quat_magnitude",
@@ -102,6 +113,8 @@ __all__ = [
     "quat_to_mrp",
     "quat_to_rotvec",
     "quat_to_unity_euler",
+    "quat_unflip",
+    "rigid_inverse",
     "rotvec_to_quat",
     "transform_points",
     "transform_vectors",
@@ -895,6 +908,383 @@ def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = Non
     ndarray, shape (..., 4)
     """
     return _core.batch_from_to_rotation(a, b, out)
+
+
+# ------------------------------------------------------------------ rigid motions (SE(3))
+
+
+def exp_coords_to_matrix(exp_coords: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Rigid motions ``exp(ω, v)`` from exponential coordinates, as 4x4 matrices.
+
+    The rotation is ``exp([ω]×)`` (``ω`` a rotation vector, radians) and the translation
+    ``V(ω) v`` with ``V = I + k₁[ω]× + k₂[ω]×²`` (Lynch & Park, "Modern Robotics",
+    eq. 3.88; small-angle series below 1e-3 rad): scipy's
+    ``RigidTransform.from_exp_coords``.
+
+    Parameters
+    ----------
+    exp_coords : array_like, shape (..., 6)
+        Rows ``(ωx, ωy, ωz, vx, vy, vz)``.
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+    """
+    return _core.batch_exp_coords_to_matrix(exp_coords, out)
+
+
+def matrix_to_exp_coords(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Exponential coordinates ``(ω, v)`` of rigid 4x4 matrices (``|ω| ≤ π``).
+
+    The inverse of :func:`exp_coords_to_matrix`: ``ω`` the rotation vector of the upper
+    3x3 (taken as a rotation: Shoemake's conversion, no orthogonalisation), ``v = V(ω)⁻¹ t``.
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 4, 4)
+    out : ndarray, shape (..., 6), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 6)
+    """
+    return _core.batch_matrix_to_exp_coords(m, out)
+
+
+def dual_quat_to_matrix(dual_quat: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """The rigid 4x4 matrices of dual quaternions, normalised as scipy's.
+
+    Rows ``(real x, y, z, w, dual x, y, z, w)``; each is first normalised as scipy's
+    ``normalize_dual_quaternion`` (divided by the real part's norm, the dual part made
+    orthogonal to the real one; a zero real part is the identity rotation), then
+    ``R = R(real)``, ``t = 2 (dual real*)``.
+
+    Parameters
+    ----------
+    dual_quat : array_like, shape (..., 8)
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+    """
+    return _core.batch_dual_quat_to_matrix(dual_quat, out)
+
+
+def matrix_to_dual_quat(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Unit dual quaternions ``(real, ½ t real)`` of rigid 4x4 matrices.
+
+    The real part is the quaternion of the upper 3x3 (Shoemake's conversion, pivot component
+    positive, as scipy's ``as_dual_quat``).
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 4, 4)
+    out : ndarray, shape (..., 8), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+    """
+    return _core.batch_matrix_to_dual_quat(m, out)
+
+
+def dual_quat_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Dual-quaternion products ``a b = (ra rb, ra db + da rb)``: the motion ``b``, then
+    ``a``.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., 8)
+    out : ndarray, shape (..., 8), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 8)
+    """
+    return _core.batch_dual_quat_multiply(a, b, out)
+
+
+def matrix_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """4x4 matrix products ``a @ b`` (``b`` applied first), for arrays.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., 4, 4)
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+    """
+    return _core.batch_matrix_multiply(a, b, out)
+
+
+def rigid_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
+    """Inverses of rigid 4x4 matrices: ``[Rᵀ, −Rᵀ t; 0 0 0 1]``.
+
+    The upper 3x3 is taken as a rotation (transposed, not inverted; see
+    :func:`affine_inverse` for general affine matrices); the last row is ignored.
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 4, 4)
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+    """
+    return _core.batch_rigid_inverse(m, out)
+
+
+# ------------------------------------------------------------------ sequences and diagnostics
+
+
+class GimbalMargin(NamedTuple):
+    """Result of :func:`gimbal_margin`: per rotation, ``margin`` (the distance of the
+    middle angle from the nearest singular value, radians or degrees) and ``locked``
+    (``margin <= tol``, a bool array)."""
+
+    margin: FloatArray
+    locked: npt.NDArray[np.bool_]
+
+
+def gimbal_margin(
+    q: ArrayLike, seq: str, *, tol: float | None = None, degrees: bool = False
+) -> GimbalMargin:
+    """Per-rotation gimbal-lock diagnostics: the numbers of :func:`armillary.gimbal_lock`,
+    for arrays, so that locked rows can be masked (scipy's ``as_euler`` warns once for the
+    whole array instead).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions (normalised here; a zero one raises ``ValueError``).
+    seq : str
+        Euler sequence (docs/conventions.md): the singular middle angles are ±90° for
+        Tait–Bryan sequences, 0° and 180° for proper Euler ones.
+    tol : float, optional
+        ``locked`` where the margin is at most ``tol`` (radians, or degrees with
+        ``degrees=True``); default 0.1°, as :func:`armillary.gimbal_lock`.
+    degrees : bool, default False
+        ``margin`` and ``tol`` in degrees.
+
+    Returns
+    -------
+    GimbalMargin
+        ``margin`` and ``locked``, each of shape (...).
+
+    Examples
+    --------
+    >>> g = gimbal_margin(euler_to_quat([[0, math.pi / 2, 0], [0, 0, 0]], "XYZ"), "XYZ")
+    >>> g.locked.tolist(), round(float(g.margin[1]), 6)
+    ([True, False], 1.570796)
+    """
+    _options(seq, degrees)
+    if tol is None:
+        tol_rad = math.radians(0.1)
+    else:
+        number = isinstance(tol, (int, float, np.floating, np.integer))
+        if not (number and math.isfinite(tol) and tol >= 0):
+            raise ValueError(f"tol must be a finite number >= 0, got {tol!r}")
+        tol_rad = math.radians(tol) if degrees else float(tol)
+    r = _core.batch_gimbal_margin(q, seq, tol_rad, bool(degrees))
+    return GimbalMargin(r[..., 0], r[..., 1] != 0)
+
+
+class AngularMotion(NamedTuple):
+    """Result of :func:`angular_velocity`: ``velocity`` (rad per unit time) and
+    ``acceleration`` (rad per unit time²), each of shape ``q.shape[:-1] + (3,)``."""
+
+    velocity: FloatArray
+    acceleration: FloatArray
+
+
+def angular_velocity(
+    times: ArrayLike,
+    q: ArrayLike,
+    *,
+    frame: str = "world",
+    method: str = "central",
+) -> AngularMotion:
+    """Angular velocity and acceleration of sampled rotations, at the sample times.
+
+    Parameters
+    ----------
+    times : array_like, shape (N,)
+        Strictly increasing, finite sample times (uneven spacing is fine), N ≥ 2.
+    q : array_like, shape (N, ..., 4)
+        The rotations at ``times`` (along the first axis; further batch axes are further
+        sequences), normalised here; their signs do not matter.
+    frame : {"world", "body"}
+        ``"world"``: ``Ṙ Rᵀ = [ω]×`` (fixed axes); ``"body"``: ``Rᵀ Ṙ = [ω]×`` (the rotating
+        body's axes, ``Rᵀ ω_world``; scipy's ``RotationSpline`` rates are these).
+    method : {"central", "spline"}
+        ``"central"``: three-point differences on the rotation group (the relative rotations
+        of neighbours, weighted for uneven steps; ``armillary_core::rotation::velocity``):
+        exact for rotations about a fixed axis at constant rate or constant angular
+        acceleration, second order in the step otherwise; at the two ends first order (the
+        first or last step's rate, the neighbour's acceleration). ``"spline"``: the
+        derivatives of the C² rotation spline through the samples
+        (:class:`armillary.interpolation.QuatRotationSpline`, scipy's ``RotationSpline``
+        method, iterated to convergence), one sequence ``(N, 4)`` only.
+
+    Returns
+    -------
+    AngularMotion
+        ``velocity`` and ``acceleration``, shape ``q.shape[:-1] + (3,)``.
+
+    Examples
+    --------
+    >>> t = np.array([0.0, 0.1, 0.35, 0.4])
+    >>> m = angular_velocity(t, rotvec_to_quat(np.outer(0.5 * t, [0, 0, 1])))
+    >>> np.allclose(m.velocity, [0, 0, 0.5]), np.allclose(m.acceleration, 0)
+    (True, True)
+    """
+    if frame not in ("world", "body"):
+        raise ValueError(f"frame must be 'world' or 'body', got {frame!r}")
+    if method not in ("central", "spline"):
+        raise ValueError(f"method must be 'central' or 'spline', got {method!r}")
+    a = _quats(q)
+    t, _ = _as_array(times, "times")
+    if t.ndim != 1:
+        raise ValueError(f"times must have shape (N,), got {t.shape}")
+    if a.ndim < 2 or a.shape[0] != t.shape[0]:
+        raise ValueError(
+            f"q must have shape (N, ..., 4) with N = len(times) = {t.shape[0]}, got {a.shape}"
+        )
+    t = _contiguous(t, a.dtype)
+    if method == "spline":
+        if a.ndim != 2:
+            raise ValueError(
+                f"method='spline' takes one sequence, q of shape (N, 4), got {a.shape}"
+            )
+        spline = _core.QuatRotationSpline(
+            np.asarray(t, np.float64), np.asarray(a, np.float64), converge=True
+        )
+        w = np.asarray(spline(np.asarray(t, np.float64), 1), dtype=a.dtype)
+        acc = np.asarray(spline(np.asarray(t, np.float64), 2), dtype=a.dtype)
+        if frame == "world":  # the spline's rates are the body's
+            qn = quat_normalize(a)
+            w, acc = quat_rotate(qn, w), quat_rotate(qn, acc)
+        return AngularMotion(w, acc)
+    out = np.empty(a.shape[:-1] + (6,), dtype=a.dtype)
+    _core.batch_angular_velocity(t, a, frame == "body", out)
+    return AngularMotion(out[..., :3], out[..., 3:])
+
+
+def _quats(q: ArrayLike, name: str = "q") -> np.ndarray:
+    """``q`` as a C-contiguous float32 (if it is float32) or float64 array of shape (..., 4)."""
+    a, _ = _as_array(q, name)
+    if a.ndim == 0 or a.shape[-1] != 4:
+        raise ValueError(f"{name} must have shape (..., 4), got {a.shape}")
+    return _contiguous(a, _F32 if _is_f32(a.dtype) else _F64)
+
+
+def _batch_axis(axis: Any, nd: int) -> int:
+    if isinstance(axis, bool) or not isinstance(axis, (int, np.integer)):
+        raise TypeError(f"axis must be an int, got {type(axis).__name__}")
+    if not -nd <= axis < nd:
+        raise ValueError(f"axis {axis} is out of range for {nd} batch dimensions")
+    return int(axis) % nd
+
+
+def quat_unflip(q: ArrayLike, axis: int = 0) -> FloatArray:
+    """Sign continuity of quaternion sequences along ``axis``: each quaternion negated
+    where it lies on the other hemisphere from the previous one (dot product < 0), so that
+    consecutive keys are the nearest of their two signs (the same rotations; what keyed
+    interpolation needs to take the short way). The first along ``axis`` is kept.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+    axis : int, default 0
+        The batch axis along which the sequences run.
+
+    Returns
+    -------
+    ndarray, shape of ``q``
+        A new array (float32 for float32 input, else float64).
+
+    Examples
+    --------
+    >>> quat_unflip([[0, 0, 0, 1], [0, 0, 0.1, -1], [0, 0, -0.2, 1]]).tolist()
+    [[0.0, 0.0, 0.0, 1.0], [-0.0, -0.0, -0.1, 1.0], [0.0, 0.0, -0.2, 1.0]]
+    """
+    a = _quats(q)
+    if a.ndim == 1:
+        return a.copy()
+    ax = _batch_axis(axis, a.ndim - 1)
+    moved = np.ascontiguousarray(np.moveaxis(a, ax, 0))
+    out = np.empty_like(moved)
+    if moved.size:
+        _core.batch_quat_unflip(moved, moved.shape[0], out)
+    return np.moveaxis(out, 0, ax)
+
+
+def quat_geodesic_mean(
+    q: ArrayLike, weights: ArrayLike | None = None, *, axis: int | None = None
+) -> FloatArray:
+    """The geodesic (Karcher) mean of rotations: the rotation minimising the weighted sum
+    of squared rotation angles to them, beside scipy's chordal ``Rotation.mean``.
+
+    The Riemannian gradient iteration from the chordal mean, to 1e-15 rad (float64) or
+    1e-7 rad (float32); unique and found when the rotations lie within a ball of radius
+    π/2 (Hartley et al. 2013, "Rotation averaging"). ``q`` and ``−q`` count alike.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions (normalised here).
+    weights : array_like, shape broadcastable to (...), optional
+        Non-negative, not all zero. Default: all 1.
+    axis : int, optional
+        The batch axis to average over (the others are kept); default: all of them.
+
+    Returns
+    -------
+    ndarray, shape (4,) or the kept batch shape + (4,)
+        With ``w >= 0``.
+
+    Examples
+    --------
+    >>> m = quat_geodesic_mean(rotvec_to_quat([[0, 0, 0.2], [0, 0, 0.6]]), [3, 1])
+    >>> round(float(quat_to_rotvec(m)[2]), 12)
+    0.3
+    """
+    a = _quats(q)
+    if a.ndim == 1:
+        a = a[None]
+    nb = a.ndim - 1
+    if weights is None:
+        w = np.ones(a.shape[:-1], dtype=a.dtype)
+    else:
+        w0, _ = _as_array(weights, "weights")
+        try:
+            w = np.broadcast_to(w0, a.shape[:-1])
+        except ValueError:
+            raise ValueError(
+                f"weights must broadcast to the batch shape {a.shape[:-1]}, got {w0.shape}"
+            ) from None
+        if not np.all(np.isfinite(w)) or np.any(w < 0):
+            raise ValueError("weights must be finite and non-negative")
+    if axis is None:
+        keep: tuple[int, ...] = ()
+        over = tuple(range(nb))
+    else:
+        ax = _batch_axis(axis, nb)
+        keep, over = tuple(i for i in range(nb) if i != ax), (ax,)
+    kept_shape = tuple(a.shape[i] for i in keep)
+    if math.prod(a.shape[i] for i in over) == 0:
+        raise ValueError("the mean of no rotations is undefined")
+    order = keep + over
+    qa = np.ascontiguousarray(np.moveaxis(a, order, tuple(range(nb)))).reshape(-1, 4)
+    wa = np.ascontiguousarray(np.moveaxis(w, order, tuple(range(nb))), dtype=a.dtype).reshape(-1)
+    out = np.empty((math.prod(kept_shape), 4), dtype=a.dtype)
+    _core.batch_quat_geodesic_mean(qa, wa, out)
+    return out.reshape(kept_shape + (4,))
 
 
 __getattr__ = _deprecated.module_getattr(

@@ -24,7 +24,8 @@
 //! ([`run_into`]), declared by [`grouped!`].
 
 use armillary_core::batch::{
-    axis_angle as ba, interp as bi, mean as bm, rotation as br, transform as bt, BatchError,
+    axis_angle as ba, interp as bi, mean as bm, rigid as brg, rotation as br, transform as bt,
+    BatchError,
 };
 use armillary_core::rotation::euler::EulerSequence;
 use armillary_core::Real;
@@ -50,6 +51,12 @@ const Q: &[usize] = &[4];
 const V: &[usize] = &[3];
 const M3: &[usize] = &[3, 3];
 const M4: &[usize] = &[4, 4];
+/// Exponential coordinates `(ω, v)` of a rigid motion.
+const E6: &[usize] = &[6];
+/// A dual quaternion `(real xyzw, dual xyzw)`.
+const DQ: &[usize] = &[8];
+/// Two numbers per element (a margin and a flag).
+const TWO: &[usize] = &[2];
 /// A number per element (`t`, a magnitude).
 const NUM: &[usize] = &[];
 
@@ -361,6 +368,15 @@ elementwise! {
     fn batch_affine_inverse(m: M4) -> M4 => bt::affine_inverse;
     fn batch_from_to_rotation(a: V, b: V) -> Q => br::from_to_rotation;
     fn batch_look_rotation(forward: V, up: V) -> Q => br::look_rotation;
+    fn batch_exp_coords_to_matrix(exp_coords: E6) -> M4 => brg::exp_coords_to_matrix;
+    fn batch_matrix_to_exp_coords(m: M4) -> E6 => brg::matrix_to_exp_coords;
+    fn batch_dual_quat_to_matrix(dual_quat: DQ) -> M4 => brg::dual_quat_to_matrix;
+    fn batch_matrix_to_dual_quat(m: M4) -> DQ => brg::matrix_to_dual_quat;
+    fn batch_dual_quat_multiply(a: DQ, b: DQ) -> DQ => brg::dual_quat_multiply;
+    fn batch_matrix_multiply(a: M4, b: M4) -> M4 => brg::matrix_multiply;
+    fn batch_rigid_inverse(m: M4) -> M4 => brg::rigid_inverse;
+    fn batch_gimbal_margin(q: Q; seq: &str, tol: f64, degrees: bool) -> TWO
+        { let s = seq_arg(seq)?; } => |q, o| br::gimbal_margin(q, s, Real::lit(tol), degrees, o);
 }
 
 /// The strict runner of the kernels whose rows are not one element each (the means and
@@ -456,6 +472,13 @@ macro_rules! grouped {
 grouped! {
     // chordal means over equal groups of rows (Rotation.mean)
     fn batch_quat_mean(q, weights) => bm::quat_mean;
+    // geodesic (Karcher) means over equal groups of rows (batch.quat_geodesic_mean)
+    fn batch_quat_geodesic_mean(q, weights) => bm::quat_geodesic_mean;
+    // sign continuity along the first axis of (len, m, 4) (batch.quat_unflip)
+    fn batch_quat_unflip(q; len: usize) => |q, o| br::quat_unflip(q, len, o);
+    // angular velocity and acceleration by central differences (batch.angular_velocity)
+    fn batch_angular_velocity(times, q; body: bool)
+        => |t, q, o| br::angular_velocity(t, q, body, o);
     // Davenport angles about per-row axes (Rotation.as_davenport)
     fn batch_quat_to_davenport(q, axes; extrinsic: bool)
         => |q, axes, o| br::quat_to_davenport(q, axes, extrinsic, o);
