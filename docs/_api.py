@@ -25,6 +25,7 @@ MODULES: list[tuple[str, str, str]] = [
     ("armillary.primitives", "Unity's primitive meshes", "core"),
     ("armillary.batch", "NumPy batch functions", "arrays"),
     ("armillary.scipy_transform", "scipy.spatial.transform drop-ins", "arrays"),
+    ("armillary.rigid_transform", "RigidTransform, scipy's rigid motions", "arrays"),
     ("armillary.profiles", "Engine convention profiles", "arrays"),
     ("armillary.interop", "File formats", "files"),
     ("armillary.interop.gltf", "glTF 2.0", "files"),

@@ -29,6 +29,10 @@ def example_calls(n: int = 50, seed: int = 0) -> dict[str, tuple[list[np.ndarray
     m4[:, :3, 3] = v
     m4[:, 3, 3] = 1.0
     aa = np.concatenate([v, t[:, None]], axis=-1)
+    rigid = m4.copy()
+    rigid[:, :3, :3] = m3
+    e6 = np.concatenate([v * 0.5, v2], axis=-1)  # exp coordinates (ω, v)
+    dq = np.concatenate([q, 0.5 * rng.normal(size=(n, 4))], axis=-1)
     return {
         "euler_to_quat": ([v], {"seq": "ZXY"}),
         "quat_to_euler": ([q], {"seq": "xyz", "degrees": True}),
@@ -60,4 +64,17 @@ def example_calls(n: int = 50, seed: int = 0) -> dict[str, tuple[list[np.ndarray
         "affine_inverse": ([m4], {}),
         "from_to_rotation": ([v, v2], {}),
         "look_rotation": ([v, v2], {}),
+        "exp_coords_to_matrix": ([e6], {}),
+        "matrix_to_exp_coords": ([rigid], {}),
+        "dual_quat_to_matrix": ([dq], {}),
+        "matrix_to_dual_quat": ([rigid], {}),
+        "dual_quat_multiply": ([dq, dq[::-1].copy()], {}),
+        "matrix_multiply": ([m4, rigid], {}),
+        "rigid_inverse": ([rigid], {}),
+        "gimbal_margin": ([q], {"seq": "XYZ"}),
     }
+
+
+SEQUENCE_FUNCTIONS = frozenset({"angular_velocity", "quat_geodesic_mean", "quat_unflip"})
+"""The functions over a whole sequence of rows (differences along an axis, a mean): NumPy
+arrays only, not block by block (docs/arrays.md)."""

@@ -54,6 +54,8 @@ def test_results_equal_numpys_in_the_callers_library(xp, name):
     f = getattr(B, name)
     want = f(*arrays, **options)
     got = f(*(_to(xp, a) for a in arrays), **options)
+    if name == "gimbal_margin":  # a named tuple of the library's arrays
+        want, got = want.margin, got.margin
     assert type(got) is type(_to(xp, arrays[0]))
     assert np.array_equal(np.asarray(got), want, equal_nan=True)
     # float32 in, float32 out; NumPy arrays and numbers may be mixed in
@@ -62,6 +64,8 @@ def test_results_equal_numpys_in_the_callers_library(xp, name):
         *(a.astype(np.float32) for a in arrays[1:]),
         **options,
     )
+    if name == "gimbal_margin":
+        got32 = got32.margin
     assert "float32" in str(got32.dtype)
 
 

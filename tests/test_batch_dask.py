@@ -11,13 +11,18 @@ from armillary import batch as B
 
 da = pytest.importorskip("dask.array")
 
-from batch_examples import example_calls  # noqa: E402
+from batch_examples import SEQUENCE_FUNCTIONS, example_calls  # noqa: E402
 
 CALLS = example_calls(n=50)
 
 
 def test_every_function_has_an_example():
-    assert set(CALLS) == set(B.__all__)
+    assert set(CALLS) | SEQUENCE_FUNCTIONS == set(B.__all__)
+
+
+def _parts(result):
+    """The arrays of a result: itself, or the fields of a named tuple (gimbal_margin)."""
+    return list(result) if isinstance(result, tuple) else [result]
 
 
 @pytest.mark.parametrize("name", sorted(CALLS))
@@ -31,13 +36,15 @@ def test_dask_results_equal_the_eager_ones(name, dtype):
     # the call merges), the others NumPy
     lazy_first = da.from_array(arrays[0], chunks=(7,) + (2,) * (arrays[0].ndim - 1))
     lazy = f(lazy_first, *arrays[1:], **options)
-    assert isinstance(lazy, da.Array)
-    assert lazy.dtype == eager.dtype and lazy.shape == eager.shape
-    assert lazy.chunks[0] == lazy_first.chunks[0]
-    assert np.array_equal(lazy.compute(), eager, equal_nan=True)
+    for lz, eg in zip(_parts(lazy), _parts(eager)):
+        assert isinstance(lz, da.Array)
+        assert lz.dtype == eg.dtype and lz.shape == eg.shape
+        assert lz.chunks[0] == lazy_first.chunks[0]
+        assert np.array_equal(lz.compute(), eg, equal_nan=True)
     # every argument lazy, with other chunks: aligned
     every = [da.from_array(a, chunks=(13,) + a.shape[1:]) for a in arrays]
-    assert np.array_equal(f(*every, **options).compute(), eager, equal_nan=True)
+    for lz, eg in zip(_parts(f(*every, **options)), _parts(eager)):
+        assert np.array_equal(lz.compute(), eg, equal_nan=True)
 
 
 def test_broadcasting_and_python_numbers_keep_the_dtype():
