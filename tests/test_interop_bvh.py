@@ -29,9 +29,10 @@ def real_file(path: Path) -> Path:
     return path
 
 
-def reference_fk(b: bvh.Bvh, frames: np.ndarray) -> np.ndarray:
+def reference_fk(b: bvh.Bvh, frames: np.ndarray, positions: str = "replace") -> np.ndarray:
     """World positions from the BVH definition, with scipy's intrinsic Euler rotations
-    (uppercase sequence = rotating axes, angles in the channel order)."""
+    (uppercase sequence = rotating axes, angles in the channel order); position channels
+    replace the OFFSET's components (Blender, bvhio) or are added to it (three.js)."""
     n = len(b.joints)
     out = np.zeros((len(frames), n, 3))
     world_r: list[Rotation] = [Rotation.identity()] * n
@@ -39,11 +40,15 @@ def reference_fk(b: bvh.Bvh, frames: np.ndarray) -> np.ndarray:
     for ji, j in enumerate(b.joints):
         vals = b.motion[frames][:, col : col + len(j.channels)]
         col += len(j.channels)
-        t = np.zeros((len(frames), 3))
+        local = np.tile(j.offset, (len(frames), 1))
         rot_axes, rot_vals = "", []
         for k, c in enumerate(j.channels):
             if c.endswith("position"):
-                t[:, "XYZ".index(c[0])] = vals[:, k]
+                axis = "XYZ".index(c[0])
+                if positions == "replace":
+                    local[:, axis] = vals[:, k]
+                else:
+                    local[:, axis] += vals[:, k]
             else:
                 rot_axes += c[0]
                 rot_vals.append(vals[:, k])
@@ -52,7 +57,6 @@ def reference_fk(b: bvh.Bvh, frames: np.ndarray) -> np.ndarray:
             if rot_axes
             else Rotation.identity(len(frames))
         )
-        local = j.offset + t
         if j.parent < 0:
             world_r[ji] = r
             out[:, ji] = local
@@ -126,6 +130,10 @@ def test_every_channel_order_fk_vs_scipy(seed):
     assert [len(j.channels) for j in b.joints] == [6, 3, 6, 3, 6, 3]
     ref = reference_fk(b, np.arange(b.n_frames))
     np.testing.assert_allclose(b.world_positions(), ref, atol=1e-10)
+    add = bvh.parse(synthetic(seed), "synthetic.bvh", positions="add")
+    ref_add = reference_fk(add, np.arange(b.n_frames), "add")
+    np.testing.assert_allclose(add.world_positions(), ref_add, atol=1e-10)
+    assert np.abs(ref_add - ref).max() > 0.1  # the two readings differ on this file
 
 
 def test_fk_known_answer_and_errors():
@@ -145,19 +153,105 @@ def test_fk_known_answer_and_errors():
 
 def test_write_read_round_trip():
     b = bvh.parse(synthetic(3))
+    # random float64 values (more digits than any file holds) come back bit for bit
+    b.motion = b.motion + np.random.default_rng(1).normal(size=b.motion.shape) / 3
     b2 = bvh.parse(b.to_text())
     assert [j.name for j in b2.joints] == [j.name for j in b.joints]
     assert [j.channels for j in b2.joints] == [j.channels for j in b.joints]
-    np.testing.assert_allclose(b2.motion, b.motion, rtol=1e-9)
-    np.testing.assert_allclose(b2.world_positions(), b.world_positions(), atol=1e-8)
+    np.testing.assert_array_equal(b2.motion, b.motion)
+    np.testing.assert_array_equal([j.offset for j in b2.joints], [j.offset for j in b.joints])
+    np.testing.assert_array_equal(b2.world_positions(), b.world_positions())
 
 
 def test_real_write_read_round_trip(tmp_path):
     b = bvh.read(real_file(BVH_DIR / "Boxing_Toes.bvh"))
     b.write(tmp_path / "out.bvh")
     b2 = bvh.read(tmp_path / "out.bvh")
-    np.testing.assert_allclose(b2.motion, b.motion, rtol=1e-9, atol=1e-12)
+    np.testing.assert_array_equal(b2.motion, b.motion)
+    np.testing.assert_array_equal(b2.world_positions(), b.world_positions())
     assert sum(len(j.end_sites) for j in b2.joints) == sum(len(j.end_sites) for j in b.joints)
+
+
+def six_channel(frames: int = 4, seed: int = 2) -> str:
+    """Every joint with six channels whose position channels equal its OFFSET, as
+    Blender's BVH exporter writes a rig with translatable bones."""
+    rng = np.random.default_rng(seed)
+    offs = [rng.normal(size=3) * 10 for _ in range(5)]
+    offs[0] = np.array([1.5, 90.0, -3.0])
+    lines, depth = ["HIERARCHY"], 0
+    ch = "CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"
+    for k, off in enumerate(offs):
+        ind = "  " * depth
+        lines += [f"{ind}{'ROOT' if k == 0 else 'JOINT'} J{k}", ind + "{"]
+        lines += [f"{ind}  OFFSET {' '.join(repr(float(x)) for x in off)}", f"{ind}  {ch}"]
+        depth += 1
+    lines += ["  " * depth + "End Site", "  " * depth + "{", "  " * depth + "  OFFSET 0 5 0"]
+    lines.append("  " * depth + "}")
+    lines += ["  " * d + "}" for d in range(depth - 1, -1, -1)]
+    lines += ["MOTION", f"Frames: {frames}", "Frame Time: 0.0333333"]
+    for _ in range(frames):
+        row = []
+        for off in offs:
+            row += [repr(float(x)) for x in off]
+            row += [f"{x:.4f}" for x in rng.uniform(-90, 90, 3)]
+        lines.append(" ".join(row))
+    return "\n".join(lines) + "\n"
+
+
+def test_six_channel_file_keeps_its_bone_lengths():
+    b = bvh.parse(six_channel(), "six.bvh")
+    assert b.positions == "replace"
+    lengths = np.array([np.linalg.norm(j.offset) for j in b.joints[1:]])
+    w = b.world_positions()
+    for f in range(b.n_frames):
+        bones = np.linalg.norm(w[f, 1:] - w[f, :-1], axis=1)
+        np.testing.assert_allclose(bones, lengths, rtol=1e-12)
+    np.testing.assert_allclose(w[:, 0], np.tile(b.joints[0].offset, (b.n_frames, 1)))
+    np.testing.assert_allclose(w, reference_fk(b, np.arange(b.n_frames)), atol=1e-10)
+    # the additive reading (three.js's BVHLoader) doubles every bone
+    add = bvh.parse(six_channel(), "six.bvh", positions="add")
+    wa = add.world_positions()
+    np.testing.assert_allclose(
+        np.linalg.norm(wa[0, 1:] - wa[0, :-1], axis=1), 2 * lengths, rtol=1e-12
+    )
+    # and the scene the capture becomes keeps the lengths too
+    scene, clip, objs = b.to_scene()
+    _check_scene_against_fk(b, objs, clip, range(b.n_frames))
+
+
+@pytest.mark.parametrize("name", REAL)
+def test_real_cmu_files_read_the_same_either_way(name):
+    """Root-only position channels and a zero root OFFSET: replace = add."""
+    path = real_file(BVH_DIR / name)
+    b, a = bvh.read(path), bvh.read(path, positions="add")
+    assert all(not any(c.endswith("position") for c in j.channels) for j in b.joints[1:])
+    np.testing.assert_array_equal(b.world_positions(), a.world_positions())
+
+
+def test_writing_for_the_other_reading_keeps_the_skeleton():
+    add = bvh.parse(six_channel(), positions="add")
+    # written for Blender (replace), read back the default way: the same positions
+    back = bvh.parse(add.to_text())
+    np.testing.assert_allclose(back.world_positions(), add.world_positions(), atol=1e-9)
+    # written for three.js (add), read back additively: unchanged, bit for bit
+    again = bvh.parse(add.to_text("add"), positions="add")
+    np.testing.assert_array_equal(again.motion, add.motion)
+    rep = bvh.parse(six_channel())
+    np.testing.assert_allclose(
+        bvh.parse(rep.to_text("add"), positions="add").world_positions(),
+        rep.world_positions(),
+        atol=1e-9,
+    )
+    assert rep.with_positions("replace") is rep
+
+
+def test_positions_mode_must_be_known(tmp_path):
+    with pytest.raises(ValueError, match="positions must be"):
+        bvh.parse(six_channel(), positions="sum")
+    with pytest.raises(ValueError, match="positions must be"):
+        bvh.read(tmp_path / "none.bvh", positions="")
+    with pytest.raises(ValueError, match="positions must be"):
+        bvh.parse(six_channel()).to_text("both")
 
 
 def _check_scene_against_fk(b: bvh.Bvh, scene_objs, clip, frames) -> None:
@@ -165,8 +259,8 @@ def _check_scene_against_fk(b: bvh.Bvh, scene_objs, clip, frames) -> None:
     for f in frames:
         clip.apply(f * b.frame_time)
         got = np.array([np.asarray(o.transform.position) for o in scene_objs])
-        # the scene is in Unity's frame: the BVH's (right-handed, +Y up) z mirrored
-        np.testing.assert_allclose(got, w[f] * [1, 1, -1], atol=1e-6 * max(1, np.abs(w).max()))
+        # the scene is in Unity's frame: the BVH's (right-handed, +Y up) x mirrored
+        np.testing.assert_allclose(got, w[f] * [-1, 1, 1], atol=1e-6 * max(1, np.abs(w).max()))
 
 
 def test_to_scene_matches_fk():
@@ -193,7 +287,7 @@ def test_real_bvh_to_gltf_to_import_agrees_with_fk(name, tmp_path):
     for f in (0, 1, b.n_frames // 2, b.n_frames - 1):
         asset.clips[0].apply(f * b.frame_time)
         got = np.array([np.asarray(o.transform.position) for o in objs])
-        np.testing.assert_allclose(got, w[f] * [1, 1, -1], atol=1e-4 * np.abs(w).max())
+        np.testing.assert_allclose(got, w[f] * [-1, 1, 1], atol=1e-4 * np.abs(w).max())
 
 
 def test_bvh2gltf_reports_errors(tmp_path, capsys):

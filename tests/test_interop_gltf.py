@@ -22,7 +22,8 @@ ROOT = Path(__file__).resolve().parents[1]
 CI = bool(os.environ.get("CI"))
 ASSIMP = Path("/usr/share/assimp/models")
 QT3D = Path("/usr/lib/x86_64-linux-gnu/qt5/examples/qt3d/exampleresources/assets/gltf/2.0")
-S = np.diag([1.0, 1.0, -1.0, 1.0])  # the z mirror, glTF <-> Unity
+S = np.diag([-1.0, 1.0, 1.0, 1.0])  # the x mirror, glTF <-> Unity (glTFast 4.x, UnityGLTF)
+Q_MIRROR = np.array([1.0, -1.0, -1.0, 1.0])  # the x mirror on quaternions (x, y, z, w)
 
 
 def real_file(path: Path) -> Path:
@@ -183,16 +184,19 @@ def test_squad_rotation_is_baked_to_linear(tmp_path):
 
 
 # ------------------------------------------------------------------ frame and meshes
-def test_export_uses_the_z_mirror_and_flips_winding():
+def test_export_uses_the_x_mirror_and_flips_winding():
     scene, _ = lecture_with_clip(0.0)
     sphere = scene.find("Cube/Sphere")
     sphere.transform.local_rotation = am.Quaternion.euler(10, 20, 30)
     doc = json.loads(gltf.to_bytes(scene, binary=False))
     by_name = {n["name"]: n for n in doc["nodes"]}
-    assert by_name["Cube"]["translation"] == [5.0, 1.0, 0.0]
-    np.testing.assert_allclose(
-        by_name["Sphere"]["rotation"], am.mirror_quat(am.Quaternion.euler(10, 20, 30)), atol=1e-15
-    )
+    # the cube stands at Unity (5, 1, 0) facing +Z: glTF (-5, 1, 0), still facing +Z
+    assert by_name["Cube"]["translation"] == [-5.0, 1.0, 0.0]
+    assert "rotation" not in by_name["Cube"]
+    # quaternions (x, y, z, w) -> (x, -y, -z, w): the formula, and the core's x mirror
+    q = np.asarray(am.Quaternion.euler(10, 20, 30))
+    np.testing.assert_allclose(by_name["Sphere"]["rotation"], q * Q_MIRROR, atol=1e-15)
+    np.testing.assert_allclose(by_name["Sphere"]["rotation"], am.mirror_quat(q, "x"), atol=1e-15)
     # winding: in glTF (right-handed, counter-clockwise fronts) the cross product of a
     # sphere triangle's edges points away from the centre
     asset = gltf.read_bytes(gltf.to_bytes(scene))
@@ -308,14 +312,14 @@ def test_real_animation_keys_and_midpoints_vs_scipy(path):
             t = ch.times
             if ch.path == "rotation":
                 # keys back in the glTF frame, then scipy's slerp at the midpoints
-                keys = ch.values * [-1, -1, 1, 1]
+                keys = ch.values * Q_MIRROR
                 mid = (t[:-1] + t[1:]) / 2 if len(t) > 1 else t
                 ref = Slerp(t, Rotation.from_quat(keys))(mid).as_quat() if len(t) > 1 else keys
-                got = ch.sample(mid) * [-1, -1, 1, 1]
+                got = ch.sample(mid) * Q_MIRROR
                 assert np.all(np.abs(np.sum(ref * got, 1)) > 1 - 1e-9), ch.name
             else:
                 mid = (t[:-1] + t[1:]) / 2
-                sgn = [1, 1, -1] if ch.path == "translation" else [1, 1, 1]
+                sgn = [-1, 1, 1] if ch.path == "translation" else [1, 1, 1]
                 ref = (ch.values[:-1] + ch.values[1:]) / 2
                 np.testing.assert_allclose(ch.sample(mid), ref, atol=1e-9)
                 np.testing.assert_allclose(ch.sample(t), ch.values, atol=1e-12)
@@ -361,3 +365,227 @@ def test_real_gltf1_files_refused_clearly():
     path = real_file(ASSIMP / "glTF/BoxTextured-glTF-Binary/BoxTextured.glb")
     with pytest.raises(FormatError, match="version 1"):
         gltf.read(path)
+
+
+# ------------------------------------------------------------------ the x mirror, node by node
+def test_lecture_export_nodes_follow_the_x_mirror_formulas():
+    """Every node: translation (x, y, z) -> (-x, y, z), rotation (x, y, z, w) ->
+    (x, -y, -z, w), scale unchanged; and each node's forward (+Z) stays +Z."""
+    scene, _ = lecture_with_clip(0.0)
+    scene.find("Cube").transform.local_rotation = am.Quaternion.euler(0, 90, 0)
+    doc = json.loads(gltf.to_bytes(scene, binary=False))
+    by_name = {n["name"]: n for n in doc["nodes"]}
+    for o in scene:
+        t = o.transform
+        nd = by_name[o.name]
+        p = np.asarray(t.local_position)
+        q = np.asarray(t.local_rotation)
+        np.testing.assert_allclose(nd.get("translation", [0, 0, 0]), p * [-1, 1, 1], atol=1e-15)
+        np.testing.assert_allclose(nd.get("rotation", [0, 0, 0, 1]), q * Q_MIRROR, atol=1e-15)
+        np.testing.assert_allclose(nd.get("scale", [1, 1, 1]), np.asarray(t.local_scale))
+        # a direction d turned by q in Unity is (S d) turned by the exported rotation
+        fwd_unity = np.asarray(am.Quaternion(*q) * am.Vector3.forward)
+        fwd_gltf = Rotation.from_quat(nd.get("rotation", [0, 0, 0, 1])).apply([0, 0, 1])
+        np.testing.assert_allclose(fwd_gltf, fwd_unity * [-1, 1, 1], atol=1e-12)
+    # the cube turned Euler(0, 90, 0) faces Unity's +X: in glTF it faces -X
+    cube = Rotation.from_quat(by_name["Cube"]["rotation"]).apply([0, 0, 1])
+    np.testing.assert_allclose(cube, [-1, 0, 0], atol=1e-12)
+
+
+def test_z_mirror_profile_is_available_and_round_trips():
+    scene, clip = lecture_with_clip(1.0, 10.0)
+    doc = json.loads(gltf.to_bytes(scene, binary=False, frame="gltf_z"))
+    by_name = {n["name"]: n for n in doc["nodes"]}
+    np.testing.assert_allclose(by_name["Cube"]["translation"], [5, 1, 0], atol=1e-12)
+    back = gltf.read_bytes(gltf.to_bytes(scene, [clip], frame="gltf_z"), frame="gltf_z")
+    orig = {o.name: o for o in scene}
+    for o in back.scene:
+        np.testing.assert_allclose(local_trs(o), local_trs(orig[o.name]), atol=1e-6)
+    # read with the other mirror, the scene comes back turned 180 degrees about +Y
+    turned = gltf.read_bytes(gltf.to_bytes(scene, frame="gltf_z"))
+    p = np.asarray(turned.scene.find("Cube").transform.position)
+    np.testing.assert_allclose(p, [-5, 1, 0], atol=1e-6)
+    with pytest.raises(ValueError, match="unknown profile"):
+        gltf.to_bytes(scene, frame="gltf-y")
+
+
+def test_round_trips_are_exact_in_float64_numbers():
+    """Export then import gives back the very float32-rounded numbers: the mirror only
+    flips signs, so nothing is lost beyond the file's float32 storage."""
+    scene = am.Scene()
+    rng = np.random.default_rng(5)
+    objs = []
+    for i in range(20):
+        q = Rotation.random(random_state=i).as_quat().astype(np.float32).astype(float)
+        p = rng.normal(size=3).astype(np.float32).astype(float)
+        objs.append(scene.create(f"O{i}", local_position=p, local_rotation=q / np.linalg.norm(q)))
+    back = gltf.read_bytes(gltf.to_bytes(scene))
+    for o, b in zip(objs, back.scene):
+        assert tuple(b.transform.local_position) == tuple(o.transform.local_position)
+        q0, q1 = np.asarray(o.transform.local_rotation), np.asarray(b.transform.local_rotation)
+        np.testing.assert_allclose(q1, q0, atol=1e-7)  # float32 storage of the normalised q
+
+
+# ------------------------------------------------------------------ independent sampler
+def _glb_bin(raw: bytes) -> bytes | None:
+    off = 12
+    while off + 8 <= len(raw):
+        n, kind = np.frombuffer(raw[off : off + 8], "<u4")
+        if kind == 0x004E4942:
+            return raw[off + 8 : off + 8 + int(n)]
+        off += 8 + int(n)
+    return None
+
+
+def _buffers(path: Path) -> tuple[dict, list[bytes]]:
+    """The JSON and every buffer of a glTF file, read without armillary."""
+    raw = path.read_bytes()
+    if raw[:4] == b"glTF":
+        n = int(np.frombuffer(raw[12:16], "<u4")[0])
+        doc = json.loads(raw[20 : 20 + n])
+        bufs = [_glb_bin(raw) or b""]
+    else:
+        doc = json.loads(raw)
+        bufs = []
+        for b in doc.get("buffers", []):
+            uri = b.get("uri", "")
+            if uri.startswith("data:"):
+                import base64
+
+                bufs.append(base64.b64decode(uri.split(",", 1)[1]))
+            else:
+                from urllib.parse import unquote
+
+                bufs.append((path.parent / unquote(uri)).read_bytes())
+    return doc, bufs
+
+
+def _read_accessor(doc: dict, bufs: list[bytes], i: int) -> np.ndarray:
+    """glTF 2.0 §3.6.2 / §5.1: float or normalised-integer accessors, any stride."""
+    a = doc["accessors"][i]
+    k = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[a["type"]]
+    dt = {5126: "<f4", 5120: "i1", 5121: "u1", 5122: "<i2", 5123: "<u2"}[a["componentType"]]
+    bv = doc["bufferViews"][a["bufferView"]]
+    item = np.dtype(dt).itemsize
+    stride = bv.get("byteStride", item * k)
+    base = bv.get("byteOffset", 0) + a.get("byteOffset", 0)
+    data = bufs[bv["buffer"]]
+    rows = [np.frombuffer(data, dt, k, base + r * stride).astype(float) for r in range(a["count"])]
+    out = np.array(rows)
+    if a.get("normalized"):
+        out = np.maximum(out / {"i1": 127, "u1": 255, "<i2": 32767, "<u2": 65535}[dt], -1)
+    return out
+
+
+def _spec_sample(times, vals, interp, path, t):
+    """One channel at time t by glTF 2.0 §3.11 and Appendix C (clamped at the ends)."""
+    n = len(times)
+    if interp == "CUBICSPLINE":
+        a, v, b = vals[0::3], vals[1::3], vals[2::3]
+    else:
+        v = vals
+    if path == "rotation" and interp != "CUBICSPLINE":
+        # §3.11: rotation keys are unit quaternions; files store them as float32 (some,
+        # e.g. assimp's simple_skin, only to 3 digits): normalised before slerp
+        v = v / np.linalg.norm(v, axis=1, keepdims=True)
+    if t <= times[0] or n == 1:
+        out = v[0]
+    elif t >= times[-1]:
+        out = v[-1]
+    else:
+        k = int(np.searchsorted(times, t, side="right")) - 1
+        td = times[k + 1] - times[k]
+        u = (t - times[k]) / td
+        if interp == "STEP":
+            out = v[k]
+        elif interp == "LINEAR" and path == "rotation":
+            q0, q1 = v[k], v[k + 1]
+            d = float(np.dot(q0, q1))
+            if d < 0:  # the shorter arc (Appendix C, slerp)
+                q1, d = -q1, -d
+            if d > 1 - 1e-12:
+                out = q0 + u * (q1 - q0)
+            else:
+                th = np.arccos(d)
+                out = (np.sin((1 - u) * th) * q0 + np.sin(u * th) * q1) / np.sin(th)
+        elif interp == "LINEAR":
+            out = (1 - u) * v[k] + u * v[k + 1]
+        else:
+            h = [2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2]
+            out = h[0] * v[k] + td * h[1] * b[k] + h[2] * v[k + 1] + td * h[3] * a[k + 1]
+    if path == "rotation":
+        out = out / np.linalg.norm(out)
+    return out
+
+
+def _reference_world_at(doc: dict, bufs: list[bytes], anim: int, t: float) -> dict:
+    nodes = [dict(nd) for nd in doc["nodes"]]
+    an = doc["animations"][anim]
+    for ch in an["channels"]:
+        path = ch["target"]["path"]
+        if path == "weights" or "node" not in ch["target"]:
+            continue
+        sm = an["samplers"][ch["sampler"]]
+        times = _read_accessor(doc, bufs, sm["input"])[:, 0]
+        vals = _read_accessor(doc, bufs, sm["output"])
+        nd = nodes[ch["target"]["node"]]
+        nd.pop("matrix", None)
+        nd[path] = list(_spec_sample(times, vals, sm.get("interpolation", "LINEAR"), path, t))
+    return reference_world({**doc, "nodes": nodes})
+
+
+def _check_animated_world(path: Path) -> int:
+    asset = gltf.read(path)
+    doc, bufs = _buffers(path)
+    checked = 0
+    for ai in range(len(asset.clips)):
+        # a fresh import per clip: each clip must start from the rest pose, as the
+        # reference does (a clip leaves the nodes it animates where it put them)
+        asset = gltf.read(path)
+        clip = asset.clips[ai]
+        if not clip.channels:
+            continue
+        keys = np.unique(np.concatenate([c.times for c in clip.channels]))
+        mids = (keys[:-1] + keys[1:]) / 2 if len(keys) > 1 else keys
+        quarter = keys[:-1] + (keys[1:] - keys[:-1]) / 4 if len(keys) > 1 else keys
+        pick = np.concatenate([keys[:12], mids[:12], quarter[:12], [keys[-1] + 0.5]])
+        for t in pick:
+            clip.apply(float(t))
+            world = asset.scene.world_matrices()
+            ref = _reference_world_at(doc, bufs, ai, float(t))
+            for i, m in ref.items():
+                got = world[asset.nodes[i].transform.index]
+                tol = 1e-6 * max(1.0, np.abs(m).max())
+                np.testing.assert_allclose(got, S @ m @ S, atol=tol, err_msg=f"{path} t={t}")
+                checked += 1
+    return checked
+
+
+@pytest.mark.parametrize("path", [REAL[0], REAL[1], REAL[2]], ids=lambda p: p.name)
+def test_real_animated_world_matrices_vs_independent_sampler(path):
+    assert _check_animated_world(real_file(path)) > 0
+
+
+def test_every_interpolation_world_matrices_vs_independent_sampler(tmp_path):
+    scene = am.Scene()
+    a = scene.create("A")
+    b = scene.create("B", parent=a, local_position=(0.5, 1.0, -2.0))
+    t = np.array([0.0, 0.375, 1.0, 2.5])
+    rng = np.random.default_rng(9)
+    v3 = rng.normal(size=(4, 3))
+    q = Rotation.random(4, random_state=4).as_quat()
+    tin, tout = rng.normal(size=(4, 3)), rng.normal(size=(4, 3))
+    qin, qout = 0.3 * rng.normal(size=(4, 4)), 0.3 * rng.normal(size=(4, 4))
+    clip = Clip(
+        "all",
+        [
+            Channel(a, "translation", t, v3, "step"),
+            Channel(a, "rotation", t, q, "linear"),
+            Channel(a, "scale", t, 1 + 0.1 * v3**2, "cubic"),
+            Channel(b, "translation", t, v3, "cubic", tin, tout),
+            Channel(b, "rotation", t, q, "cubic", qin, qout),
+        ],
+    )
+    for name in ("all.glb", "all.gltf"):
+        gltf.write(tmp_path / name, scene, [clip])
+        assert _check_animated_world(tmp_path / name) > 0

@@ -22,8 +22,9 @@ NAMES = sorted(P.PROFILES)
     "dst, expected",
     [
         ("unity", [1, 2, 3]),
-        ("gltf", [1, 2, -3]),  # the z mirror
-        ("blender", [1, 3, 2]),  # x right, y forward, z up
+        ("gltf", [-1, 2, 3]),  # the x mirror (glTFast 4.x, UnityGLTF)
+        ("gltf_z", [1, 2, -3]),  # the z mirror (older glTFast, UniGLTF)
+        ("blender", [-1, -3, 2]),  # a model faces -Y, z up
         ("unreal", [300, 100, 200]),  # x forward, y right, z up, centimetres
         ("ros", [3, -1, 2]),  # x forward, y left, z up
     ],
@@ -37,6 +38,7 @@ def test_handedness_and_semantic_axes():
     assert hand == {
         "unity": "left",
         "gltf": "right",
+        "gltf_z": "right",
         "opengl": "right",
         "threejs": "right",
         "blender": "right",
@@ -54,10 +56,23 @@ def test_handedness_and_semantic_axes():
 
 
 def test_unity_gltf_is_the_core_mirror():
+    # one mirror: the profiles, glTF import/export and the viewer all use GLTF_MIRROR
+    from armillary.viewer import frames
+
+    assert P.GLTF_MIRROR == "x" and frames.MIRROR == P.GLTF_MIRROR
     q = am.Quaternion.euler(10, 20, 30)
-    np.testing.assert_array_equal(P.convert_quats(q, "unity", "gltf"), am.mirror_quat(q))
+    ax = P.GLTF_MIRROR
+    np.testing.assert_array_equal(P.convert_quats(q, "unity", "gltf"), am.mirror_quat(q, ax))
+    np.testing.assert_array_equal(
+        P.convert_quats(q, "unity", "gltf"), np.asarray(q) * [1, -1, -1, 1]
+    )
     m = am.quat_to_matrix(q)
-    np.testing.assert_allclose(P.convert_matrices(m, "unity", "gltf"), am.mirror_matrix(m))
+    np.testing.assert_allclose(P.convert_matrices(m, "unity", "gltf"), am.mirror_matrix(m, ax))
+    np.testing.assert_array_equal(P.frame_change("unity", "gltf").basis, np.diag([-1, 1, 1]))
+    # the z-mirror profile is the old conversion: the core's default mirror
+    np.testing.assert_array_equal(P.convert_quats(q, "unity", "gltf_z"), am.mirror_quat(q))
+    # glTF <-> Blender is Blender's importer's (x, y, z) -> (x, -z, y) under either reading
+    np.testing.assert_array_equal(P.convert_points([1.0, 2.0, 3.0], "gltf", "blender"), [1, -3, 2])
 
 
 @settings(max_examples=60)
@@ -99,7 +114,8 @@ def test_unity_euler_is_quaternion_euler():
 
 def test_ros_blender_threejs_euler_vs_scipy():
     ang = np.array([25.0, -40.0, 70.0])
-    for name, seq in [("ros", "xyz"), ("blender", "xyz"), ("threejs", "XYZ"), ("gltf", "XYZ")]:
+    pairs = [("ros", "xyz"), ("blender", "xyz"), ("threejs", "XYZ"), ("gltf", "XYZ")]
+    for name, seq in pairs + [("gltf_z", "XYZ")]:
         want = Rotation.from_euler(seq, ang, degrees=True).as_quat()
         got = P.euler_to_quat(ang, name)
         assert abs(np.dot(want, got)) == pytest.approx(1.0, abs=1e-12), name

@@ -1,8 +1,9 @@
 """The viewer's one Unity -> viewer frame conversion (armillary.viewer.frames).
 
 Unity is left-handed, +Y up; the viewer is right-handed with +Y up (the demo sets it).
-Mirroring Unity's z must put every object where, and turn it how, Unity shows it: a Unity
-object at (5, 1, 0) rotated Euler(0, 90, 0) has its forward (local +Z) along world +X.
+Mirroring Unity's x (glTF's mirror) must put every object where, and turn it how, Unity
+shows it: a Unity object at (5, 1, 0) rotated Euler(0, 90, 0) has its forward (local +Z)
+along world +X.
 """
 
 from __future__ import annotations
@@ -31,38 +32,55 @@ def _apply(pose: frames.Pose, p):
 def test_known_object_at_5_1_0_rotated_euler_0_90_0():
     m = am.Matrix4x4.trs((5, 1, 0), am.Quaternion.euler(0, 90, 0), (1, 1, 1))
     pose = frames.pose(m)
-    assert np.allclose(pose.position, [5, 1, 0])  # z = 0 mirrors to 0
+    assert np.allclose(pose.position, [-5, 1, 0])  # x mirrored, as glTF stores it
     # Unity's local axes, as the viewer sees them
     fwd = _rot_wxyz(pose.wxyz) @ frames.point(am.Vector3.forward)
     right = _rot_wxyz(pose.wxyz) @ frames.point(am.Vector3.right)
     up = _rot_wxyz(pose.wxyz) @ frames.point(am.Vector3.up)
     assert np.allclose(fwd, frames.point(am.Vector3.right))  # forward -> Unity world +X
-    assert np.allclose(fwd, [1, 0, 0])  # ... which is the viewer's +X
+    assert np.allclose(fwd, [-1, 0, 0])  # ... which is the viewer's -X
     assert np.allclose(right, frames.point(am.Vector3.back))  # right -> Unity world -Z
-    assert np.allclose(right, [0, 0, 1])  # ... the viewer's +Z (mirrored)
+    assert np.allclose(right, [0, 0, -1])  # ... the viewer's -Z (z is not mirrored)
     assert np.allclose(up, [0, 1, 0])
     # the cube's front face centre (local (0, 0, 0.5)) is at Unity (5.5, 1, 0)
     front = frames.point((0, 0, 0.5))
     assert np.allclose(_apply(pose, front), frames.point((5.5, 1, 0)))
-    assert np.allclose(_apply(pose, front), [5.5, 1, 0])
+    assert np.allclose(_apply(pose, front), [-5.5, 1, 0])
+
+
+def test_the_viewer_shows_what_a_gltf_viewer_shows():
+    # the viewer's frame is glTF's: a Unity object at (5, 1, 0) facing +Z is exported at
+    # glTF (-5, 1, 0) facing +Z, and the viewer puts it there, facing the same way
+    from armillary.interop import gltf
+
+    scene = am.Scene()
+    scene.create("O", local_position=(5, 1, 0), local_rotation=am.Quaternion.euler(0, 30, 0))
+    import json
+
+    (node,) = json.loads(gltf.to_bytes(scene, binary=False))["nodes"]
+    pose = frames.pose(scene.find("O").transform.local_to_world_matrix)
+    assert np.allclose(pose.position, node["translation"])
+    x, y, z, w = node["rotation"]
+    assert abs(abs(float(np.dot(pose.wxyz, [w, x, y, z]))) - 1) < 1e-12
 
 
 def test_unity_axes_map_to_a_right_handed_y_up_frame():
     x, y, z = (frames.point(v) for v in (am.Vector3.right, am.Vector3.up, am.Vector3.forward))
-    assert np.allclose([x, y, z], [[1, 0, 0], [0, 1, 0], [0, 0, -1]])
+    assert np.allclose([x, y, z], [[-1, 0, 0], [0, 1, 0], [0, 0, 1]])
     # Unity's triad is left-handed, so in the right-handed viewer right x up = back
     assert np.allclose(np.cross(x, y), -z)
     assert np.linalg.det(np.column_stack([x, y, z])) == pytest.approx(-1.0)
 
 
 def test_positive_unity_rotation_looks_clockwise_from_above():
-    # Euler(0, 90, 0) maps right (1,0,0) to (0,0,-1) (docs/conventions.md): seen from +Y
-    # in the viewer that turns x toward +z, i.e. clockwise seen from above in Unity's
-    # left-handed picture; the viewer must show exactly that.
+    # Euler(0, 90, 0) maps right (1,0,0) to (0,0,-1) (docs/conventions.md): in the viewer
+    # Unity's right is -x, turned toward -z; seen from +Y in the right-handed viewer (x to
+    # the right, z down the screen) left turns to up, clockwise, as in Unity's left-handed
+    # picture; the viewer must show exactly that.
     pose = frames.pose(am.Matrix4x4.rotate(am.Quaternion.euler(0, 90, 0)))
-    img = _rot_wxyz(pose.wxyz) @ [1, 0, 0]
+    img = _rot_wxyz(pose.wxyz) @ frames.point((1, 0, 0))
     assert np.allclose(img, frames.point((0, 0, -1)))
-    assert np.allclose(img, [0, 0, 1])
+    assert np.allclose(img, [0, 0, -1])
 
 
 @given(unit_quats(), vec3s, vec3s)
@@ -119,7 +137,7 @@ def test_demo_scene_objects_sit_at_the_converted_poses():
             assert abs(abs(float(np.dot(node.wxyz, w))) - 1) < 1e-6
             assert np.allclose(sv.meshes[name].scale, tuple(t.lossy_scale), atol=1e-9)
         # the Sphere is the Cube's child at local (1, 0, 0): world (6, 1, 0) at t = 0
-        assert np.allclose(sv.gizmos["Sphere"].position, [6, 1, 0], atol=1e-6)
+        assert np.allclose(sv.gizmos["Sphere"].position, [-6, 1, 0], atol=1e-6)
     finally:
         server.stop()
 

@@ -12,19 +12,22 @@ sources are in ``docs/conventions-engines.md``; armillary's own conventions in
 profile           handedness   right  up     forward  unit    Euler (own order)
 ================  ===========  =====  =====  =======  ======  ==============================
 ``unity``         left         +X     +Y     +Z       1 m     ``Quaternion.Euler(x, y, z)``
-``gltf``          right        +X     +Y     −Z       1 m     (three.js ``Euler`` 'XYZ')
-``opengl``        right        +X     +Y     −Z       1 m     (three.js ``Euler`` 'XYZ')
-``threejs``       right        +X     +Y     −Z       1 m     ``Euler(x, y, z, 'XYZ')``
-``blender``       right        +X     +Z     +Y       1 m     rotation mode 'XYZ'
+``gltf``          right        −X     +Y     +Z       1 m     (three.js ``Euler`` 'XYZ')
+``gltf_z``        right        +X     +Y     −Z       1 m     (three.js ``Euler`` 'XYZ')
+``opengl``        right        −X     +Y     +Z       1 m     (three.js ``Euler`` 'XYZ')
+``threejs``       right        −X     +Y     +Z       1 m     ``Euler(x, y, z, 'XYZ')``
+``blender``       right        −X     +Z     −Y       1 m     rotation mode 'XYZ'
 ``unreal``        left         +Y     +Z     +X       1 cm    ``FRotator(pitch, yaw, roll)``
 ``ros``           right        −Y     +Z     +X       1 m     RPY (roll, pitch, yaw)
 ================  ===========  =====  =====  =======  ======  ==============================
 
-"Forward" is the direction Unity calls forward once carried over by the z mirror
-(``unity`` ↔ ``gltf``, the mirror this project's glTF exporter uses; glTF read as
-"−Z forward, +Y up", like OpenGL's camera). The glTF specification's "front of the asset
-faces +Z, −X right" corresponds to the x mirror instead (UnityGLTF's choice); the two differ
-by a 180° turn about +Y. See ``docs/conventions-engines.md``.
+Right, up and forward are a *model's* own: the way its front faces and its right-hand side
+(glTF 2.0 specification §3.4: "the front of a glTF asset faces +Z", "−X as right"; a
+Blender model faces −Y, the front view looking at it along +Y). So ``unity`` ↔ ``gltf`` is
+the x mirror, :data:`GLTF_MIRROR`, the conversion of Unity's own glTF packages (glTFast
+4.x, UnityGLTF), used by :mod:`armillary.interop.gltf` and by the browser viewer.
+``gltf_z`` is the z mirror of older glTFast versions and UniGLTF/UniVRM (the asset turned
+180° about +Y). See ``docs/conventions-engines.md``.
 
 Examples
 --------
@@ -46,6 +49,7 @@ from armillary import batch
 from armillary._core import FrameChange, quat_to_euler
 
 __all__ = [
+    "GLTF_MIRROR",
     "PROFILES",
     "FrameChange",
     "Profile",
@@ -108,16 +112,26 @@ class Profile:
         return "left" if np.linalg.det(self.semantic_matrix) > 0 else "right"
 
 
+#: The axis of Unity's frame mirrored to reach glTF's (and the browser viewer's) frame:
+#: points (x, y, z) <-> (-x, y, z), quaternions (x, y, z, w) <-> (x, -y, -z, w), matrices
+#: S M S with S = diag(-1, 1, 1). glTFast 4.x and UnityGLTF convert this way
+#: (docs/conventions-engines.md). ``frame_change("unity", "gltf")`` is this mirror (tested).
+GLTF_MIRROR = "x"
+
 _XYZ3 = ("x", "y", "z")
 PROFILES: dict[str, Profile] = {
     p.name: p
     for p in [
         # Unity: Quaternion.Euler(x, y, z) = intrinsic YXZ with (y, x, z) (conventions.md).
         Profile("unity", "+x", "+y", "+z", 1.0, _XYZ3, "YXZ", (1, 0, 2)),
-        Profile("gltf", "+x", "+y", "-z", 1.0, _XYZ3, "XYZ"),
-        Profile("opengl", "+x", "+y", "-z", 1.0, _XYZ3, "XYZ"),
-        Profile("threejs", "+x", "+y", "-z", 1.0, _XYZ3, "XYZ"),
-        Profile("blender", "+x", "+z", "+y", 1.0, _XYZ3, "xyz"),
+        # glTF: the x mirror of Unity (GLTF_MIRROR); gltf_z: the z mirror (older glTFast,
+        # UniGLTF/UniVRM), the same asset turned 180 degrees about +Y.
+        Profile("gltf", "-x", "+y", "+z", 1.0, _XYZ3, "XYZ"),
+        Profile("gltf_z", "+x", "+y", "-z", 1.0, _XYZ3, "XYZ"),
+        Profile("opengl", "-x", "+y", "+z", 1.0, _XYZ3, "XYZ"),
+        Profile("threejs", "-x", "+y", "+z", 1.0, _XYZ3, "XYZ"),
+        # Blender: a model faces -Y (the front view looks along +Y), Z up.
+        Profile("blender", "-x", "+z", "-y", 1.0, _XYZ3, "xyz"),
         # Unreal: R = Rz(yaw) Ry(-pitch) Rx(-roll) = intrinsic ZYX (yaw, -pitch, -roll).
         Profile(
             "unreal",

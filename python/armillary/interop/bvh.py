@@ -5,14 +5,21 @@ parent, ``CHANNELS`` and optional ``End Site`` s) and a ``MOTION`` section (``Fr
 ``Frame Time:`` and one line of channel values per frame). Semantics used here, the common
 reading of the format (e.g. the CMU captures shipped with assimp's test models):
 
-- a joint's local transform is ``T(OFFSET + position channels) · R``, where ``R`` is the
-  product of the rotation channels **in the order they are listed**, each about the
-  joint's own (rotated) axes: ``Zrotation Xrotation Yrotation`` is ``Rz·Rx·Ry``, the
-  intrinsic sequence "ZXY" of docs/conventions.md, in degrees. Position channels are a
-  translation wherever they are listed;
+- a joint's local transform is ``T(t) · R``, where ``R`` is the product of the rotation
+  channels **in the order they are listed**, each about the joint's own (rotated) axes:
+  ``Zrotation Xrotation Yrotation`` is ``Rz·Rx·Ry``, the intrinsic sequence "ZXY" of
+  docs/conventions.md, in degrees;
+- ``t`` is the ``OFFSET``, except that **position channels replace it**: each listed
+  ``Xposition``/``Yposition``/``Zposition`` is that component of the joint's local
+  translation (an axis without a channel keeps its OFFSET component). This is how
+  Blender's BVH importer and exporter (``io_anim_bvh``: the channels hold the joint's full
+  local position) and bvhio read and write six-channel joints; for the usual files, whose
+  root's OFFSET is zero and whose other joints have no position channels (the CMU
+  captures), it is the same as adding. ``positions="add"`` reads ``t = OFFSET + position
+  channels`` instead, as three.js's ``BVHLoader`` does;
 - any order and any subset of the six channels on any joint;
 - the file's numbers are in its own frame, taken as right-handed, +Y up (glTF/OpenGL);
-  :meth:`Bvh.to_scene` converts to Unity's frame with the z mirror.
+  :meth:`Bvh.to_scene` converts to Unity's frame with the x mirror (the ``gltf`` profile).
 
 World positions come from the core's batch forward kinematics
 (:func:`armillary.forward_kinematics`); Euler → quaternion from the core's batch kernel
@@ -38,6 +45,17 @@ from armillary.scene import GameObject, Scene
 __all__ = ["Bvh", "Joint", "parse", "read"]
 
 CHANNELS = ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")
+#: How position channels combine with the OFFSET: "replace" (Blender, bvhio) or "add"
+#: (three.js's BVHLoader).
+POSITION_MODES = ("replace", "add")
+
+
+def _check_positions(positions: str) -> str:
+    if positions not in POSITION_MODES:
+        raise ValueError(f"positions must be 'replace' or 'add', got {positions!r}")
+    return positions
+
+
 #: Largest file read (bytes).
 MAX_BYTES = 1 << 30
 
@@ -87,12 +105,17 @@ class Bvh:
         Channel values, columns in the order the channels appear in the hierarchy.
     warnings : list of str
         What the reader tolerated (lines after the declared frames).
+    positions : {"replace", "add"}
+        How the position channels of ``motion`` combine with the OFFSETs (module
+        docstring): "replace" (the default, Blender's and bvhio's reading) or "add"
+        (three.js's BVHLoader).
     """
 
     joints: list[Joint]
     frame_time: float
     motion: npt.NDArray[np.float64]
     warnings: list[str] = field(default_factory=list)
+    positions: str = "replace"
 
     @property
     def n_frames(self) -> int:
@@ -130,12 +153,56 @@ class Bvh:
                 rots[:, ji] = batch.euler_to_quat(ang, seq, degrees=True)
         return trans, rots
 
+    def local_translations(self) -> npt.NDArray[np.float64]:
+        """Every joint's local translation per frame, shape (n_frames, n_joints, 3): the
+        OFFSET with the position channels replacing (``positions="replace"``) or added to
+        (``"add"``) its components."""
+        _check_positions(self.positions)
+        trans, _ = self.local_transforms()
+        offsets = np.array([j.offset for j in self.joints]).reshape(-1, 3)
+        out = offsets[None] + trans
+        if self.positions == "replace":
+            for ji, j in enumerate(self.joints):
+                for c in j.channels:
+                    if c.endswith("position"):
+                        axis = "XYZ".index(c[0])
+                        out[:, ji, axis] = trans[:, ji, axis]
+        return out
+
     def world_positions(self) -> npt.NDArray[np.float64]:
         """Every joint's world position per frame, (n_frames, n_joints, 3), in the file's
         frame (the core's batch forward kinematics)."""
-        t, r = self.local_transforms()
-        offsets = np.array([j.offset for j in self.joints]).reshape(-1, 3)
-        return forward_kinematics([j.parent for j in self.joints], offsets, t, r)
+        _, r = self.local_transforms()
+        t = self.local_translations()
+        zero = np.zeros((len(self.joints), 3))
+        return forward_kinematics([j.parent for j in self.joints], zero, t, r)
+
+    def with_positions(self, positions: str) -> Bvh:
+        """The same motion with its position channels rewritten for the other reading.
+
+        ``b.with_positions("add")`` gives a :class:`Bvh` whose every joint has the same
+        local translations as ``b``'s when read additively (each position channel minus
+        its OFFSET component, or plus it the other way round).
+
+        Parameters
+        ----------
+        positions : {"replace", "add"}
+
+        Returns
+        -------
+        Bvh
+            A copy (``self`` is not changed); ``self`` itself if nothing changes.
+        """
+        _check_positions(positions)
+        if positions == self.positions:
+            return self
+        motion = self.motion.copy()
+        sign = 1.0 if positions == "replace" else -1.0
+        for j, cols in zip(self.joints, self._columns()):
+            for c, col in zip(j.channels, cols):
+                if c.endswith("position"):
+                    motion[:, col] += sign * j.offset["XYZ".index(c[0])]
+        return Bvh(self.joints, self.frame_time, motion, list(self.warnings), positions)
 
     def to_scene(
         self, frame: str = "gltf", name: str = "BVH"
@@ -153,8 +220,7 @@ class Bvh:
         """
         fc = profiles.frame_change(frame, "unity")
         t, r = self.local_transforms()
-        offsets = np.array([j.offset for j in self.joints]).reshape(-1, 3)
-        pos = fc.points(offsets[None] + t) if len(self.joints) else t
+        pos = fc.points(self.local_translations()) if len(self.joints) else t
         rot = fc.quats(r) if len(self.joints) else r
         scene = Scene(name)
         objs: list[GameObject] = []
@@ -179,22 +245,32 @@ class Bvh:
                     clip.channels.append(Channel(go, "rotation", times, rot[:, ji]))
         return scene, clip, objs
 
-    def to_text(self) -> str:
-        """The file as BVH text (what :func:`parse` reads back)."""
+    def to_text(self, positions: str = "replace") -> str:
+        """The file as BVH text (what :func:`parse` reads back, exactly).
+
+        Parameters
+        ----------
+        positions : {"replace", "add"}
+            The reading the text is written for: position channels are rewritten
+            (:meth:`with_positions`) when it is not ``self.positions``, so a reader of that
+            kind sees the same skeleton. The default is the default of :func:`parse` and of
+            Blender's importer.
+        """
+        b = self.with_positions(positions)
         out = ["HIERARCHY"]
         kids: dict[int, list[int]] = {}
-        for i, j in enumerate(self.joints):
+        for i, j in enumerate(b.joints):
             kids.setdefault(j.parent, []).append(i)
 
         def num(x: float) -> str:
-            return f"{x:.9g}"
+            return repr(float(x))  # the shortest text that reads back to the same float
 
         # depth-first, iterative (deep skeletons must not overflow the stack): ("open", i,
         # depth) writes a joint's header and queues its children and its closing lines
         todo: list[tuple[str, int, int]] = [("open", r, 0) for r in reversed(kids.get(-1, []))]
         while todo:
             what, i, depth = todo.pop()
-            j = self.joints[i]
+            j = b.joints[i]
             ind = "  " * depth
             if what == "close":
                 for e in j.end_sites:
@@ -209,14 +285,15 @@ class Bvh:
             todo.append(("close", i, depth))
             todo.extend(("open", c, depth + 1) for c in reversed(kids.get(i, [])))
 
-        out += ["MOTION", f"Frames: {self.n_frames}", f"Frame Time: {num(self.frame_time)}"]
-        out += [" ".join(num(v) for v in row) for row in self.motion]
+        out += ["MOTION", f"Frames: {b.n_frames}", f"Frame Time: {num(b.frame_time)}"]
+        out += [" ".join(num(v) for v in row) for row in b.motion]
         return "\n".join(out) + "\n"
 
-    def write(self, path: str | os.PathLike[str]) -> None:
-        """Write :meth:`to_text` to ``path``."""
+    def write(self, path: str | os.PathLike[str], positions: str = "replace") -> None:
+        """Write :meth:`to_text` (for the reading ``positions``) to ``path``."""
+        text = self.to_text(positions)
         with open(path, "w", encoding="ascii") as fh:
-            fh.write(self.to_text())
+            fh.write(text)
 
 
 def _number(tok: str, where: str) -> float:
@@ -229,8 +306,20 @@ def _number(tok: str, where: str) -> float:
     return v
 
 
-def parse(text: str, name: str = "<string>") -> Bvh:
-    """Parse BVH text. Raises :class:`FormatError` naming ``name`` and the line."""
+def parse(text: str, name: str = "<string>", positions: str = "replace") -> Bvh:
+    """Parse BVH text. Raises :class:`FormatError` naming ``name`` and the line.
+
+    Parameters
+    ----------
+    text : str
+        The file's contents.
+    name : str
+        The name errors give.
+    positions : {"replace", "add"}
+        How position channels combine with the OFFSET (module docstring): "replace"
+        (Blender, bvhio; the default) or "add" (three.js's BVHLoader).
+    """
+    _check_positions(positions)
     lines = text.splitlines()
     toks: list[tuple[str, int]] = []
     motion_line = None
@@ -369,11 +458,12 @@ def parse(text: str, name: str = "<string>") -> Bvh:
             raise
         if not np.isfinite(motion[k]).all():
             raise FormatError(f"{name}: line {ln}: values must be finite")
-    return Bvh(joints, frame_time, motion, warnings)
+    return Bvh(joints, frame_time, motion, warnings, positions)
 
 
-def read(path: str | os.PathLike[str]) -> Bvh:
-    """Read a BVH file (ASCII/UTF-8)."""
+def read(path: str | os.PathLike[str], positions: str = "replace") -> Bvh:
+    """Read a BVH file (ASCII/UTF-8); ``positions`` as for :func:`parse`."""
+    _check_positions(positions)
     path = os.fspath(path)
     try:
         if os.path.getsize(path) > MAX_BYTES:
@@ -386,4 +476,4 @@ def read(path: str | os.PathLike[str]) -> Bvh:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
         raise FormatError(f"{path}: not text (byte {e.start})") from None
-    return parse(text, path)
+    return parse(text, path, positions)

@@ -8,10 +8,13 @@ and every translation/rotation/scale animation channel; morph-target ``weights``
 and meshes' geometry are not read.
 
 Frames. armillary's numbers are in Unity's left-handed frame, glTF's in a right-handed one
-(glTF 2.0 specification §3.4 "Coordinate System and Units"). The conversion is the z
-mirror (``profiles.frame_change("unity", "gltf")``): points (x, y, z) ↔ (x, y, −z),
-quaternions (x, y, z, w) ↔ (−x, −y, z, w); triangle winding is reversed so that front
-faces stay front faces (see docs/conventions-engines.md).
+(glTF 2.0 specification §3.4 "Coordinate System and Units": +Y up, the asset's front faces
++Z, −X right). The conversion is the x mirror (:data:`armillary.profiles.GLTF_MIRROR`,
+``profiles.frame_change("unity", "gltf")``), as Unity's own glTF packages convert (glTFast
+4.x, UnityGLTF): points (x, y, z) ↔ (−x, y, z), quaternions (x, y, z, w) ↔ (x, −y, −z, w),
+matrices ``S M S`` with ``S = diag(−1, 1, 1)``; triangle winding is reversed so that front
+faces stay front faces. ``frame="gltf_z"`` selects the z mirror of older glTFast versions
+and UniGLTF/UniVRM instead (docs/conventions-engines.md).
 
 Sampling follows the glTF specification §3.11 "Animations" and Appendix C "Spline
 Interpolation": LINEAR rotations slerp, CUBICSPLINE is a Hermite spline whose tangents are
@@ -65,8 +68,11 @@ _COLOURS = {
 }
 
 
-def _to_gltf() -> Any:
-    return profiles.frame_change("unity", "gltf")
+def _to_gltf(frame: str) -> Any:
+    """Unity → the file's frame (``"gltf"``: the x mirror, ``"gltf_z"``: the z mirror)."""
+    if not isinstance(frame, str):
+        raise ValueError(f"frame must be a profile name such as 'gltf', got {frame!r}")
+    return profiles.frame_change("unity", frame)
 
 
 # ====================================================================== export
@@ -119,9 +125,8 @@ class _Blob:
         return out + b"\0" * ((-len(out)) % 4)
 
 
-def _mesh(blob: _Blob, kind: str, material: int) -> dict[str, Any]:
+def _mesh(blob: _Blob, kind: str, material: int, f: Any) -> dict[str, Any]:
     m = primitives.mesh(kind)
-    f = _to_gltf()
     pos = f.points(m.vertices)
     nrm = f.directions(m.normals)
     # the mirror reverses orientation: swap two vertices of each triangle to keep fronts
@@ -159,8 +164,10 @@ def _channel_arrays(
     return t, c.sample(t), "linear", None, None
 
 
-def _build(scene: Scene, clips: list[Clip], bake_fps: float) -> tuple[dict[str, Any], _Blob]:
-    f = _to_gltf()
+def _build(
+    scene: Scene, clips: list[Clip], bake_fps: float, frame: str = "gltf"
+) -> tuple[dict[str, Any], _Blob]:
+    f = _to_gltf(frame)
     doc: dict[str, Any] = {"asset": {"version": "2.0", "generator": "armillary"}}
     blob = _Blob(doc)
     nodes: list[dict[str, Any]] = []
@@ -194,7 +201,7 @@ def _build(scene: Scene, clips: list[Clip], bake_fps: float) -> tuple[dict[str, 
                         },
                     }
                 )
-                mesh_list.append(_mesh(blob, go.primitive, len(materials) - 1))
+                mesh_list.append(_mesh(blob, go.primitive, len(materials) - 1, f))
                 meshes[go.primitive] = len(mesh_list) - 1
             node["mesh"] = meshes[go.primitive]
             node["extras"] = {"armillary": {"primitive": go.primitive}}
@@ -257,10 +264,11 @@ def to_bytes(
     *,
     binary: bool = True,
     bake_fps: float = 60.0,
+    frame: str = "gltf",
 ) -> bytes:
     """The scene (and clips) as a ``.glb`` (``binary=True``) or as a ``.gltf`` JSON with
-    the buffer embedded as a base64 data URI."""
-    doc, blob = _build(scene, [clips] if isinstance(clips, Clip) else list(clips), bake_fps)
+    the buffer embedded as a base64 data URI (``frame`` as for :func:`write`)."""
+    doc, blob = _build(scene, [clips] if isinstance(clips, Clip) else list(clips), bake_fps, frame)
     data = blob.data()
     if data:
         doc["buffers"] = [{"byteLength": len(data)}]
@@ -284,6 +292,7 @@ def write(
     *,
     embed: bool = False,
     bake_fps: float = 60.0,
+    frame: str = "gltf",
 ) -> None:
     """Write ``scene`` and ``clips`` to ``path``.
 
@@ -293,20 +302,29 @@ def write(
         ``*.glb`` (binary container) or ``*.gltf`` (JSON; the buffer goes to
         ``<stem>.bin`` beside it unless ``embed=True``, then a base64 data URI).
     scene : Scene
-        Objects in Unity's frame; converted to glTF's by the z mirror.
+        Objects in Unity's frame; converted to glTF's by the x mirror (``frame``).
     clips : sequence of Clip
         Animations. Cubic rotation channels without tangents (squad) are baked to LINEAR
         at ``bake_fps``; cubic position/scale channels export their tangents
         (CUBICSPLINE).
+    embed : bool
+        For ``.gltf``: put the buffer in the JSON as a data URI instead of a ``.bin``.
+    bake_fps : float
+        Sampling rate of baked squad rotation channels, keys per second.
+    frame : str
+        The profile of the file's numbers: ``"gltf"`` (the default, the x mirror of
+        Unity's frame, as glTFast 4.x and UnityGLTF) or ``"gltf_z"`` (the z mirror of older
+        glTFast and UniGLTF/UniVRM); see :mod:`armillary.profiles`.
     """
     path = os.fspath(path)
     if path.lower().endswith(".glb"):
-        data = to_bytes(scene, clips, binary=True, bake_fps=bake_fps)
+        data = to_bytes(scene, clips, binary=True, bake_fps=bake_fps, frame=frame)
     elif path.lower().endswith(".gltf"):
         if embed:
-            data = to_bytes(scene, clips, binary=False, bake_fps=bake_fps)
+            data = to_bytes(scene, clips, binary=False, bake_fps=bake_fps, frame=frame)
         else:
-            doc, blob = _build(scene, [clips] if isinstance(clips, Clip) else list(clips), bake_fps)
+            clip_list = [clips] if isinstance(clips, Clip) else list(clips)
+            doc, blob = _build(scene, clip_list, bake_fps, frame)
             raw = blob.data()
             if raw:
                 bin_name = os.path.splitext(os.path.basename(path))[0] + ".bin"
@@ -547,9 +565,13 @@ def _parse_json(name: str, raw: bytes) -> Any:
         raise FormatError(f"{name}: not valid JSON: {e}") from None
 
 
-def read_bytes(data: bytes, name: str = "<bytes>", folder: str | None = None) -> GltfAsset:
+def read_bytes(
+    data: bytes, name: str = "<bytes>", folder: str | None = None, *, frame: str = "gltf"
+) -> GltfAsset:
     """Import glTF from bytes (GLB or JSON). External buffers are read from ``folder``
-    (and only from inside it); ``None`` allows data URIs and the GLB chunk only."""
+    (and only from inside it); ``None`` allows data URIs and the GLB chunk only.
+    ``frame`` is the profile of the file's numbers (:func:`read`)."""
+    f = _to_gltf(frame).inverse()
     if data[:4] == b"glTF":
         doc, glb_bin = _parse_glb(name, data)
     else:
@@ -613,7 +635,6 @@ def read_bytes(data: bytes, name: str = "<bytes>", folder: str | None = None) ->
         roots = [i for i in range(n) if parent[i] == -1]
         scene_name = "Scene"
     # ---- build the scene (Unity frame)
-    f = profiles.frame_change("gltf", "unity")
     scene = Scene(scene_name)
     made: list[GameObject | None] = [None] * n
 
@@ -727,8 +748,22 @@ def read_bytes(data: bytes, name: str = "<bytes>", folder: str | None = None) ->
     return GltfAsset(scene, clips, made, doc, skipped)
 
 
-def read(path: str | os.PathLike[str]) -> GltfAsset:
-    """Import a ``.gltf`` or ``.glb`` file (external buffers from its own folder only)."""
+def read(path: str | os.PathLike[str], *, frame: str = "gltf") -> GltfAsset:
+    """Import a ``.gltf`` or ``.glb`` file (external buffers from its own folder only).
+
+    Parameters
+    ----------
+    path : path-like
+        The ``.gltf`` or ``.glb`` file.
+    frame : str
+        The profile of the file's numbers, converted to Unity's frame: ``"gltf"`` (the x
+        mirror, glTFast 4.x and UnityGLTF) or ``"gltf_z"`` (the z mirror, older glTFast,
+        UniGLTF/UniVRM).
+
+    Returns
+    -------
+    GltfAsset
+    """
     path = os.fspath(path)
     try:
         size = os.path.getsize(path)
@@ -738,4 +773,4 @@ def read(path: str | os.PathLike[str]) -> GltfAsset:
             data = fh.read()
     except OSError as e:
         raise FormatError(f"{path}: cannot read: {e.strerror}") from None
-    return read_bytes(data, name=path, folder=os.path.dirname(os.path.abspath(path)))
+    return read_bytes(data, name=path, folder=os.path.dirname(os.path.abspath(path)), frame=frame)

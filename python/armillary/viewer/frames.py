@@ -1,9 +1,11 @@
 """The one conversion from Unity's frame to the viewer's frame.
 
 Unity is left-handed with +Y up (docs/conventions.md); the viewer (viser, three.js) is
-right-handed, and the demo sets its up direction to +Y. Mirroring Unity's z axis gives a
-right-handed Y-up frame with the same x and y, so every Unity quantity is shown through the
-core's handedness functions with ``axis="z"``:
+right-handed, and the demo sets its up direction to +Y. The viewer's frame is glTF's: Unity's
+x axis is mirrored (:data:`armillary.profiles.GLTF_MIRROR`, the mirror glTF import and export
+use), so the viewer shows a scene exactly as any glTF viewer shows its export, a model's
+front (+Z) still +Z. Every Unity quantity is shown through the core's handedness functions
+with ``axis=MIRROR``:
 
 =================  ====================================  ===============================
 Unity quantity      viewer quantity                       core function
@@ -15,7 +17,7 @@ scale               unchanged (``S diag(s) S = diag(s)``)  —
 mesh vertices       ``S v``, triangle winding reversed    :func:`armillary.mirror_point`
 =================  ====================================  ===============================
 
-with ``S = diag(1, 1, -1)``. Since ``S`` is its own inverse the same functions take viewer
+with ``S = diag(-1, 1, 1)``. Since ``S`` is its own inverse the same functions take viewer
 coordinates back to Unity's (:func:`point_from_viewer`, used for the path lab's gizmos).
 
 Every other module of :mod:`armillary.viewer` calls this one and nothing else to place
@@ -33,7 +35,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import numpy.typing as npt
 
-from armillary import conversions
+from armillary import conversions, profiles
 from armillary._core import Matrix4x4, Quaternion
 from armillary.primitives import Mesh
 
@@ -50,8 +52,8 @@ __all__ = [
     "wxyz",
 ]
 
-#: Which axis of Unity's frame is mirrored to reach the viewer's frame.
-MIRROR = "z"
+#: Which axis of Unity's frame is mirrored to reach the viewer's frame: glTF's mirror.
+MIRROR = profiles.GLTF_MIRROR
 
 # The mirror S as a matrix, built once from the core (columns are S e_i).
 _S = np.column_stack([np.asarray(conversions.mirror_point(e, MIRROR)) for e in np.eye(3)])
