@@ -20,6 +20,7 @@ import pytest
 
 import armillary as am
 from armillary.cli_convert import fmt, fmt_matrix, fmt_vec
+from armillary.viewer import frames
 from armillary.viewer.screenshots import shoot_labs
 from demo_pages import (
     SHOTS,
@@ -148,7 +149,7 @@ def test_orientation_sliders_drive_the_readouts(page, view):
     until_reads(page, "Shown in", "Right-handed")
     assert view.labs["Orientation"].handed == "right"
     q = am.Quaternion.euler(90, 60, 45)
-    assert read(page, "Right-handed quaternion") == fmt_vec(am.mirror_quat(q), 6)
+    assert read(page, "Right-handed quaternion") == fmt_vec(am.mirror_quat(q, frames.MIRROR), 6)
     # the rings keep their colours in the right-handed view (they once turned grey):
     # at the lock two rings are magenta and the middle one is the x ring's red
     poll(lambda: colour_pixels(page, (230, 40, 220)) > 300, 20)

@@ -35,6 +35,7 @@ import math
 import os
 import struct
 import urllib.parse
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -60,6 +61,7 @@ _TYPES = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "M
 _NORMALISE = {5120: 127.0, 5121: 255.0, 5122: 32767.0, 5123: 65535.0}
 _INTERP_OUT = {"step": "STEP", "linear": "LINEAR", "cubic": "CUBICSPLINE"}
 _INTERP_IN = {v: k for k, v in _INTERP_OUT.items()}
+_MESH_COLOUR = (0.9, 0.72, 0.35, 1.0)  # extra meshes (bones): a warm bone colour
 _COLOURS = {
     "plane": [0.55, 0.55, 0.55, 1.0],
     "cube": [0.85, 0.25, 0.2, 1.0],
@@ -125,8 +127,8 @@ class _Blob:
         return out + b"\0" * ((-len(out)) % 4)
 
 
-def _mesh(blob: _Blob, kind: str, material: int, f: Any) -> dict[str, Any]:
-    m = primitives.mesh(kind)
+def _mesh(blob: _Blob, m: primitives.Mesh, material: int, f: Any) -> dict[str, Any]:
+    """One glTF mesh of ``m`` (Unity's frame and winding) converted by ``f``."""
     pos = f.points(m.vertices)
     nrm = f.directions(m.normals)
     # the mirror reverses orientation: swap two vertices of each triangle to keep fronts
@@ -164,10 +166,41 @@ def _channel_arrays(
     return t, c.sample(t), "linear", None, None
 
 
+def _extra_meshes(scene: Scene, meshes: Any) -> dict[int, primitives.Mesh]:
+    """``meshes`` ({GameObject: Mesh}) keyed by transform index, checked."""
+    out: dict[int, primitives.Mesh] = {}
+    if meshes is None:
+        return out
+    if not hasattr(meshes, "items"):
+        raise ValueError(f"meshes must be a mapping of GameObject to Mesh, got {meshes!r}")
+    for go, m in meshes.items():
+        if not isinstance(go, GameObject) or go.scene is not scene:
+            raise ValueError(f"meshes: {go!r} is not an object of the exported scene")
+        if not isinstance(m, primitives.Mesh):
+            raise ValueError(f"meshes[{go.name!r}] must be an armillary.primitives.Mesh")
+        if go.primitive:
+            raise ValueError(f"meshes[{go.name!r}]: the object already draws a {go.primitive}")
+        v, tri = np.asarray(m.vertices), np.asarray(m.triangles)
+        if v.ndim != 2 or v.shape[1] != 3 or len(v) == 0 or not np.isfinite(v).all():
+            raise ValueError(f"meshes[{go.name!r}].vertices must be finite, shape (n, 3)")
+        if np.asarray(m.normals).shape != v.shape:
+            raise ValueError(f"meshes[{go.name!r}].normals must have the vertices' shape")
+        if tri.ndim != 2 or tri.shape[1] != 3 or tri.min() < 0 or tri.max() >= len(v):
+            raise ValueError(f"meshes[{go.name!r}].triangles must index the vertices")
+        out[go.transform.index] = m
+    return out
+
+
 def _build(
-    scene: Scene, clips: list[Clip], bake_fps: float, frame: str = "gltf"
+    scene: Scene,
+    clips: list[Clip],
+    bake_fps: float,
+    frame: str = "gltf",
+    meshes: Any = None,
 ) -> tuple[dict[str, Any], _Blob]:
     f = _to_gltf(frame)
+    extra = _extra_meshes(scene, meshes)
+    materials_by_name: dict[str, int] = {}
     doc: dict[str, Any] = {"asset": {"version": "2.0", "generator": "armillary"}}
     blob = _Blob(doc)
     nodes: list[dict[str, Any]] = []
@@ -201,10 +234,25 @@ def _build(
                         },
                     }
                 )
-                mesh_list.append(_mesh(blob, go.primitive, len(materials) - 1, f))
+                mesh_list.append(_mesh(blob, primitives.mesh(go.primitive), len(materials) - 1, f))
                 meshes[go.primitive] = len(mesh_list) - 1
             node["mesh"] = meshes[go.primitive]
             node["extras"] = {"armillary": {"primitive": go.primitive}}
+        elif t.index in extra:
+            if "mesh" not in materials_by_name:
+                materials.append(
+                    {
+                        "name": "Mesh",
+                        "pbrMetallicRoughness": {
+                            "baseColorFactor": list(_MESH_COLOUR),
+                            "metallicFactor": 0.0,
+                            "roughnessFactor": 0.7,
+                        },
+                    }
+                )
+                materials_by_name["mesh"] = len(materials) - 1
+            mesh_list.append(_mesh(blob, extra[t.index], materials_by_name["mesh"], f))
+            node["mesh"] = len(mesh_list) - 1
         nodes.append(node)
         k = len(nodes) - 1
         index[t.index] = k
@@ -265,10 +313,13 @@ def to_bytes(
     binary: bool = True,
     bake_fps: float = 60.0,
     frame: str = "gltf",
+    meshes: Mapping[GameObject, primitives.Mesh] | None = None,
 ) -> bytes:
     """The scene (and clips) as a ``.glb`` (``binary=True``) or as a ``.gltf`` JSON with
-    the buffer embedded as a base64 data URI (``frame`` as for :func:`write`)."""
-    doc, blob = _build(scene, [clips] if isinstance(clips, Clip) else list(clips), bake_fps, frame)
+    the buffer embedded as a base64 data URI (``frame`` and ``meshes`` as for
+    :func:`write`)."""
+    clip_list = [clips] if isinstance(clips, Clip) else list(clips)
+    doc, blob = _build(scene, clip_list, bake_fps, frame, meshes)
     data = blob.data()
     if data:
         doc["buffers"] = [{"byteLength": len(data)}]
@@ -293,6 +344,7 @@ def write(
     embed: bool = False,
     bake_fps: float = 60.0,
     frame: str = "gltf",
+    meshes: Mapping[GameObject, primitives.Mesh] | None = None,
 ) -> None:
     """Write ``scene`` and ``clips`` to ``path``.
 
@@ -315,16 +367,22 @@ def write(
         The profile of the file's numbers: ``"gltf"`` (the default, the x mirror of
         Unity's frame, as glTFast 4.x and UnityGLTF) or ``"gltf_z"`` (the z mirror of older
         glTFast and UniGLTF/UniVRM); see :mod:`armillary.profiles`.
+    meshes : mapping of GameObject to primitives.Mesh, optional
+        Geometry to draw at objects without a primitive (object space, Unity's frame and
+        winding), e.g. :func:`armillary.interop.bvh2gltf.bone_meshes`; one plain-colour
+        material is shared by all of them.
     """
     path = os.fspath(path)
     if path.lower().endswith(".glb"):
-        data = to_bytes(scene, clips, binary=True, bake_fps=bake_fps, frame=frame)
+        data = to_bytes(scene, clips, binary=True, bake_fps=bake_fps, frame=frame, meshes=meshes)
     elif path.lower().endswith(".gltf"):
         if embed:
-            data = to_bytes(scene, clips, binary=False, bake_fps=bake_fps, frame=frame)
+            data = to_bytes(
+                scene, clips, binary=False, bake_fps=bake_fps, frame=frame, meshes=meshes
+            )
         else:
             clip_list = [clips] if isinstance(clips, Clip) else list(clips)
-            doc, blob = _build(scene, clip_list, bake_fps, frame)
+            doc, blob = _build(scene, clip_list, bake_fps, frame, meshes)
             raw = blob.data()
             if raw:
                 bin_name = os.path.splitext(os.path.basename(path))[0] + ".bin"

@@ -185,7 +185,7 @@ def add_unity_axes(
     scene: Any, name: str, length: float = 1.0, handed: str = "left", thickness: float = 0.03
 ) -> Any:
     """Three segments along the node's local Unity +X, +Y, +Z axes, coloured red, green,
-    blue; in the default left-handed view +Z is mirrored like everything else, so the
+    blue; in the default left-handed view +X is mirrored like everything else, so the
     triad looks left-handed."""
     tips = frames.points(np.eye(3) * length, handed)
     segs = np.stack([np.zeros((3, 3)), tips], axis=1)
