@@ -222,3 +222,86 @@ def test_convert_rows_matches_scalar_api():
     assert cols == ["qx", "qy", "qz", "qw"]
     for r, a in zip(res, rows):
         assert np.allclose(r, np.asarray(am.conversions.euler_to_quat(a, "XYZ", degrees=True)))
+
+
+# ------------------------------------------------------------------ TRS matrices, output details
+def test_trs_matrix_is_decomposed(capsys):
+    q = am.Quaternion.euler(10, 20, 30)
+    m = am.Matrix4x4.trs((5, 1, -2), q, (2, 3, 4))
+    rep = as_json(capsys, "convert", "matrix", *_nums(np.asarray(m)))
+    d = rep["decomposition"]
+    np.testing.assert_allclose(d["position"], [5, 1, -2], atol=1e-12)
+    np.testing.assert_allclose(d["scale"], [2, 3, 4], atol=1e-12)
+    np.testing.assert_allclose(d["shear"], [0, 0, 0], atol=1e-12)
+    check_all(rep, q)  # every form of the rotation
+    code, out, _ = run(capsys, "convert", "matrix", *_nums(np.asarray(m)))
+    assert code == 0
+    assert "position: (5.000000, 1.000000, -2.000000)" in out
+    assert "scale: (2.000000, 3.000000, 4.000000)" in out and "shear: none" in out
+
+
+def test_sheared_and_reflected_matrices_are_decomposed(capsys):
+    h = np.eye(4)
+    h[0, 1], h[1, 2] = 0.5, -0.25  # shear (xy, xz, yz) = (0.5, 0, -0.25)
+    m = np.asarray(am.Matrix4x4.trs((1, 2, 3), am.Quaternion.euler(0, 45, 0), (1, 2, -1))) @ h
+    rep = as_json(capsys, "convert", "matrix", *_nums(m), "--to", "quat")
+    d = rep["decomposition"]
+    np.testing.assert_allclose(d["shear"], [0.5, 0, -0.25], atol=1e-12)
+    np.testing.assert_allclose(d["scale"], [1, 2, -1], atol=1e-12)  # det < 0: scale.z < 0
+    got = am.Quaternion(*rep["quat"]["xyzw"])
+    assert got.approx_equal(am.Quaternion.euler(0, 45, 0), atol=1e-12, rotation=True)
+    # a pure 4x4 rotation prints no decomposition
+    rep = as_json(capsys, "convert", "matrix", *_nums(np.asarray(am.Matrix4x4.rotate(Q))))
+    assert "decomposition" not in rep
+
+
+def test_projective_and_singular_matrices_are_refused(capsys):
+    proj = np.eye(4)
+    proj[3, 2] = -1.0
+    code, out, err = run(capsys, "convert", "matrix", *_nums(proj))
+    assert code != 0 and out == "" and "projective" in err
+    code, _, err = run(capsys, "convert", "matrix", *_nums(np.diag([1.0, 0.0, 1.0, 1.0])))
+    assert code != 0 and "matrix:" in err and len(err.strip().splitlines()) == 1
+
+
+def test_unknown_output_extension_is_an_error(tmp_path, capsys):
+    f = tmp_path / "rows.csv"
+    f.write_text("0 90 0\n")
+    dest = tmp_path / "out.xlsx"
+    code, _, err = run(capsys, "convert", "euler", "--file", str(f), "--output", str(dest))
+    assert code != 0 and not dest.exists()
+    assert "'.xlsx'" in err and all(s in err for s in cv.OUTPUT_SUFFIXES)
+    for ok in ("out.csv", "out.txt", "out.json", "out.npy"):
+        assert main(["convert", "euler", "--file", str(f), "--output", str(tmp_path / ok)]) == 0
+
+
+def test_printed_values_are_rounded_and_never_negative_zero(tmp_path, capsys):
+    f = tmp_path / "rows.csv"
+    f.write_text("0 90 0\n90 0 0\n-0.0 0 0\n")
+    code, out, _ = run(capsys, "convert", "euler", "--file", str(f), "--to", "quat,euler,matrix")
+    assert code == 0
+    cells = [c for line in out.splitlines()[1:] for c in line.split(",")]
+    assert "90" in cells and not any("9999" in c or c.startswith("-0") for c in cells)
+    assert not any(c == "-0" or "e-16" in c for c in cells)
+    # --json stays exact, but without negative zeros
+    rep = as_json(capsys, "convert", "euler", "0", "90", "0")
+    assert "-0.0" not in json.dumps(rep)
+    assert rep["euler"]["angles"][1] == am.Quaternion.euler(0, 90, 0).euler_angles[1]
+    # files keep the exact values too
+    dest = tmp_path / "out.csv"
+    assert main(["convert", "euler", "--file", str(f), "--output", str(dest)]) == 0
+    back = np.loadtxt(dest, delimiter=",", skiprows=1)
+    _, exact = cv.convert_rows("euler", np.loadtxt(f))
+    np.testing.assert_array_equal(back, exact + 0.0)
+    assert "-0.0" not in dest.read_text()
+
+
+def test_a_normalised_quaternion_is_reported(capsys):
+    code, out, _ = run(capsys, "convert", "quat", "0", "0", "0", "2", "--to", "quat")
+    assert code == 0 and "normalised" in out and "2.000000" in out
+    rep = as_json(capsys, "convert", "quat", "0", "0", "0", "2", "--to", "quat")
+    assert rep["input"]["normalised"] is True and rep["input"]["norm"] == 2.0
+    rep = as_json(capsys, "convert", "quat", *_nums(Q), "--to", "quat")
+    assert "input" not in rep  # a unit quaternion is taken as it is
+    code, out, _ = run(capsys, "convert", "quat", "0", "0", "0", "1")
+    assert "normalised" not in out

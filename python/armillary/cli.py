@@ -24,6 +24,8 @@ examples:
   armillary convert axis-angle 0 1 0 90
   armillary convert rotvec 0 1.5707963 0 --json
   armillary convert matrix 0 0 1  0 1 0  -1 0 0    a 3x3 rotation, by rows
+  armillary convert matrix 2 0 0 5  0 2 0 1  0 0 2 0  0 0 0 1
+                                                   a 4x4 TRS: position, rotation, scale
   armillary convert quat --file rows.csv --output out.csv
 sequences: unity (default; angles x, y, z as in Unity) or three letters of xyz,
 UPPERCASE intrinsic, lowercase extrinsic (XYZ ... ZYZ, xyz ... zyz); angles in the order
@@ -94,6 +96,7 @@ def _run_convert(args: argparse.Namespace) -> int:
     if args.file is not None:
         if args.values:
             raise cv.ConvertError("give either numbers or --file, not both")
+        cv.check_output(args.output)
         rows, lines = cv.read_rows(args.file, args.kind)
         show = not args.quiet and len(rows) >= 5000
 
@@ -121,13 +124,28 @@ def _run_convert(args: argparse.Namespace) -> int:
                 sys.stderr.write("\n")
             raise cv.ConvertError(f"{args.file}: {e}") from None
         as_json = args.json or (args.output or "").lower().endswith(".json")
-        cv.write_rows(cols, res, args.output, as_json)
+        cv.write_rows(cols, res, args.output, as_json, digits=args.digits)
         return 0
     if not args.values:
         raise cv.ConvertError(f"give the numbers of the {args.kind} (or --file)")
     vals = cv.parse_numbers(args.values, what=args.kind)
     q = cv.to_quat(args.kind, vals, seq=args.seq, order=args.order, degrees=degrees)
     rep = cv.representations(q, seq=out_seq, degrees=degrees, outputs=outputs)
+    if args.kind == "quat" and len(vals) == 4:
+        norm = cv.quat_input_norm(vals)
+        if abs(norm - 1.0) > 1e-12:
+            rep["input"] = {
+                "norm": norm,
+                "normalised": True,
+                "note": f"the quaternion's norm was {cv.fmt(norm, args.digits)}; "
+                "it was normalised to a unit quaternion",
+            }
+    if args.kind == "matrix":
+        parts = cv.matrix_parts(vals)
+        if parts is not None:
+            rep["decomposition"] = cv.clean_zeros(
+                {k: parts[k] for k in ("position", "scale", "shear")}
+            )
     if args.json:
         print(json.dumps(rep))
     else:

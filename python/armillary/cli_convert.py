@@ -15,7 +15,9 @@ kind            numbers  meaning
 ``quat``        4        ``x y z w`` (``order="xyzw"``) or ``w x y z``; normalised
 ``axis-angle``  4        ``ax ay az angle`` (the axis need not be unit)
 ``rotvec``      3        rotation vector, radians (its length is the angle)
-``matrix``      9 or 16  a 3x3 rotation or a 4x4 rotation (no translation), by rows
+``matrix``      9 or 16  a 3x3 rotation, or a 4x4 affine matrix, by rows: a 4x4 with
+                         translation, scale or shear is decomposed (``T·R·S·H``,
+                         :meth:`armillary.Matrix4x4.decompose`); projective refused
 ==============  =======  =======================================================
 
 Every representation goes to the quaternion first (the hub) and from there to all the
@@ -42,8 +44,13 @@ __all__ = [
     "OUTPUTS",
     "SEQUENCES",
     "ConvertError",
+    "OUTPUT_SUFFIXES",
+    "check_output",
     "check_sequence",
+    "clean_zeros",
     "convert_rows",
+    "matrix_parts",
+    "quat_input_norm",
     "fmt",
     "fmt_matrix",
     "fmt_vec",
@@ -74,6 +81,93 @@ class ConvertError(ValueError):
     """Bad input to the converter; the message is one line naming the problem."""
 
 
+#: The file types ``--output`` writes (``.txt`` is CSV text).
+OUTPUT_SUFFIXES = (".csv", ".txt", ".json", ".npy")
+
+
+def check_output(dest: str | Path | None) -> None:
+    """Refuse an ``--output`` whose extension is not one of :data:`OUTPUT_SUFFIXES`."""
+    if dest is None:
+        return
+    suffix = Path(dest).suffix.lower()
+    if suffix not in OUTPUT_SUFFIXES:
+        raise ConvertError(
+            f"--output {dest}: cannot write {suffix or 'a file without extension'!r} files; "
+            f"use one of {', '.join(OUTPUT_SUFFIXES)}"
+        )
+
+
+def clean_zeros(x: Any) -> Any:
+    """``x`` (numbers, lists, dicts, arrays) with every ``-0.0`` made ``0.0``."""
+    if isinstance(x, float):
+        return x + 0.0  # IEEE 754: -0.0 + 0.0 = +0.0, every other value unchanged
+    if isinstance(x, dict):
+        return {k: clean_zeros(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return type(x)(clean_zeros(v) for v in x)
+    if isinstance(x, np.ndarray) and np.issubdtype(x.dtype, np.floating):
+        return x + 0.0
+    return x
+
+
+def quat_input_norm(values: Sequence[float]) -> float:
+    """The norm of a quaternion as given (before :func:`to_quat` normalises it)."""
+    return float(np.linalg.norm(np.asarray(values, dtype=float)))
+
+
+def _matrix(vals: Sequence[float]) -> npt.NDArray[np.float64]:
+    a = np.asarray(vals, dtype=float)
+    return a.reshape(3, 3) if len(a) == 9 else a.reshape(4, 4)
+
+
+def matrix_parts(values: Sequence[float]) -> dict[str, Any] | None:
+    """The decomposition ``M = T·R·S·H`` of a 4x4 affine matrix that is not a pure
+    rotation (:meth:`armillary.Matrix4x4.decompose`), or None for a rotation.
+
+    Parameters
+    ----------
+    values : sequence of 9 or 16 float
+        The matrix by rows.
+
+    Returns
+    -------
+    dict or None
+        ``{"position": [3], "rotation": Quaternion, "scale": [3], "shear": [3]}`` (shear
+        ``(xy, xz, yz)``, a negative determinant gives a negative ``scale[2]``); None for a
+        3x3 and for a 4x4 with no translation whose 3x3 block is a rotation.
+
+    Raises
+    ------
+    ConvertError
+        A projective matrix (last row not 0 0 0 1) or a singular one.
+    """
+    vals = [float(v) for v in values]
+    if len(vals) != 16:
+        return None
+    m = _matrix(vals)
+    if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
+        raise ConvertError(
+            f"matrix: a projective matrix (last row {fmt_vec(m[3], 4)}, not 0 0 0 1) has no "
+            "position/rotation/scale decomposition"
+        )
+    if not np.any(m[:3, 3] != 0):
+        try:
+            conversions.matrix_to_quat(m[:3, :3])
+            return None
+        except ValueError:
+            pass
+    try:
+        d = Matrix4x4.from_rows(m).decompose()
+    except ValueError as e:
+        raise ConvertError(f"matrix: {e}") from None
+    return {
+        "position": [float(c) for c in d.translation],
+        "rotation": d.rotation.normalized,
+        "scale": [float(c) for c in d.scale],
+        "shear": [float(c) for c in d.shear],
+    }
+
+
 # ------------------------------------------------------------------ formatting
 
 
@@ -86,6 +180,14 @@ def fmt(x: float, digits: int = 6) -> str:
 def fmt_vec(v: Iterable[float], digits: int = 6) -> str:
     """``(a, b, c)`` with :func:`fmt` components."""
     return "(" + ", ".join(fmt(c, digits) for c in v) + ")"
+
+
+def _short(x: float, digits: int) -> str:
+    """``x`` rounded to ``digits`` decimals, trailing zeros dropped, never ``-0``."""
+    s = fmt(x, digits)
+    if "." in s:
+        s = s.rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "") else s
 
 
 def fmt_matrix(m: npt.ArrayLike, digits: int = 6) -> str:
@@ -196,16 +298,11 @@ def to_quat(
             return conversions.axis_angle_to_quat(vals[:3], vals[3], degrees)
         if kind == "rotvec":
             return conversions.rotvec_to_quat(vals)
-        m = np.array(vals).reshape(3, 3) if len(vals) == 9 else np.array(vals).reshape(4, 4)
-        if m.shape == (4, 4):
-            if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
-                raise ConvertError(f"matrix: a 4x4 rotation has last row 0 0 0 1, got {m[3]}")
-            if np.any(m[:3, 3] != 0):
-                raise ConvertError(
-                    f"matrix: a 4x4 rotation has no translation, got {fmt_vec(m[:3, 3], 4)}"
-                )
-            m = m[:3, :3]
-        return conversions.matrix_to_quat(m)
+        parts = matrix_parts(vals)
+        if parts is not None:  # a TRS(H) matrix: its rotation
+            return parts["rotation"]
+        m = _matrix(vals)
+        return conversions.matrix_to_quat(m[:3, :3])
     except ConvertError:
         raise
     except ValueError as e:
@@ -265,12 +362,27 @@ def representations(
             out["matrix4"] = np.asarray(Matrix4x4.rotate(q), dtype=float).tolist()
         else:
             raise ConvertError(f"unknown output {name!r}: use one of {', '.join(OUTPUTS)}")
-    return out
+    return clean_zeros(out)  # type: ignore[no-any-return]
 
 
 def text_report(rep: dict[str, Any], digits: int = 6) -> str:
-    """Human-readable lines for :func:`representations` output."""
+    """Human-readable lines for :func:`representations` output (and the ``input`` and
+    ``decomposition`` entries the command adds: a normalised quaternion's norm, a TRS
+    matrix's position, scale and shear)."""
     lines: list[str] = []
+    note = rep.get("input", {}).get("note")
+    if note:
+        lines.append(f"note: {note}")
+    dec = rep.get("decomposition")
+    if dec:
+        lines.append(f"position: {fmt_vec(dec['position'], digits)}")
+        lines.append(f"scale: {fmt_vec(dec['scale'], digits)}")
+        sh = dec["shear"]
+        if np.abs(sh).max() >= 0.5 * 10.0**-digits:  # shown unless it rounds to zero
+            lines.append(f"shear (xy, xz, yz): {fmt_vec(sh, digits)}")
+        else:
+            lines.append("shear: none")
+        lines.append("rotation:")
     if "quat" in rep:
         lines.append(f"quaternion (x, y, z, w): {fmt_vec(rep['quat']['xyzw'], digits)}")
         lines.append(f"quaternion (w, x, y, z): {fmt_vec(rep['quat']['wxyz'], digits)}")
@@ -542,17 +654,32 @@ def convert_rows(
 
 
 def write_rows(
-    cols: Sequence[str], res: npt.NDArray[np.float64], dest: str | Path | None, as_json: bool
+    cols: Sequence[str],
+    res: npt.NDArray[np.float64],
+    dest: str | Path | None,
+    as_json: bool,
+    digits: int | None = None,
 ) -> None:
     """Write converted rows: JSON (a list of objects), ``.npy`` or CSV (with a header) to
-    ``dest``, or to standard output when ``dest`` is None."""
+    ``dest``, or to standard output when ``dest`` is None.
+
+    JSON, ``.npy`` and CSV files hold the exact values (shortest round-trip text), without
+    negative zeros; CSV printed to standard output is rounded to ``digits`` decimals when
+    given. An extension not in :data:`OUTPUT_SUFFIXES` is a :class:`ConvertError`.
+    """
+    check_output(dest)
+    res = clean_zeros(np.asarray(res, dtype=float))
     if dest is not None and Path(dest).suffix.lower() == ".npy":
         np.save(dest, res)
         return
     if as_json:
         text = json.dumps([dict(zip(cols, map(float, r))) for r in res]) + "\n"
     else:
-        body = "\n".join(",".join(repr(float(x)) for x in r) for r in res)
+        if dest is None and digits is not None:
+            cell: Callable[[float], str] = lambda x: _short(x, digits)  # noqa: E731
+        else:
+            cell = lambda x: repr(float(x))  # noqa: E731
+        body = "\n".join(",".join(cell(x) for x in r) for r in res)
         text = ",".join(cols) + "\n" + body + "\n"
     if dest is None:
         sys.stdout.write(text)
