@@ -18,9 +18,17 @@ with atheris.instrument_imports(include=["armillary"]):
 
 def one_input(data: bytes) -> None:
     try:
-        gltf.read_bytes(data, "fuzz.gltf")
+        asset = gltf.read_bytes(data, "fuzz.gltf")
     except FormatError:
-        pass
+        return
+    # what the reader accepted must skin without a crash (skins, meshes, joints, weights);
+    # a ValueError here names an argument (e.g. a joint matrix that overflowed to inf)
+    for m in asset.meshes[:4]:
+        if len(m.vertices) <= 10_000:
+            try:
+                m.skinned_vertices()
+            except ValueError:
+                pass
 
 
 if __name__ == "__main__":

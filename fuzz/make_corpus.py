@@ -1,4 +1,9 @@
-"""Regenerate the seed corpus: ``PYTHONPATH=python python fuzz/make_corpus.py``."""
+"""Regenerate the seed corpus: ``PYTHONPATH=python python fuzz/make_corpus.py``.
+
+``corpus/gltf/skinned.gltf`` (a skinned triangle on two joints: skins, JOINTS_0,
+WEIGHTS_0, inverse bind matrices) is ``_skinned_doc()`` of tests/test_interop_gltf_skins.py,
+written once; this script does not rewrite it.
+"""
 
 from pathlib import Path
 

@@ -463,8 +463,10 @@ def _buffers(path: Path) -> tuple[dict, list[bytes]]:
 def _read_accessor(doc: dict, bufs: list[bytes], i: int) -> np.ndarray:
     """glTF 2.0 §3.6.2 / §5.1: float or normalised-integer accessors, any stride."""
     a = doc["accessors"][i]
-    k = {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[a["type"]]
-    dt = {5126: "<f4", 5120: "i1", 5121: "u1", 5122: "<i2", 5123: "<u2"}[a["componentType"]]
+    k = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT4": 16}[a["type"]]
+    dt = {5126: "<f4", 5120: "i1", 5121: "u1", 5122: "<i2", 5123: "<u2", 5125: "<u4"}[
+        a["componentType"]
+    ]
     bv = doc["bufferViews"][a["bufferView"]]
     item = np.dtype(dt).itemsize
     stride = bv.get("byteStride", item * k)

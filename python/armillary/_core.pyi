@@ -951,3 +951,16 @@ def forward_kinematics(
     translations: npt.ArrayLike,
     rotations: npt.ArrayLike,
 ) -> npt.NDArray[np.float64]: ...
+def linear_blend_skinning(
+    joint_matrices: npt.NDArray[np.floating[Any]],
+    positions: npt.NDArray[np.floating[Any]],
+    joints: npt.NDArray[np.uint32],
+    weights: npt.NDArray[np.floating[Any]],
+) -> npt.NDArray[np.floating[Any]]:
+    """Skinned positions (N, 3) (glTF 2.0 §3.7.3.3); all float32 or all float64, joints
+    uint32, C-contiguous (armillary.interop.skin prepares them)."""
+
+def skin_joint_matrices(
+    world: npt.ArrayLike, inverse_bind: npt.ArrayLike
+) -> npt.NDArray[np.float64]:
+    """``world[j] @ inverse_bind[j]``, (J, 4, 4) (glTF 2.0 §3.7.3.1)."""

@@ -35,12 +35,12 @@
 pub mod affine;
 pub mod batch;
 mod error;
-pub mod fk;
 pub mod interp;
 pub mod linalg;
 mod real;
 pub mod rotation;
 pub mod scene;
+pub mod skeleton;
 pub mod trig;
 pub mod unity;
 

@@ -1,9 +1,9 @@
 //! Interop's compiled parts: `FrameChange` (engine frame changes,
-//! `armillary_core::rotation::frames`) and batch forward kinematics (`armillary_core::fk`).
+//! `armillary_core::rotation::frames`) and batch forward kinematics (`armillary_core::skeleton::fk`).
 //! No math here: arrays in, the core, arrays out (without the GIL).
 
-use armillary_core::fk;
 use armillary_core::rotation::frames::FrameChange;
+use armillary_core::skeleton::fk;
 use armillary_core::{Mat3, Mat4, Quat, Vec3};
 use numpy::{PyArray1, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;

@@ -18,6 +18,7 @@ mod quaternion;
 mod raw_slots;
 mod rotations;
 mod scene;
+mod skinning;
 mod value;
 mod value_alloc;
 mod vector3;
@@ -35,5 +36,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     batch::register(m)?;
     scene::register(m)?;
     interop::register(m)?;
+    skinning::register(m)?;
     Ok(())
 }

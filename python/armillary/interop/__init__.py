@@ -4,7 +4,7 @@ Parsers and writers are I/O, in Python with NumPy buffers; every piece of math (
 changes, forward kinematics, keyframe sampling) is the Rust core's. Files are untrusted:
 anything malformed raises :class:`FormatError` naming the file and the JSON path or BVH
 line, counts are checked against byte lengths before anything is allocated, and a buffer
-``uri`` cannot reach outside the asset's folder. Engine conventions (Unity ↔ glTF's z
+``uri`` cannot reach outside the asset's folder. Engine conventions (Unity ↔ glTF's x
 mirror and the other profiles) are in :mod:`armillary.profiles` and
 ``docs/conventions-engines.md``.
 
@@ -23,7 +23,7 @@ Examples
 
 from __future__ import annotations
 
-from armillary.interop import bvh, gltf
+from armillary.interop import bvh, gltf, skin
 from armillary.interop.animation import Channel, Clip, FormatError, bake
 
-__all__ = ["Channel", "Clip", "FormatError", "bake", "bvh", "gltf"]
+__all__ = ["Channel", "Clip", "FormatError", "bake", "bvh", "gltf", "skin"]

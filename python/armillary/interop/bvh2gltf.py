@@ -56,7 +56,9 @@ def bone_mesh(segments: npt.ArrayLike, name: str = "Bones") -> Mesh | None:
     if len(ends) == 0 or lengths.max() == 0:
         return None
     keep = lengths > 1e-9 * lengths.max()
-    verts, tris, norms = [], [], []
+    verts: list[npt.NDArray[np.float64]] = []
+    norms: list[npt.NDArray[np.float64]] = []
+    tris: list[list[int]] = []
     for d, length in zip(ends[keep], lengths[keep]):
         axis = d / length
         helper = np.eye(3)[int(np.argmin(np.abs(axis)))]

@@ -3,9 +3,12 @@
 Export writes a :class:`~armillary.Scene`'s hierarchy as TRS nodes, each primitive as a
 mesh (Unity's default meshes, :mod:`armillary.primitives`) with a plain-colour PBR
 material, and :class:`~armillary.interop.Clip` s as animations (STEP, LINEAR,
-CUBICSPLINE). Import reads the node hierarchy of one glTF scene (TRS or ``matrix`` nodes)
-and every translation/rotation/scale animation channel; morph-target ``weights`` channels
-and meshes' geometry are not read.
+CUBICSPLINE). Import reads the node hierarchy of one glTF scene (TRS or ``matrix`` nodes),
+every translation/rotation/scale animation channel, the triangle primitives of the meshes
+the nodes instantiate (positions, normals, indices, ``JOINTS_0``/``WEIGHTS_0``:
+:class:`GltfMesh`) and the skins (joints, inverse bind matrices, skeleton root:
+:class:`GltfSkin`; skinning by :mod:`armillary.interop.skin`); morph-target ``weights``
+channels, materials and textures are not read.
 
 Frames. armillary's numbers are in Unity's left-handed frame, glTF's in a right-handed one
 (glTF 2.0 specification §3.4 "Coordinate System and Units": +Y up, the asset's front faces
@@ -47,7 +50,7 @@ from armillary._core import Matrix4x4
 from armillary.interop.animation import Channel, Clip, FormatError
 from armillary.scene import GameObject, Scene
 
-__all__ = ["GltfAsset", "read", "read_bytes", "write", "to_bytes"]
+__all__ = ["GltfAsset", "GltfMesh", "GltfSkin", "read", "read_bytes", "write", "to_bytes"]
 
 #: Largest total of decoded buffer bytes and of any accessor (bytes) accepted on import.
 MAX_BYTES = 1 << 30
@@ -196,10 +199,10 @@ def _build(
     clips: list[Clip],
     bake_fps: float,
     frame: str = "gltf",
-    meshes: Any = None,
+    extra_meshes: Any = None,
 ) -> tuple[dict[str, Any], _Blob]:
     f = _to_gltf(frame)
-    extra = _extra_meshes(scene, meshes)
+    extra = _extra_meshes(scene, extra_meshes)
     materials_by_name: dict[str, int] = {}
     doc: dict[str, Any] = {"asset": {"version": "2.0", "generator": "armillary"}}
     blob = _Blob(doc)
@@ -398,6 +401,89 @@ def write(
 
 # ====================================================================== import
 @dataclass
+class GltfSkin:
+    """A glTF skin (glTF 2.0 §3.7.3), in Unity's frame.
+
+    Attributes
+    ----------
+    name : str
+    joints : list of GameObject
+        The joint objects, in the skin's order (``JOINTS_0`` values index this list).
+    inverse_bind : ndarray, shape (J, 4, 4)
+        The inverse bind matrices (rows), converted like every matrix (``S M S``);
+        identities when the file gives none.
+    skeleton : GameObject or None
+        The ``skeleton`` root node, when given.
+    """
+
+    name: str
+    joints: list[GameObject]
+    inverse_bind: npt.NDArray[np.float64]
+    skeleton: GameObject | None = None
+
+    def joint_matrices(self) -> npt.NDArray[np.float64]:
+        """``world[j] · inverse_bind[j]`` for the joints' current world matrices (J, 4, 4),
+        Unity's frame (glTF 2.0 §3.7.3.1); the core computes both."""
+        from armillary.interop import skin
+
+        if not self.joints:
+            return np.zeros((0, 4, 4))
+        world = self.joints[0].scene.world_matrices()
+        w = np.stack([world[j.transform.index] for j in self.joints])
+        return skin.joint_matrices(w, self.inverse_bind)
+
+
+@dataclass
+class GltfMesh:
+    """One triangle primitive of a glTF mesh, in Unity's frame (positions mirrored like
+    every point, triangle winding reversed: :mod:`armillary.primitives`' convention).
+
+    Attributes
+    ----------
+    name : str
+        ``<mesh name>`` or ``<mesh name>/<primitive index>``.
+    node : GameObject
+        The object whose node instantiates the mesh.
+    vertices : ndarray, shape (N, 3)
+        ``POSITION``, object space.
+    triangles : ndarray of int, shape (M, 3)
+        ``indices`` (or ``0 .. N-1``), Unity winding.
+    normals : ndarray, shape (N, 3), or None
+        ``NORMAL``.
+    joints, weights : ndarray, shape (N, 4), or None
+        ``JOINTS_0`` (int) and ``WEIGHTS_0`` (normalised to sum 1 where they did not;
+        the asset's ``warnings`` say which).
+    skin : GltfSkin or None
+        The node's skin.
+    """
+
+    name: str
+    node: GameObject
+    vertices: npt.NDArray[np.float64]
+    triangles: npt.NDArray[np.int64]
+    normals: npt.NDArray[np.float64] | None = None
+    joints: npt.NDArray[np.int64] | None = None
+    weights: npt.NDArray[np.float64] | None = None
+    skin: GltfSkin | None = None
+
+    def skinned_vertices(self, dtype: Any = np.float64) -> npt.NDArray[Any]:
+        """The vertices deformed by the skin at the joints' current pose, world space
+        (Unity's frame), shape (N, 3); the bind-pose vertices placed by the node's world
+        matrix when the mesh has no skin. glTF 2.0 §3.7.3: a skinned mesh ignores its
+        node's transform. ``dtype`` float32 or float64 (the core's kernel)."""
+        from armillary.interop import skin
+
+        if self.skin is None or self.joints is None or self.weights is None:
+            m = self.node.scene.world_matrices()[self.node.transform.index][None]
+            k = np.zeros((len(self.vertices), 1), dtype=np.uint32)
+            one = np.ones((len(self.vertices), 1))
+            return skin.linear_blend_skinning(m, self.vertices, k, one, dtype=dtype)
+        return skin.linear_blend_skinning(
+            self.skin.joint_matrices(), self.vertices, self.joints, self.weights, dtype=dtype
+        )
+
+
+@dataclass
 class GltfAsset:
     """What :func:`read` returns.
 
@@ -414,6 +500,12 @@ class GltfAsset:
         The parsed glTF JSON.
     skipped : list of str
         What was not imported (e.g. ``"animations[0].channels[2]: path 'weights'"``).
+    meshes : list of GltfMesh
+        Every triangle primitive of the meshes the imported nodes instantiate.
+    skins : list of GltfSkin
+        ``skins[i]`` is glTF skin ``i`` (None when none of its joints was imported).
+    warnings : list of str
+        What the reader corrected (weights that did not sum to one, normalised).
     """
 
     scene: Scene
@@ -421,6 +513,9 @@ class GltfAsset:
     nodes: list[GameObject | None]
     json: dict[str, Any]
     skipped: list[str] = field(default_factory=list)
+    meshes: list[GltfMesh] = field(default_factory=list)
+    skins: list[GltfSkin | None] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
 
 
 class _Reader:
@@ -589,6 +684,172 @@ class _Reader:
         return out
 
 
+def _read_skins(
+    r: _Reader, doc: dict[str, Any], glb_bin: bytes | None, made: list[Any], f: Any
+) -> list[GltfSkin | None]:
+    out: list[GltfSkin | None] = []
+    accs = doc.get("accessors", [])
+    nodes = doc.get("nodes", [])
+    for si, sk in enumerate(r.get(doc, "skins", "$", list, [])):
+        w = f"skins[{si}]"
+        js = r.get(sk, "joints", w, list)
+        if not js:
+            raise r.err(f"{w}.joints", "must list at least one joint")
+        idx = []
+        for k, j in enumerate(js):
+            if not isinstance(j, int) or isinstance(j, bool) or not 0 <= j < len(nodes):
+                raise r.err(f"{w}.joints[{k}]", f"{j!r} is not a node index")
+            idx.append(j)
+        if len(set(idx)) != len(idx):
+            raise r.err(f"{w}.joints", "lists a node twice")
+        ai = r.index(sk, "inverseBindMatrices", w, accs, None)
+        if ai is None:
+            ibm = np.tile(np.eye(4), (len(idx), 1, 1))
+        else:
+            a = r.accessor(doc, ai, glb_bin)
+            if accs[ai].get("type") != "MAT4":
+                raise r.err(f"{w}.inverseBindMatrices", "must be a MAT4 accessor")
+            if len(a) != len(idx):
+                raise r.err(
+                    f"{w}.inverseBindMatrices",
+                    f"{len(a)} matrices for {len(idx)} joints",
+                )
+            ibm = a.reshape(-1, 4, 4).transpose(0, 2, 1)  # column-major -> rows
+            if np.any(np.abs(ibm[:, 3] - [0, 0, 0, 1]) > 1e-6):
+                raise r.err(f"{w}.inverseBindMatrices", "are not affine (last row 0 0 0 1)")
+            ibm = ibm.copy()
+            ibm[:, 3] = [0, 0, 0, 1]
+        skel = r.index(sk, "skeleton", w, nodes, None)
+        objs = [made[j] for j in idx]
+        if any(o is None for o in objs):
+            out.append(None)  # joints outside the imported scene
+            continue
+        out.append(
+            GltfSkin(
+                r.get(sk, "name", w, str, f"skin{si}"),
+                objs,
+                f.matrices4(ibm),
+                made[skel] if skel is not None else None,
+            )
+        )
+    return out
+
+
+def _read_meshes(
+    r: _Reader,
+    doc: dict[str, Any],
+    glb_bin: bytes | None,
+    made: list[Any],
+    skins: list[GltfSkin | None],
+    f: Any,
+    skipped: list[str],
+    warnings: list[str],
+) -> list[GltfMesh]:
+    from armillary.interop import skin as skin_mod
+
+    out: list[GltfMesh] = []
+    meshes_js = r.get(doc, "meshes", "$", list, [])
+    accs = doc.get("accessors", [])
+    for ni, nd in enumerate(doc.get("nodes", [])):
+        if made[ni] is None or "mesh" not in nd:
+            continue
+        w = f"nodes[{ni}]"
+        mi = r.index(nd, "mesh", w, meshes_js)
+        si = r.index(nd, "skin", w, skins, None)
+        sk = skins[si] if si is not None else None
+        mesh = meshes_js[mi]
+        mw = f"meshes[{mi}]"
+        prims = r.get(mesh, "primitives", mw, list)
+        mname = r.get(mesh, "name", mw, str, f"mesh{mi}")
+        for pi, pr in enumerate(prims):
+            pw = f"{mw}.primitives[{pi}]"
+            mode = r.get(pr, "mode", pw, int, 4)
+            attrs = r.get(pr, "attributes", pw, dict)
+            if mode != 4:
+                skipped.append(f"{pw}: mode {mode} (only triangles, mode 4, are read)")
+                continue
+            if "POSITION" not in attrs:
+                skipped.append(f"{pw}: no POSITION")
+                continue
+
+            def attr(key: str, k: int, attrs: Any = attrs, pw: str = pw) -> Any:
+                ai = r.index(attrs, key, f"{pw}.attributes", accs, None)
+                if ai is None:
+                    return None
+                a = r.accessor(doc, ai, glb_bin)
+                if a.shape[1] != k:
+                    raise r.err(f"{pw}.attributes.{key}", f"must have {k} components")
+                return a
+
+            pos = attr("POSITION", 3)
+            n = len(pos)
+            nrm = attr("NORMAL", 3)
+            if nrm is not None and len(nrm) != n:
+                raise r.err(f"{pw}.attributes.NORMAL", f"{len(nrm)} normals for {n} vertices")
+            ii = r.index(pr, "indices", pw, accs, None)
+            if ii is None:
+                if n % 3:
+                    raise r.err(pw, f"{n} vertices without indices are not whole triangles")
+                tri = np.arange(n).reshape(-1, 3)
+            else:
+                ia = r.accessor(doc, ii, glb_bin)
+                if accs[ii].get("type") != "SCALAR" or accs[ii].get("componentType") not in (
+                    5121,
+                    5123,
+                    5125,
+                ):
+                    raise r.err(f"{pw}.indices", "must be a SCALAR of unsigned integers")
+                if len(ia) % 3:
+                    raise r.err(f"{pw}.indices", f"{len(ia)} indices are not whole triangles")
+                if len(ia) and ia.max() >= n:
+                    raise r.err(f"{pw}.indices", f"index {int(ia.max())} out of range (0..{n - 1})")
+                tri = ia.astype(np.int64).reshape(-1, 3)
+            joints = weights = None
+            if "JOINTS_0" in attrs or "WEIGHTS_0" in attrs:
+                joints, weights = attr("JOINTS_0", 4), attr("WEIGHTS_0", 4)
+                if joints is None or weights is None:
+                    raise r.err(f"{pw}.attributes", "JOINTS_0 and WEIGHTS_0 come together")
+                if len(joints) != n or len(weights) != n:
+                    raise r.err(
+                        f"{pw}.attributes", "JOINTS_0/WEIGHTS_0 counts differ from POSITION"
+                    )
+                if sk is None and si is None:
+                    skipped.append(f"{pw}: JOINTS_0/WEIGHTS_0 on a node without a skin")
+                    joints = weights = None
+                else:
+                    nj = len(sk.joints) if sk is not None else len(doc["skins"][si]["joints"])
+                    used = joints[weights > 0]
+                    if used.size and used.max() >= nj:
+                        raise r.err(
+                            f"{pw}.attributes.JOINTS_0",
+                            f"joint {int(used.max())} out of range (skin has {nj} joints)",
+                        )
+                    try:
+                        weights, fixed = skin_mod.normalise_weights(weights)
+                    except ValueError as e:
+                        raise r.err(f"{pw}.attributes.WEIGHTS_0", str(e)) from None
+                    if fixed.size:
+                        warnings.append(
+                            f"{pw}.attributes.WEIGHTS_0: {fixed.size} vertices' weights did "
+                            f"not sum to 1 (first: vertex {int(fixed[0])}); normalised"
+                        )
+                    # a joint with zero weight may hold any index: point it at joint 0
+                    joints = np.where(weights > 0, joints, 0).astype(np.int64)
+            out.append(
+                GltfMesh(
+                    mname if len(prims) == 1 else f"{mname}/{pi}",
+                    made[ni],
+                    f.points(pos),
+                    tri[:, [0, 2, 1]],  # the mirror reverses orientation
+                    f.directions(nrm) if nrm is not None else None,
+                    joints,
+                    weights,
+                    sk,
+                )
+            )
+    return out
+
+
 def _parse_glb(name: str, data: bytes) -> tuple[Any, bytes | None]:
     if len(data) < 20:
         raise FormatError(f"{name}: GLB: shorter than its 12-byte header and a chunk header")
@@ -641,7 +902,7 @@ def read_bytes(
     version = r.get(asset, "version", "asset", str)
     if not version.startswith("2."):
         raise r.err("asset.version", f"{version!r} is not glTF 2.x")
-    for key in ("nodes", "scenes", "accessors", "bufferViews", "buffers", "animations"):
+    for key in ("nodes", "scenes", "accessors", "bufferViews", "buffers", "animations", "meshes"):
         r.get(doc, key, "$", list, [])
     nodes_js = doc.get("nodes", [])
     n = len(nodes_js)
@@ -743,8 +1004,14 @@ def read_bytes(
         made[i] = build(i, par)
         todo.extend((c, made[i]) for c in reversed(children[i]))
 
+    # ---- skins and meshes (glTF 2.0 §3.7.2 "Meshes", §3.7.3 "Skins")
+    skipped: list[str] = []
+    warnings: list[str] = []
+    skins = _read_skins(r, doc, glb_bin, made, f)
+    meshes = _read_meshes(r, doc, glb_bin, made, skins, f, skipped, warnings)
+
     # ---- animations
-    clips, skipped = [], []
+    clips = []
     for ai, an in enumerate(doc.get("animations", [])):
         w = f"animations[{ai}]"
         samplers = r.get(an, "samplers", w, list)
@@ -803,7 +1070,7 @@ def read_bytes(
                 raise r.err(sw, str(e)) from None
             clip.channels.append(chan)
         clips.append(clip)
-    return GltfAsset(scene, clips, made, doc, skipped)
+    return GltfAsset(scene, clips, made, doc, skipped, meshes, skins, warnings)
 
 
 def read(path: str | os.PathLike[str], *, frame: str = "gltf") -> GltfAsset:

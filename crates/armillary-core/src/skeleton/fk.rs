@@ -23,7 +23,7 @@ use crate::{Error, Quat, Real, Result, Vec3};
 ///
 /// # Examples
 /// ```
-/// use armillary_core::fk::world_positions;
+/// use armillary_core::skeleton::fk::world_positions;
 /// use armillary_core::{Quat, Vec3};
 /// // A two-joint arm: the root turns 90° about z, the child sits 1 along x.
 /// let parents = [None, Some(0)];
