@@ -30,12 +30,12 @@ from armillary import _core
 __all__ = ["joint_matrices", "linear_blend_skinning", "normalise_weights"]
 
 
-def _floats(x: npt.ArrayLike, arg: str, dtype: Any) -> npt.NDArray[Any]:
+def _floats(x: npt.ArrayLike, arg: str, dtype: Any, check: bool = True) -> npt.NDArray[Any]:
     try:
         a = np.ascontiguousarray(x, dtype=dtype)
     except (TypeError, ValueError):
         raise ValueError(f"{arg} must be an array of numbers") from None
-    if not np.isfinite(a).all():
+    if check and not np.isfinite(a).all():  # (the kernel checks its own arguments)
         raise ValueError(f"{arg} must be finite (got NaN or infinity)")
     return a
 
@@ -139,9 +139,10 @@ def linear_blend_skinning(
     dtype = np.dtype(dtype)
     if dtype not in (np.float32, np.float64):
         raise ValueError(f"dtype must be float32 or float64, got {dtype}")
-    m = _floats(joint_matrices, "joint_matrices", dtype)
-    p = _floats(positions, "positions", dtype)
-    w = _floats(weights, "weights", dtype)
+    # finiteness and the joints' range are checked by the kernel, naming the argument
+    m = _floats(joint_matrices, "joint_matrices", dtype, check=False)
+    p = _floats(positions, "positions", dtype, check=False)
+    w = _floats(weights, "weights", dtype, check=False)
     j = np.asarray(joints)
     if m.ndim != 3 or m.shape[1:] != (4, 4):
         raise ValueError(f"joint_matrices must have shape (J, 4, 4), got {m.shape}")
@@ -154,11 +155,11 @@ def linear_blend_skinning(
     if j.size and not np.issubdtype(j.dtype, np.integer):
         if not np.issubdtype(j.dtype, np.floating) or np.any(j != np.round(j)):
             raise ValueError("joints must be integer joint indices")
-    if j.size and (j.min() < 0 or j.max() >= len(m)):
+    if j.dtype != np.uint32 and j.size and (j.min() < 0 or j.max() >= len(m)):
         bad = int(np.argwhere((j < 0) | (j >= len(m)))[0, 0])
         raise ValueError(
-            f"joints: vertex {bad} uses joint {int(j[bad].max())}, "
-            f"but there are {len(m)} joint matrices"
+            f"joints: vertex {bad} uses joint {int(j[bad][(j[bad] < 0) | (j[bad] >= len(m))][0])}"
+            f", but the skin has {len(m)} joints"
         )
     ju = np.ascontiguousarray(j, dtype=np.uint32)
     out: npt.NDArray[np.floating[Any]] = _core.linear_blend_skinning(m, p, ju, w)

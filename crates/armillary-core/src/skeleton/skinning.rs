@@ -25,6 +25,9 @@
 use crate::{Error, Mat4, Real, Result};
 use rayon::prelude::*;
 
+/// One vertex's slices, walked in step: ((out, position), (joint indices, weights)).
+type Vertex<'a, T> = ((&'a mut [T], &'a [T]), (&'a [u32], &'a [T]));
+
 /// The joint matrices `world[j] · inverse_bind[j]` (glTF 2.0 §3.7.3.1).
 ///
 /// # Examples
@@ -145,29 +148,54 @@ pub fn linear_blend_skinning<T: Real>(
             ]
         })
         .collect();
-    let skin = move |(i, o): (usize, &mut [T])| {
-        let (x, y, z) = (positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
-        let mut acc = [T::zero(); 12];
-        for c in 0..k {
-            let w = weights[i * k + c];
-            let r = &rows[joints[i * k + c] as usize];
-            for (a, b) in acc.iter_mut().zip(r) {
-                *a = *a + w * *b;
-            }
+    match k {
+        // the common counts get a loop of fixed length (unrolled by the compiler)
+        4 => run::<T, 4>(&rows, positions, joints, weights, out),
+        8 => run::<T, 8>(&rows, positions, joints, weights, out),
+        _ => run::<T, 0>(&rows, positions, joints, weights, out),
+    }
+    Ok(())
+}
+
+/// The skinning loop over checked inputs with `K` influences per vertex (`K = 0`: the
+/// count `joints.len() / (positions.len() / 3)`, a loop of variable length).
+fn run<T: Real, const K: usize>(
+    rows: &[[T; 12]],
+    positions: &[T],
+    joints: &[u32],
+    weights: &[T],
+    out: &mut [T],
+) {
+    let n = positions.len() / 3;
+    let k = if K == 0 { joints.len() / n.max(1) } else { K };
+    // one vertex: each influence's matrix applied to (x, y, z, 1), weighted and summed
+    // (three accumulators, kept in registers; the same sum as blending the matrices first)
+    let skin = |((o, p), (js, ws)): Vertex<'_, T>| {
+        let (x, y, z) = (p[0], p[1], p[2]);
+        let (mut ox, mut oy, mut oz) = (T::zero(), T::zero(), T::zero());
+        let kk = if K == 0 { js.len() } else { K };
+        for c in 0..kk {
+            let (r, w) = (&rows[js[c] as usize], ws[c]);
+            ox += w * (r[0] * x + r[1] * y + r[2] * z + r[3]);
+            oy += w * (r[4] * x + r[5] * y + r[6] * z + r[7]);
+            oz += w * (r[8] * x + r[9] * y + r[10] * z + r[11]);
         }
-        o[0] = acc[0] * x + acc[1] * y + acc[2] * z + acc[3];
-        o[1] = acc[4] * x + acc[5] * y + acc[6] * z + acc[7];
-        o[2] = acc[8] * x + acc[9] * y + acc[10] * z + acc[11];
+        o[0] = ox;
+        o[1] = oy;
+        o[2] = oz;
     };
     if n < crate::batch::PARALLEL_THRESHOLD {
-        out.chunks_exact_mut(3).enumerate().for_each(skin);
+        out.chunks_exact_mut(3)
+            .zip(positions.chunks_exact(3))
+            .zip(joints.chunks_exact(k).zip(weights.chunks_exact(k)))
+            .for_each(skin);
     } else {
         out.par_chunks_exact_mut(3)
-            .enumerate()
+            .zip(positions.par_chunks_exact(3))
+            .zip(joints.par_chunks_exact(k).zip(weights.par_chunks_exact(k)))
             .with_min_len(4096)
             .for_each(skin);
     }
-    Ok(())
 }
 
 #[cfg(test)]
