@@ -188,6 +188,43 @@ def _run_demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_view(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "view",
+        help="open a .gltf, .glb or .bvh file in the browser viewer",
+        description="Serve FILE in the live viewer until interrupted (Ctrl-C): its meshes "
+        "(or a capture's skeleton) playing its animations, with play/pause, a time slider "
+        "and a clip selector, in Unity's frame. Needs viser: pip install 'armillary[demo]'.",
+    )
+    p.add_argument("file", help="the .gltf, .glb or .bvh file")
+    p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1)")
+    p.add_argument("--port", type=int, default=8080, help="port (default 8080)")
+    p.set_defaults(func=_run_view)
+
+
+def _run_view(args: argparse.Namespace) -> int:
+    try:
+        import viser  # noqa: F401
+    except ImportError:
+        print(
+            "armillary view: the viewer needs viser; install it with "
+            "pip install 'armillary[demo]' (or pip install viser)",
+            file=sys.stderr,
+        )
+        return 2
+    from armillary.viewer.file_view import serve
+
+    app = serve(args.file, host=args.host, port=args.port)
+    print(f"armillary view: open {app.url} in a browser (Ctrl-C to stop)", flush=True)
+    try:
+        app.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        app.stop()
+    return 0
+
+
 def _add_plot(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "plot",
@@ -244,6 +281,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     _add_demo(sub)
     _add_convert(sub)
+    _add_view(sub)
     _add_plot(sub)
     _add_tour(sub)
     return parser

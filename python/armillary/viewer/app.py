@@ -44,6 +44,10 @@ class DemoApp:
         Animation rate of the background thread (frames per second, for every tab).
     start : bool, default True
         Start the animation thread now.
+    view_factory : callable, optional
+        ``view_factory(client)`` makes a tab's view (anything with ``tick(dt)``); the
+        default is :class:`ClientView`, the demo (``armillary view`` passes its
+        :class:`~armillary.viewer.file_view.FileView`).
 
     Attributes
     ----------
@@ -53,7 +57,12 @@ class DemoApp:
     """
 
     def __init__(
-        self, host: str = "127.0.0.1", port: int = 8080, fps: float = 30.0, start: bool = True
+        self,
+        host: str = "127.0.0.1",
+        port: int = 8080,
+        fps: float = 30.0,
+        start: bool = True,
+        view_factory: Any = None,
     ) -> None:
         if port == 0:
             port = _free_port(host)
@@ -65,7 +74,8 @@ class DemoApp:
             "ignore", message=r"Queued a \w+ on a closed connection", category=UserWarning
         )
         self.fps = float(fps)
-        self.views: dict[int, ClientView] = {}
+        self.views: dict[int, Any] = {}
+        factory = ClientView if view_factory is None else view_factory
         self._views_lock = threading.Lock()
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -74,7 +84,7 @@ class DemoApp:
 
         @self.server.on_client_connect
         def _(client: Any) -> None:
-            view = ClientView(client)
+            view = factory(client)
             with self._views_lock:
                 self.views[client.client_id] = view
 

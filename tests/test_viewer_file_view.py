@@ -1,0 +1,129 @@
+"""``armillary view FILE`` (armillary.viewer.file_view): what a file becomes for viewing,
+and in a real browser the animated model (its pixels move over time) and the clip
+selector, for a .glb and a .bvh."""
+
+from __future__ import annotations
+
+import io
+import time
+
+import numpy as np
+import pytest
+from test_interop_bvh import six_channel
+
+import armillary as am
+from armillary.interop import Channel, Clip, FormatError, gltf
+from armillary.viewer.screenshots import dismiss_notices
+from demo_pages import field, poll, read, shot
+
+pytest.importorskip("viser")
+from armillary.viewer import file_view  # noqa: E402
+
+
+def lecture_glb(tmp_path):
+    """A cube with an orbiting sphere and two clips: a run along +X and a spin."""
+    scene = am.Scene("Two clips")
+    cube = scene.create("Cube", primitive="cube", local_position=(0, 0.5, 0))
+    sphere = scene.create("Sphere", parent=cube, primitive="sphere", local_position=(1.5, 0, 0))
+    t = [0.0, 1.0, 2.0]
+    run = Clip(
+        "Run",
+        [
+            Channel(cube, "translation", t, [[-2, 0.5, 0], [0, 1.5, 0], [2, 0.5, 0]]),
+            Channel(sphere, "translation", t, [[1.5, 0, 0], [0, 1.5, 0], [-1.5, 0, 0]]),
+        ],
+    )
+    qs = [am.Quaternion.euler(0, a, 0) for a in (0, 120, 240, 359)]
+    spin = Clip("Spin", [Channel(cube, "rotation", [0.0, 1.0, 2.0, 3.0], qs)])
+    path = tmp_path / "two_clips.glb"
+    gltf.write(path, scene, [run, spin])
+    return path
+
+
+def test_load_reads_meshes_bones_and_clips(tmp_path):
+    g = file_view.load(lecture_glb(tmp_path))
+    assert [c.name for c in g.clips] == ["Run", "Spin"]
+    assert len(g.static) == 2 and not g.skinned  # Cube, Sphere
+    b_path = tmp_path / "six.bvh"
+    b_path.write_text(six_channel())
+    b = file_view.load(b_path)
+    assert len(b.clips) == 1 and len(b.static) == 5  # one bone mesh per joint
+    # the extent holds the rest pose: every joint is inside it
+    world = b.scene.world_matrices()
+    lo, hi = b.extent.min(axis=0), b.extent.max(axis=0)
+    for o in b.scene:
+        p = world[o.transform.index][:3, 3]
+        assert np.all(p >= lo - 1e-9) and np.all(p <= hi + 1e-9)
+    # posing goes through the shared, locked scene
+    w0, _ = b.pose_at(0, 0.0)
+    w1, _ = b.pose_at(0, 0.1)
+    assert not np.allclose(w0, w1)
+    with pytest.raises(FormatError, match="opens .gltf, .glb and .bvh"):
+        file_view.load(tmp_path / "x.obj")
+
+
+def _view_pixels(page) -> np.ndarray:
+    from PIL import Image
+
+    a = np.asarray(Image.open(io.BytesIO(page.screenshot())).convert("RGB"), dtype=np.int32)
+    return a[:, : int(a.shape[1] * 0.6)]
+
+
+def _moving(page, what: str) -> int:
+    """Pixels of the 3D view that change over 0.6 s of playing (a few frames)."""
+    a = _view_pixels(page)
+    time.sleep(0.6)
+    b = _view_pixels(page)
+    changed = int((np.abs(a - b).max(axis=2) > 30).sum())
+    shot(page, f"view_{what}")
+    return changed
+
+
+def _open(browser, app):
+    ctx = browser.new_context(viewport={"width": 1280, "height": 800})
+    page = ctx.new_page()
+    page.set_default_timeout(30_000)
+    page.goto(app.url)
+    poll(lambda: app.views, 60)
+    poll(lambda: read(page, "Shown") != "", 30)
+    dismiss_notices(page)
+    return ctx, page, app.view()
+
+
+@pytest.mark.parametrize("kind", ["glb", "bvh", "skinned"])
+def test_view_plays_the_file_and_the_clip_selector_works(browser, tmp_path, kind):
+    if kind == "glb":
+        path = lecture_glb(tmp_path)
+    elif kind == "skinned":  # a skinned mesh, deformed every frame by the core's kernel
+        from test_interop_gltf_skins import RIGGED, real_file
+
+        path = real_file(RIGGED[1])  # RiggedSimple.gltf
+    else:
+        path = tmp_path / "six.bvh"
+        path.write_text(six_channel(frames=60))
+    app = file_view.serve(path, port=0)
+    try:
+        ctx, page, view = _open(browser, app)
+        try:
+            assert view.playing and view.clip == 0
+            t0 = view.t
+            poll(lambda: view.t != t0, 10)  # the clock runs
+            assert poll(lambda: _moving(page, kind) > 200, 60)  # the model moves on screen
+            # pause: the picture holds still
+            page.get_by_text("Playing", exact=True).click(no_wait_after=True)
+            poll(lambda: not view.playing, 10)
+            time.sleep(0.5)
+            assert _moving(page, f"{kind}_paused") < 50
+            # scrub: the time slider's value poses the model
+            view.g_time.value = 0.5 * view.duration
+            poll(lambda: abs(view.t - 0.5 * view.duration) < 1e-2, 10)
+            if kind == "glb":
+                field(page, "Clip").click(no_wait_after=True)
+                page.get_by_role("option", name="Spin", exact=True).click(no_wait_after=True)
+                poll(lambda: view.clip == 1, 10)
+                poll(lambda: read(page, "Shown").startswith("Spin at"), 10)
+                assert view.duration == pytest.approx(3.0)
+        finally:
+            ctx.close()
+    finally:
+        app.stop()
