@@ -121,12 +121,12 @@ def load(path: str | os.PathLike[str]) -> Loaded:
     # every clip (a capture may walk across the room)
     pts = [np.zeros((1, 3))]
     poses: list[tuple[Clip | None, float]] = [(None, 0.0)]
-    for c in clips:
-        end = max(float(ch.times[-1]) for ch in c.channels)
-        poses += [(c, t) for t in np.linspace(0.0, end, 9)]
+    for clip in clips:
+        end = max(float(ch.times[-1]) for ch in clip.channels)
+        poses += [(clip, float(t)) for t in np.linspace(0.0, end, 9)]
     for c, t in poses:
         if c is not None:
-            c.apply(float(t))
+            c.apply(t)
         world = scene.world_matrices()
         for go, mesh in static:
             w = world[go.transform.index]
