@@ -121,7 +121,7 @@ def test_unknown_output_suffix_lists_the_supported_ones(tmp_path):
     src = tmp_path / "in.csv"
     src.write_text("1,2,3\n")
     with pytest.raises(
-        cv.ConvertError, match=r"unknown output format '\.xlsx'.*\.csv, .*\.parquet"
+        cv.ConvertError, match=r"cannot write '\.xlsx' files; use one of .*\.parquet"
     ):
         cs.convert_file(src, tmp_path / "out.xlsx", OPTIONS)
 

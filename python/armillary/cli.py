@@ -24,6 +24,8 @@ examples:
   armillary convert axis-angle 0 1 0 90
   armillary convert rotvec 0 1.5707963 0 --json
   armillary convert matrix 0 0 1  0 1 0  -1 0 0    a 3x3 rotation, by rows
+  armillary convert matrix 2 0 0 5  0 2 0 1  0 0 2 0  0 0 0 1
+                                                   a 4x4 TRS: position, rotation, scale
   armillary convert quat --file rows.csv --output out.csv
 sequences: unity (default; angles x, y, z as in Unity) or three letters of xyz,
 UPPERCASE intrinsic, lowercase extrinsic (XYZ ... ZYZ, xyz ... zyz); angles in the order
@@ -111,7 +113,9 @@ def _run_convert_file(
     progress = cli_stream.Progress(None, force=False)
     progress.on = progress.on and not args.quiet
     if args.workers is None and args.scheduler is None:
-        cli_stream.convert_file(args.file, args.output, options, as_json=as_json, progress=progress)
+        cli_stream.convert_file(
+            args.file, args.output, options, as_json=as_json, progress=progress, digits=args.digits
+        )
         return 0
     try:
         from distributed import Client, LocalCluster
@@ -122,7 +126,13 @@ def _run_convert_file(
     if args.scheduler is not None:
         with Client(args.scheduler) as client:
             cli_stream.convert_file(
-                args.file, args.output, options, as_json=as_json, progress=progress, client=client
+                args.file,
+                args.output,
+                options,
+                as_json=as_json,
+                progress=progress,
+                client=client,
+                digits=args.digits,
             )
         return 0
     if args.workers < 1:
@@ -134,7 +144,13 @@ def _run_convert_file(
         Client(cluster) as client,
     ):
         cli_stream.convert_file(
-            args.file, args.output, options, as_json=as_json, progress=progress, client=client
+            args.file,
+            args.output,
+            options,
+            as_json=as_json,
+            progress=progress,
+            client=client,
+            digits=args.digits,
         )
     return 0
 
@@ -162,6 +178,21 @@ def _run_convert(args: argparse.Namespace) -> int:
     vals = cv.parse_numbers(args.values, what=args.kind)
     q = cv.to_quat(args.kind, vals, seq=args.seq, order=args.order, degrees=degrees)
     rep = cv.representations(q, seq=out_seq, degrees=degrees, outputs=outputs)
+    if args.kind == "quat" and len(vals) == 4:
+        norm = cv.quat_input_norm(vals)
+        if abs(norm - 1.0) > 1e-12:
+            rep["input"] = {
+                "norm": norm,
+                "normalised": True,
+                "note": f"the quaternion's norm was {cv.fmt(norm, args.digits)}; "
+                "it was normalised to a unit quaternion",
+            }
+    if args.kind == "matrix":
+        parts = cv.matrix_parts(vals)
+        if parts is not None:
+            rep["decomposition"] = cv.clean_zeros(
+                {k: parts[k] for k in ("position", "scale", "shear")}
+            )
     if args.json:
         print(json.dumps(rep))
     else:
@@ -195,6 +226,43 @@ def _run_demo(args: argparse.Namespace) -> int:
 
     app = DemoApp(host=args.host, port=args.port)
     print(f"armillary demo: open {app.url} in a browser (Ctrl-C to stop)", flush=True)
+    try:
+        app.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        app.stop()
+    return 0
+
+
+def _add_view(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "view",
+        help="open a .gltf, .glb or .bvh file in the browser viewer",
+        description="Serve FILE in the live viewer until interrupted (Ctrl-C): its meshes "
+        "(or a capture's skeleton) playing its animations, with play/pause, a time slider "
+        "and a clip selector, in Unity's frame. Needs viser: pip install 'armillary[demo]'.",
+    )
+    p.add_argument("file", help="the .gltf, .glb or .bvh file")
+    p.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1)")
+    p.add_argument("--port", type=int, default=8080, help="port (default 8080)")
+    p.set_defaults(func=_run_view)
+
+
+def _run_view(args: argparse.Namespace) -> int:
+    try:
+        import viser  # noqa: F401
+    except ImportError:
+        print(
+            "armillary view: the viewer needs viser; install it with "
+            "pip install 'armillary[demo]' (or pip install viser)",
+            file=sys.stderr,
+        )
+        return 2
+    from armillary.viewer.file_view import serve
+
+    app = serve(args.file, host=args.host, port=args.port)
+    print(f"armillary view: open {app.url} in a browser (Ctrl-C to stop)", flush=True)
     try:
         app.serve_forever()
     except KeyboardInterrupt:
@@ -260,6 +328,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     _add_demo(sub)
     _add_convert(sub)
+    _add_view(sub)
     _add_plot(sub)
     _add_tour(sub)
     return parser

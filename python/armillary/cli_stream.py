@@ -41,8 +41,8 @@ __all__ = [
 CHUNK_ROWS = 1 << 16
 """Rows converted at a time (a few MiB per chunk)."""
 
-OUTPUT_SUFFIXES = (".csv", ".txt", ".npy", ".parquet", ".json")
-"""The output files :func:`open_sink` writes, by suffix."""
+OUTPUT_SUFFIXES = cv.OUTPUT_SUFFIXES
+"""The output files :func:`open_sink` writes, by suffix (``armillary.cli_convert``'s list)."""
 
 Chunk = tuple[npt.NDArray[np.float64], list[int]]
 """Rows ``(m, k)`` and the 1-based line (CSV) or row (NPY) number of each."""
@@ -315,10 +315,14 @@ class _ArrowSink:
 
 
 class _TextSink:
-    """JSON (a list of objects) or, without pyarrow, CSV text, chunk by chunk."""
+    """JSON (a list of objects) or CSV text (numbers rounded to ``digits`` decimals when
+    given: printed output), chunk by chunk."""
 
-    def __init__(self, f: IO[str], cols: Sequence[str], as_json: bool, own: bool) -> None:
+    def __init__(
+        self, f: IO[str], cols: Sequence[str], as_json: bool, own: bool, digits: int | None = None
+    ) -> None:
         self.f, self.cols, self.json, self.own, self.first = f, list(cols), as_json, own, True
+        self.digits = digits
         if as_json:
             f.write("[")
         else:
@@ -331,6 +335,9 @@ class _TextSink:
                     ("" if self.first else ",") + json.dumps(dict(zip(self.cols, map(float, r))))
                 )
                 self.first = False
+        elif self.digits is not None:
+            d = self.digits
+            self.f.write("".join(",".join(cv._short(x, d) for x in r) + "\n" for r in rows))
         else:
             self.f.write("".join(",".join(repr(float(x)) for x in r) + "\n" for r in rows))
 
@@ -342,9 +349,13 @@ class _TextSink:
             self.f.close()
 
 
-def open_sink(dest: str | Path | None, cols: Sequence[str], as_json: bool = False) -> Any:
+def open_sink(
+    dest: str | Path | None, cols: Sequence[str], as_json: bool = False, digits: int | None = None
+) -> Any:
     """A writer of converted rows to ``dest`` (by suffix: ``.npy``, ``.csv``/``.txt``,
-    ``.parquet``, ``.json``), or CSV (JSON with ``as_json``) on standard output for None.
+    ``.parquet``, ``.json``), or, for None, to standard output: CSV with the numbers rounded
+    to ``digits`` decimals (exact when None), or JSON with ``as_json``. Files hold the exact
+    values; no sink writes a negative zero.
 
     Raises
     ------
@@ -358,16 +369,12 @@ def open_sink(dest: str | Path | None, cols: Sequence[str], as_json: bool = Fals
     except ImportError:
         arrow = False
     if dest is None:
-        if as_json or not arrow:
-            return _TextSink(sys.stdout, cols, as_json, own=False)
+        if as_json or digits is not None or not arrow:
+            return _TextSink(sys.stdout, cols, as_json, own=False, digits=digits)
         return _ArrowSink(sys.stdout.buffer, cols, parquet=False)
+    cv.check_output(dest)
     path = Path(dest)
     suffix = path.suffix.lower()
-    if suffix not in OUTPUT_SUFFIXES:
-        raise cv.ConvertError(
-            f"{dest}: unknown output format {suffix or '(no suffix)'!r}: use one of "
-            + ", ".join(OUTPUT_SUFFIXES)
-        )
     if suffix == ".npy":
         return _NpySink(path, cols)
     if suffix == ".parquet":
@@ -446,6 +453,7 @@ def convert_file(
     progress: Progress | None = None,
     client: Any = None,
     in_flight: int | None = None,
+    digits: int | None = None,
 ) -> int:
     """Convert every row of ``src`` into ``dest``, a chunk at a time; the number of rows.
 
@@ -456,6 +464,8 @@ def convert_file(
     options : dict
         :func:`armillary.cli_convert.convert_rows`'s keywords (``kind``, ``seq``,
         ``out_seq``, ``order``, ``degrees``, ``outputs``).
+    digits : int, optional
+        Decimals of CSV printed to standard output (files are exact).
     client : dask.distributed.Client, optional
         Convert the chunks on its workers, at most ``in_flight`` (default twice the
         workers' threads) at a time, written in order.
@@ -465,6 +475,7 @@ def convert_file(
     ConvertError
         Naming the file and the line (or row) of the first row that fails.
     """
+    cv.check_output(dest)  # before any work
     source = open_source(src, options["kind"])
     cols = cv._columns(
         options.get("outputs", cv.OUTPUTS), options.get("out_seq") or options.get("seq", "unity")
@@ -478,12 +489,12 @@ def convert_file(
     try:
         for _, res in _results(source.chunks(chunk_rows), options, client, in_flight):
             if sink is None:  # opened once the first chunk converted: no output on an early error
-                sink = open_sink(dest, cols, as_json)
-            sink.write(res)
+                sink = open_sink(dest, cols, as_json, digits)
+            sink.write(res + 0.0)  # IEEE 754: -0.0 + 0.0 = +0.0, every other value unchanged
             progress(len(res))
             done += len(res)
         if sink is None:
-            sink = open_sink(dest, cols, as_json)
+            sink = open_sink(dest, cols, as_json, digits)
         ok = True
     except cv.ConvertError as e:
         text = str(e)

@@ -19,6 +19,7 @@ mod matrix4x4;
 mod quaternion;
 mod raw_slots;
 mod scene;
+mod skinning;
 mod value;
 mod value_alloc;
 mod vector3;
@@ -37,6 +38,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     batch::register(m)?;
     scene::register(m)?;
     interop::register(m)?;
+    skinning::register(m)?;
     m.add_function(wrap_pyfunction!(value::_freeze_value_class, m)?)?;
     Ok(())
 }

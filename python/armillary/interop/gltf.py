@@ -3,15 +3,21 @@
 Export writes a :class:`~armillary.Scene`'s hierarchy as TRS nodes, each primitive as a
 mesh (Unity's default meshes, :mod:`armillary.primitives`) with a plain-colour PBR
 material, and :class:`~armillary.interop.Clip` s as animations (STEP, LINEAR,
-CUBICSPLINE). Import reads the node hierarchy of one glTF scene (TRS or ``matrix`` nodes)
-and every translation/rotation/scale animation channel; morph-target ``weights`` channels
-and meshes' geometry are not read.
+CUBICSPLINE). Import reads the node hierarchy of one glTF scene (TRS or ``matrix`` nodes),
+every translation/rotation/scale animation channel, the triangle primitives of the meshes
+the nodes instantiate (positions, normals, indices, ``JOINTS_0``/``WEIGHTS_0``:
+:class:`GltfMesh`) and the skins (joints, inverse bind matrices, skeleton root:
+:class:`GltfSkin`; skinning by :mod:`armillary.interop.skin`); morph-target ``weights``
+channels, materials and textures are not read.
 
 Frames. armillary's numbers are in Unity's left-handed frame, glTF's in a right-handed one
-(glTF 2.0 specification §3.4 "Coordinate System and Units"). The conversion is the z
-mirror (``profiles.frame_change("unity", "gltf")``): points (x, y, z) ↔ (x, y, −z),
-quaternions (x, y, z, w) ↔ (−x, −y, z, w); triangle winding is reversed so that front
-faces stay front faces (see docs/conventions-engines.md).
+(glTF 2.0 specification §3.4 "Coordinate System and Units": +Y up, the asset's front faces
++Z, −X right). The conversion is the x mirror (:data:`armillary.profiles.GLTF_MIRROR`,
+``profiles.frame_change("unity", "gltf")``), as Unity's own glTF packages convert (glTFast
+4.x, UnityGLTF): points (x, y, z) ↔ (−x, y, z), quaternions (x, y, z, w) ↔ (x, −y, −z, w),
+matrices ``S M S`` with ``S = diag(−1, 1, 1)``; triangle winding is reversed so that front
+faces stay front faces. ``frame="gltf_z"`` selects the z mirror of older glTFast versions
+and UniGLTF/UniVRM instead (docs/conventions-engines.md).
 
 Sampling follows the glTF specification §3.11 "Animations" and Appendix C "Spline
 Interpolation": LINEAR rotations slerp, CUBICSPLINE is a Hermite spline whose tangents are
@@ -32,6 +38,7 @@ import math
 import os
 import struct
 import urllib.parse
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -43,7 +50,7 @@ from armillary._core import Matrix4x4
 from armillary.interop.animation import Channel, Clip, FormatError
 from armillary.scene import GameObject, Scene
 
-__all__ = ["GltfAsset", "read", "read_bytes", "write", "to_bytes"]
+__all__ = ["GltfAsset", "GltfMesh", "GltfSkin", "read", "read_bytes", "write", "to_bytes"]
 
 #: Largest total of decoded buffer bytes and of any accessor (bytes) accepted on import.
 MAX_BYTES = 1 << 30
@@ -57,6 +64,7 @@ _TYPES = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "M
 _NORMALISE = {5120: 127.0, 5121: 255.0, 5122: 32767.0, 5123: 65535.0}
 _INTERP_OUT = {"step": "STEP", "linear": "LINEAR", "cubic": "CUBICSPLINE"}
 _INTERP_IN = {v: k for k, v in _INTERP_OUT.items()}
+_MESH_COLOUR = (0.9, 0.72, 0.35, 1.0)  # extra meshes (bones): a warm bone colour
 _COLOURS = {
     "plane": [0.55, 0.55, 0.55, 1.0],
     "cube": [0.85, 0.25, 0.2, 1.0],
@@ -65,8 +73,11 @@ _COLOURS = {
 }
 
 
-def _to_gltf() -> Any:
-    return profiles.frame_change("unity", "gltf")
+def _to_gltf(frame: str) -> Any:
+    """Unity → the file's frame (``"gltf"``: the x mirror, ``"gltf_z"``: the z mirror)."""
+    if not isinstance(frame, str):
+        raise ValueError(f"frame must be a profile name such as 'gltf', got {frame!r}")
+    return profiles.frame_change("unity", frame)
 
 
 # ====================================================================== export
@@ -119,9 +130,8 @@ class _Blob:
         return out + b"\0" * ((-len(out)) % 4)
 
 
-def _mesh(blob: _Blob, kind: str, material: int) -> dict[str, Any]:
-    m = primitives.mesh(kind)
-    f = _to_gltf()
+def _mesh(blob: _Blob, m: primitives.Mesh, material: int, f: Any) -> dict[str, Any]:
+    """One glTF mesh of ``m`` (Unity's frame and winding) converted by ``f``."""
     pos = f.points(m.vertices)
     nrm = f.directions(m.normals)
     # the mirror reverses orientation: swap two vertices of each triangle to keep fronts
@@ -159,8 +169,41 @@ def _channel_arrays(
     return t, c.sample(t), "linear", None, None
 
 
-def _build(scene: Scene, clips: list[Clip], bake_fps: float) -> tuple[dict[str, Any], _Blob]:
-    f = _to_gltf()
+def _extra_meshes(scene: Scene, meshes: Any) -> dict[int, primitives.Mesh]:
+    """``meshes`` ({GameObject: Mesh}) keyed by transform index, checked."""
+    out: dict[int, primitives.Mesh] = {}
+    if meshes is None:
+        return out
+    if not hasattr(meshes, "items"):
+        raise ValueError(f"meshes must be a mapping of GameObject to Mesh, got {meshes!r}")
+    for go, m in meshes.items():
+        if not isinstance(go, GameObject) or go.scene is not scene:
+            raise ValueError(f"meshes: {go!r} is not an object of the exported scene")
+        if not isinstance(m, primitives.Mesh):
+            raise ValueError(f"meshes[{go.name!r}] must be an armillary.primitives.Mesh")
+        if go.primitive:
+            raise ValueError(f"meshes[{go.name!r}]: the object already draws a {go.primitive}")
+        v, tri = np.asarray(m.vertices), np.asarray(m.triangles)
+        if v.ndim != 2 or v.shape[1] != 3 or len(v) == 0 or not np.isfinite(v).all():
+            raise ValueError(f"meshes[{go.name!r}].vertices must be finite, shape (n, 3)")
+        if np.asarray(m.normals).shape != v.shape:
+            raise ValueError(f"meshes[{go.name!r}].normals must have the vertices' shape")
+        if tri.ndim != 2 or tri.shape[1] != 3 or tri.min() < 0 or tri.max() >= len(v):
+            raise ValueError(f"meshes[{go.name!r}].triangles must index the vertices")
+        out[go.transform.index] = m
+    return out
+
+
+def _build(
+    scene: Scene,
+    clips: list[Clip],
+    bake_fps: float,
+    frame: str = "gltf",
+    extra_meshes: Any = None,
+) -> tuple[dict[str, Any], _Blob]:
+    f = _to_gltf(frame)
+    extra = _extra_meshes(scene, extra_meshes)
+    materials_by_name: dict[str, int] = {}
     doc: dict[str, Any] = {"asset": {"version": "2.0", "generator": "armillary"}}
     blob = _Blob(doc)
     nodes: list[dict[str, Any]] = []
@@ -194,10 +237,25 @@ def _build(scene: Scene, clips: list[Clip], bake_fps: float) -> tuple[dict[str, 
                         },
                     }
                 )
-                mesh_list.append(_mesh(blob, go.primitive, len(materials) - 1))
+                mesh_list.append(_mesh(blob, primitives.mesh(go.primitive), len(materials) - 1, f))
                 meshes[go.primitive] = len(mesh_list) - 1
             node["mesh"] = meshes[go.primitive]
             node["extras"] = {"armillary": {"primitive": go.primitive}}
+        elif t.index in extra:
+            if "mesh" not in materials_by_name:
+                materials.append(
+                    {
+                        "name": "Mesh",
+                        "pbrMetallicRoughness": {
+                            "baseColorFactor": list(_MESH_COLOUR),
+                            "metallicFactor": 0.0,
+                            "roughnessFactor": 0.7,
+                        },
+                    }
+                )
+                materials_by_name["mesh"] = len(materials) - 1
+            mesh_list.append(_mesh(blob, extra[t.index], materials_by_name["mesh"], f))
+            node["mesh"] = len(mesh_list) - 1
         nodes.append(node)
         k = len(nodes) - 1
         index[t.index] = k
@@ -257,10 +315,14 @@ def to_bytes(
     *,
     binary: bool = True,
     bake_fps: float = 60.0,
+    frame: str = "gltf",
+    meshes: Mapping[GameObject, primitives.Mesh] | None = None,
 ) -> bytes:
     """The scene (and clips) as a ``.glb`` (``binary=True``) or as a ``.gltf`` JSON with
-    the buffer embedded as a base64 data URI."""
-    doc, blob = _build(scene, [clips] if isinstance(clips, Clip) else list(clips), bake_fps)
+    the buffer embedded as a base64 data URI (``frame`` and ``meshes`` as for
+    :func:`write`)."""
+    clip_list = [clips] if isinstance(clips, Clip) else list(clips)
+    doc, blob = _build(scene, clip_list, bake_fps, frame, meshes)
     data = blob.data()
     if data:
         doc["buffers"] = [{"byteLength": len(data)}]
@@ -284,6 +346,8 @@ def write(
     *,
     embed: bool = False,
     bake_fps: float = 60.0,
+    frame: str = "gltf",
+    meshes: Mapping[GameObject, primitives.Mesh] | None = None,
 ) -> None:
     """Write ``scene`` and ``clips`` to ``path``.
 
@@ -293,20 +357,35 @@ def write(
         ``*.glb`` (binary container) or ``*.gltf`` (JSON; the buffer goes to
         ``<stem>.bin`` beside it unless ``embed=True``, then a base64 data URI).
     scene : Scene
-        Objects in Unity's frame; converted to glTF's by the z mirror.
+        Objects in Unity's frame; converted to glTF's by the x mirror (``frame``).
     clips : sequence of Clip
         Animations. Cubic rotation channels without tangents (squad) are baked to LINEAR
         at ``bake_fps``; cubic position/scale channels export their tangents
         (CUBICSPLINE).
+    embed : bool
+        For ``.gltf``: put the buffer in the JSON as a data URI instead of a ``.bin``.
+    bake_fps : float
+        Sampling rate of baked squad rotation channels, keys per second.
+    frame : str
+        The profile of the file's numbers: ``"gltf"`` (the default, the x mirror of
+        Unity's frame, as glTFast 4.x and UnityGLTF) or ``"gltf_z"`` (the z mirror of older
+        glTFast and UniGLTF/UniVRM); see :mod:`armillary.profiles`.
+    meshes : mapping of GameObject to primitives.Mesh, optional
+        Geometry to draw at objects without a primitive (object space, Unity's frame and
+        winding), e.g. :func:`armillary.interop.bvh2gltf.bone_meshes`; one plain-colour
+        material is shared by all of them.
     """
     path = os.fspath(path)
     if path.lower().endswith(".glb"):
-        data = to_bytes(scene, clips, binary=True, bake_fps=bake_fps)
+        data = to_bytes(scene, clips, binary=True, bake_fps=bake_fps, frame=frame, meshes=meshes)
     elif path.lower().endswith(".gltf"):
         if embed:
-            data = to_bytes(scene, clips, binary=False, bake_fps=bake_fps)
+            data = to_bytes(
+                scene, clips, binary=False, bake_fps=bake_fps, frame=frame, meshes=meshes
+            )
         else:
-            doc, blob = _build(scene, [clips] if isinstance(clips, Clip) else list(clips), bake_fps)
+            clip_list = [clips] if isinstance(clips, Clip) else list(clips)
+            doc, blob = _build(scene, clip_list, bake_fps, frame, meshes)
             raw = blob.data()
             if raw:
                 bin_name = os.path.splitext(os.path.basename(path))[0] + ".bin"
@@ -321,6 +400,89 @@ def write(
 
 
 # ====================================================================== import
+@dataclass
+class GltfSkin:
+    """A glTF skin (glTF 2.0 §3.7.3), in Unity's frame.
+
+    Attributes
+    ----------
+    name : str
+    joints : list of GameObject
+        The joint objects, in the skin's order (``JOINTS_0`` values index this list).
+    inverse_bind : ndarray, shape (J, 4, 4)
+        The inverse bind matrices (rows), converted like every matrix (``S M S``);
+        identities when the file gives none.
+    skeleton : GameObject or None
+        The ``skeleton`` root node, when given.
+    """
+
+    name: str
+    joints: list[GameObject]
+    inverse_bind: npt.NDArray[np.float64]
+    skeleton: GameObject | None = None
+
+    def joint_matrices(self) -> npt.NDArray[np.float64]:
+        """``world[j] · inverse_bind[j]`` for the joints' current world matrices (J, 4, 4),
+        Unity's frame (glTF 2.0 §3.7.3.1); the core computes both."""
+        from armillary.interop import skin
+
+        if not self.joints:
+            return np.zeros((0, 4, 4))
+        world = self.joints[0].scene.world_matrices()
+        w = np.stack([world[j.transform.index] for j in self.joints])
+        return skin.joint_matrices(w, self.inverse_bind)
+
+
+@dataclass
+class GltfMesh:
+    """One triangle primitive of a glTF mesh, in Unity's frame (positions mirrored like
+    every point, triangle winding reversed: :mod:`armillary.primitives`' convention).
+
+    Attributes
+    ----------
+    name : str
+        ``<mesh name>`` or ``<mesh name>/<primitive index>``.
+    node : GameObject
+        The object whose node instantiates the mesh.
+    vertices : ndarray, shape (N, 3)
+        ``POSITION``, object space.
+    triangles : ndarray of int, shape (M, 3)
+        ``indices`` (or ``0 .. N-1``), Unity winding.
+    normals : ndarray, shape (N, 3), or None
+        ``NORMAL``.
+    joints, weights : ndarray, shape (N, 4), or None
+        ``JOINTS_0`` (int) and ``WEIGHTS_0`` (normalised to sum 1 where they did not;
+        the asset's ``warnings`` say which).
+    skin : GltfSkin or None
+        The node's skin.
+    """
+
+    name: str
+    node: GameObject
+    vertices: npt.NDArray[np.float64]
+    triangles: npt.NDArray[np.int64]
+    normals: npt.NDArray[np.float64] | None = None
+    joints: npt.NDArray[np.int64] | None = None
+    weights: npt.NDArray[np.float64] | None = None
+    skin: GltfSkin | None = None
+
+    def skinned_vertices(self, dtype: Any = np.float64) -> npt.NDArray[Any]:
+        """The vertices deformed by the skin at the joints' current pose, world space
+        (Unity's frame), shape (N, 3); the bind-pose vertices placed by the node's world
+        matrix when the mesh has no skin. glTF 2.0 §3.7.3: a skinned mesh ignores its
+        node's transform. ``dtype`` float32 or float64 (the core's kernel)."""
+        from armillary.interop import skin
+
+        if self.skin is None or self.joints is None or self.weights is None:
+            m = self.node.scene.world_matrices()[self.node.transform.index][None]
+            k = np.zeros((len(self.vertices), 1), dtype=np.uint32)
+            one = np.ones((len(self.vertices), 1))
+            return skin.linear_blend_skinning(m, self.vertices, k, one, dtype=dtype)
+        return skin.linear_blend_skinning(
+            self.skin.joint_matrices(), self.vertices, self.joints, self.weights, dtype=dtype
+        )
+
+
 @dataclass
 class GltfAsset:
     """What :func:`read` returns.
@@ -338,6 +500,12 @@ class GltfAsset:
         The parsed glTF JSON.
     skipped : list of str
         What was not imported (e.g. ``"animations[0].channels[2]: path 'weights'"``).
+    meshes : list of GltfMesh
+        Every triangle primitive of the meshes the imported nodes instantiate.
+    skins : list of GltfSkin
+        ``skins[i]`` is glTF skin ``i`` (None when none of its joints was imported).
+    warnings : list of str
+        What the reader corrected (weights that did not sum to one, normalised).
     """
 
     scene: Scene
@@ -345,6 +513,9 @@ class GltfAsset:
     nodes: list[GameObject | None]
     json: dict[str, Any]
     skipped: list[str] = field(default_factory=list)
+    meshes: list[GltfMesh] = field(default_factory=list)
+    skins: list[GltfSkin | None] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
 
 
 class _Reader:
@@ -513,6 +684,172 @@ class _Reader:
         return out
 
 
+def _read_skins(
+    r: _Reader, doc: dict[str, Any], glb_bin: bytes | None, made: list[Any], f: Any
+) -> list[GltfSkin | None]:
+    out: list[GltfSkin | None] = []
+    accs = doc.get("accessors", [])
+    nodes = doc.get("nodes", [])
+    for si, sk in enumerate(r.get(doc, "skins", "$", list, [])):
+        w = f"skins[{si}]"
+        js = r.get(sk, "joints", w, list)
+        if not js:
+            raise r.err(f"{w}.joints", "must list at least one joint")
+        idx = []
+        for k, j in enumerate(js):
+            if not isinstance(j, int) or isinstance(j, bool) or not 0 <= j < len(nodes):
+                raise r.err(f"{w}.joints[{k}]", f"{j!r} is not a node index")
+            idx.append(j)
+        if len(set(idx)) != len(idx):
+            raise r.err(f"{w}.joints", "lists a node twice")
+        ai = r.index(sk, "inverseBindMatrices", w, accs, None)
+        if ai is None:
+            ibm = np.tile(np.eye(4), (len(idx), 1, 1))
+        else:
+            a = r.accessor(doc, ai, glb_bin)
+            if accs[ai].get("type") != "MAT4":
+                raise r.err(f"{w}.inverseBindMatrices", "must be a MAT4 accessor")
+            if len(a) != len(idx):
+                raise r.err(
+                    f"{w}.inverseBindMatrices",
+                    f"{len(a)} matrices for {len(idx)} joints",
+                )
+            ibm = a.reshape(-1, 4, 4).transpose(0, 2, 1)  # column-major -> rows
+            if np.any(np.abs(ibm[:, 3] - [0, 0, 0, 1]) > 1e-6):
+                raise r.err(f"{w}.inverseBindMatrices", "are not affine (last row 0 0 0 1)")
+            ibm = ibm.copy()
+            ibm[:, 3] = [0, 0, 0, 1]
+        skel = r.index(sk, "skeleton", w, nodes, None)
+        objs = [made[j] for j in idx]
+        if any(o is None for o in objs):
+            out.append(None)  # joints outside the imported scene
+            continue
+        out.append(
+            GltfSkin(
+                r.get(sk, "name", w, str, f"skin{si}"),
+                objs,
+                f.matrices4(ibm),
+                made[skel] if skel is not None else None,
+            )
+        )
+    return out
+
+
+def _read_meshes(
+    r: _Reader,
+    doc: dict[str, Any],
+    glb_bin: bytes | None,
+    made: list[Any],
+    skins: list[GltfSkin | None],
+    f: Any,
+    skipped: list[str],
+    warnings: list[str],
+) -> list[GltfMesh]:
+    from armillary.interop import skin as skin_mod
+
+    out: list[GltfMesh] = []
+    meshes_js = r.get(doc, "meshes", "$", list, [])
+    accs = doc.get("accessors", [])
+    for ni, nd in enumerate(doc.get("nodes", [])):
+        if made[ni] is None or "mesh" not in nd:
+            continue
+        w = f"nodes[{ni}]"
+        mi = r.index(nd, "mesh", w, meshes_js)
+        si = r.index(nd, "skin", w, skins, None)
+        sk = skins[si] if si is not None else None
+        mesh = meshes_js[mi]
+        mw = f"meshes[{mi}]"
+        prims = r.get(mesh, "primitives", mw, list)
+        mname = r.get(mesh, "name", mw, str, f"mesh{mi}")
+        for pi, pr in enumerate(prims):
+            pw = f"{mw}.primitives[{pi}]"
+            mode = r.get(pr, "mode", pw, int, 4)
+            attrs = r.get(pr, "attributes", pw, dict)
+            if mode != 4:
+                skipped.append(f"{pw}: mode {mode} (only triangles, mode 4, are read)")
+                continue
+            if "POSITION" not in attrs:
+                skipped.append(f"{pw}: no POSITION")
+                continue
+
+            def attr(key: str, k: int, attrs: Any = attrs, pw: str = pw) -> Any:
+                ai = r.index(attrs, key, f"{pw}.attributes", accs, None)
+                if ai is None:
+                    return None
+                a = r.accessor(doc, ai, glb_bin)
+                if a.shape[1] != k:
+                    raise r.err(f"{pw}.attributes.{key}", f"must have {k} components")
+                return a
+
+            pos = attr("POSITION", 3)
+            n = len(pos)
+            nrm = attr("NORMAL", 3)
+            if nrm is not None and len(nrm) != n:
+                raise r.err(f"{pw}.attributes.NORMAL", f"{len(nrm)} normals for {n} vertices")
+            ii = r.index(pr, "indices", pw, accs, None)
+            if ii is None:
+                if n % 3:
+                    raise r.err(pw, f"{n} vertices without indices are not whole triangles")
+                tri = np.arange(n).reshape(-1, 3)
+            else:
+                ia = r.accessor(doc, ii, glb_bin)
+                if accs[ii].get("type") != "SCALAR" or accs[ii].get("componentType") not in (
+                    5121,
+                    5123,
+                    5125,
+                ):
+                    raise r.err(f"{pw}.indices", "must be a SCALAR of unsigned integers")
+                if len(ia) % 3:
+                    raise r.err(f"{pw}.indices", f"{len(ia)} indices are not whole triangles")
+                if len(ia) and ia.max() >= n:
+                    raise r.err(f"{pw}.indices", f"index {int(ia.max())} out of range (0..{n - 1})")
+                tri = ia.astype(np.int64).reshape(-1, 3)
+            joints = weights = None
+            if "JOINTS_0" in attrs or "WEIGHTS_0" in attrs:
+                joints, weights = attr("JOINTS_0", 4), attr("WEIGHTS_0", 4)
+                if joints is None or weights is None:
+                    raise r.err(f"{pw}.attributes", "JOINTS_0 and WEIGHTS_0 come together")
+                if len(joints) != n or len(weights) != n:
+                    raise r.err(
+                        f"{pw}.attributes", "JOINTS_0/WEIGHTS_0 counts differ from POSITION"
+                    )
+                if sk is None and si is None:
+                    skipped.append(f"{pw}: JOINTS_0/WEIGHTS_0 on a node without a skin")
+                    joints = weights = None
+                else:
+                    nj = len(sk.joints) if sk is not None else len(doc["skins"][si]["joints"])
+                    used = joints[weights > 0]
+                    if used.size and used.max() >= nj:
+                        raise r.err(
+                            f"{pw}.attributes.JOINTS_0",
+                            f"joint {int(used.max())} out of range (skin has {nj} joints)",
+                        )
+                    try:
+                        weights, fixed = skin_mod.normalise_weights(weights)
+                    except ValueError as e:
+                        raise r.err(f"{pw}.attributes.WEIGHTS_0", str(e)) from None
+                    if fixed.size:
+                        warnings.append(
+                            f"{pw}.attributes.WEIGHTS_0: {fixed.size} vertices' weights did "
+                            f"not sum to 1 (first: vertex {int(fixed[0])}); normalised"
+                        )
+                    # a joint with zero weight may hold any index: point it at joint 0
+                    joints = np.where(weights > 0, joints, 0).astype(np.int64)
+            out.append(
+                GltfMesh(
+                    mname if len(prims) == 1 else f"{mname}/{pi}",
+                    made[ni],
+                    f.points(pos),
+                    tri[:, [0, 2, 1]],  # the mirror reverses orientation
+                    f.directions(nrm) if nrm is not None else None,
+                    joints,
+                    weights,
+                    sk,
+                )
+            )
+    return out
+
+
 def _parse_glb(name: str, data: bytes) -> tuple[Any, bytes | None]:
     if len(data) < 20:
         raise FormatError(f"{name}: GLB: shorter than its 12-byte header and a chunk header")
@@ -547,9 +884,13 @@ def _parse_json(name: str, raw: bytes) -> Any:
         raise FormatError(f"{name}: not valid JSON: {e}") from None
 
 
-def read_bytes(data: bytes, name: str = "<bytes>", folder: str | None = None) -> GltfAsset:
+def read_bytes(
+    data: bytes, name: str = "<bytes>", folder: str | None = None, *, frame: str = "gltf"
+) -> GltfAsset:
     """Import glTF from bytes (GLB or JSON). External buffers are read from ``folder``
-    (and only from inside it); ``None`` allows data URIs and the GLB chunk only."""
+    (and only from inside it); ``None`` allows data URIs and the GLB chunk only.
+    ``frame`` is the profile of the file's numbers (:func:`read`)."""
+    f = _to_gltf(frame).inverse()
     if data[:4] == b"glTF":
         doc, glb_bin = _parse_glb(name, data)
     else:
@@ -561,7 +902,7 @@ def read_bytes(data: bytes, name: str = "<bytes>", folder: str | None = None) ->
     version = r.get(asset, "version", "asset", str)
     if not version.startswith("2."):
         raise r.err("asset.version", f"{version!r} is not glTF 2.x")
-    for key in ("nodes", "scenes", "accessors", "bufferViews", "buffers", "animations"):
+    for key in ("nodes", "scenes", "accessors", "bufferViews", "buffers", "animations", "meshes"):
         r.get(doc, key, "$", list, [])
     nodes_js = doc.get("nodes", [])
     n = len(nodes_js)
@@ -613,7 +954,6 @@ def read_bytes(data: bytes, name: str = "<bytes>", folder: str | None = None) ->
         roots = [i for i in range(n) if parent[i] == -1]
         scene_name = "Scene"
     # ---- build the scene (Unity frame)
-    f = profiles.frame_change("gltf", "unity")
     scene = Scene(scene_name)
     made: list[GameObject | None] = [None] * n
 
@@ -664,8 +1004,14 @@ def read_bytes(data: bytes, name: str = "<bytes>", folder: str | None = None) ->
         made[i] = build(i, par)
         todo.extend((c, made[i]) for c in reversed(children[i]))
 
+    # ---- skins and meshes (glTF 2.0 §3.7.2 "Meshes", §3.7.3 "Skins")
+    skipped: list[str] = []
+    warnings: list[str] = []
+    skins = _read_skins(r, doc, glb_bin, made, f)
+    meshes = _read_meshes(r, doc, glb_bin, made, skins, f, skipped, warnings)
+
     # ---- animations
-    clips, skipped = [], []
+    clips = []
     for ai, an in enumerate(doc.get("animations", [])):
         w = f"animations[{ai}]"
         samplers = r.get(an, "samplers", w, list)
@@ -724,11 +1070,25 @@ def read_bytes(data: bytes, name: str = "<bytes>", folder: str | None = None) ->
                 raise r.err(sw, str(e)) from None
             clip.channels.append(chan)
         clips.append(clip)
-    return GltfAsset(scene, clips, made, doc, skipped)
+    return GltfAsset(scene, clips, made, doc, skipped, meshes, skins, warnings)
 
 
-def read(path: str | os.PathLike[str]) -> GltfAsset:
-    """Import a ``.gltf`` or ``.glb`` file (external buffers from its own folder only)."""
+def read(path: str | os.PathLike[str], *, frame: str = "gltf") -> GltfAsset:
+    """Import a ``.gltf`` or ``.glb`` file (external buffers from its own folder only).
+
+    Parameters
+    ----------
+    path : path-like
+        The ``.gltf`` or ``.glb`` file.
+    frame : str
+        The profile of the file's numbers, converted to Unity's frame: ``"gltf"`` (the x
+        mirror, glTFast 4.x and UnityGLTF) or ``"gltf_z"`` (the z mirror, older glTFast,
+        UniGLTF/UniVRM).
+
+    Returns
+    -------
+    GltfAsset
+    """
     path = os.fspath(path)
     try:
         size = os.path.getsize(path)
@@ -738,4 +1098,4 @@ def read(path: str | os.PathLike[str]) -> GltfAsset:
             data = fh.read()
     except OSError as e:
         raise FormatError(f"{path}: cannot read: {e.strerror}") from None
-    return read_bytes(data, name=path, folder=os.path.dirname(os.path.abspath(path)))
+    return read_bytes(data, name=path, folder=os.path.dirname(os.path.abspath(path)), frame=frame)
