@@ -61,3 +61,48 @@ def test_convert_bvh_needs_an_output(tmp_path, capsys):
     assert "out.glb" in capsys.readouterr().err
     assert main(["convert", "quaternionish", "1", "2"]) == 1
     assert "unknown representation" in capsys.readouterr().err
+
+
+def test_many_bvh_files_convert_in_parallel_and_failures_do_not_stop_the_others(tmp_path, capsys):
+    good = tmp_path / "walk.bvh"
+    good.write_text(_TINY_BVH)
+    other = tmp_path / "sub" / "run.bvh"
+    other.parent.mkdir()
+    other.write_text(good.read_text())
+    broken = tmp_path / "broken.bvh"
+    broken.write_text("HIERARCHY\nROOT Hips\n{\n")
+    out = tmp_path / "out"
+    code = main(
+        ["convert", str(good), str(broken), str(other), "--output-dir", str(out), "--workers", "2"]
+    )
+    o, e = capsys.readouterr()
+    assert code == 1
+    assert "wrote 2 of 3 files" in o and f"failed: {broken}" in e and "FormatError" in e
+    assert (out / "walk.glb").stat().st_size > 0 and (out / "run.glb").stat().st_size > 0
+    assert not (out / "broken.glb").exists()
+    code = main(["convert", str(good), str(good), "--output-dir", str(out)])
+    assert code != 0 and "same file name" in capsys.readouterr().err
+
+
+_TINY_BVH = """HIERARCHY
+ROOT Hips
+{
+  OFFSET 0.0 0.0 0.0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+  JOINT Spine
+  {
+    OFFSET 0.0 10.0 0.0
+    CHANNELS 3 Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 0.0 5.0 0.0
+    }
+  }
+}
+MOTION
+Frames: 3
+Frame Time: 0.0333333
+0 90 0 0 0 0 0 0 0
+0 90 0 10 0 0 5 0 0
+0 90 0 20 0 0 10 0 0
+"""

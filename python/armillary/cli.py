@@ -27,6 +27,11 @@ examples:
   armillary convert matrix 2 0 0 5  0 2 0 1  0 0 2 0  0 0 0 1
                                                    a 4x4 TRS: position, rotation, scale
   armillary convert quat --file rows.csv --output out.csv
+  armillary convert euler --file big.csv --output out.parquet --workers 4
+                                                   any size, streamed; on a dask cluster
+  armillary convert in.bvh out.glb                 motion capture to glTF
+  armillary convert captures/*.bvh --output-dir out/
+                                                   many captures, one task per file
 sequences: unity (default; angles x, y, z as in Unity) or three letters of xyz,
 UPPERCASE intrinsic, lowercase extrinsic (XYZ ... ZYZ, xyz ... zyz); angles in the order
 of the letters. Rotation vectors are always radians.
@@ -70,17 +75,68 @@ def _add_convert(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--quiet", action="store_true", help="no progress line on a terminal")
     p.add_argument(
+        "--output-dir",
+        default=None,
+        help="convert many .bvh files (armillary convert captures/*.bvh --output-dir out/), "
+        "one task per file in parallel",
+    )
+    p.add_argument(
         "--workers",
         type=int,
         default=None,
-        help="with --file: convert on a local dask cluster of this many worker processes",
+        help="with --file: convert on a local dask cluster of this many worker processes; "
+        "with --output-dir: this many processes (default: one per core)",
     )
     p.add_argument(
         "--scheduler",
         default=None,
-        help="with --file: convert on the dask.distributed cluster at this address",
+        help="with --file or --output-dir: convert on the dask.distributed cluster at this address",
     )
     p.set_defaults(func=_run_convert)
+
+
+def _bvh_to_glb(src: str, dst: str) -> str | None:
+    """One file of ``armillary convert *.bvh --output-dir D``: None, or why it failed (a
+    task of its own, in another process: module level, so that it pickles)."""
+    from armillary.interop import bvh2gltf
+
+    try:
+        bvh2gltf.bvh_to_gltf(src, dst)
+    except Exception as e:  # reported in the summary; the other files go on
+        return f"{type(e).__name__}: {e}"
+    return None
+
+
+def _run_bvh_many(files: list[str], args: argparse.Namespace) -> int:
+    """``armillary convert a.bvh b.bvh … --output-dir D``: one task per file, in parallel
+    (``--workers`` processes, default one per core; or the dask cluster at ``--scheduler``),
+    then a summary; a file that fails does not stop the others."""
+    import concurrent.futures
+    from pathlib import Path
+
+    bad = [f for f in files if not f.lower().endswith(".bvh")]
+    if bad:
+        raise cv.ConvertError(f"with --output-dir every input must be a .bvh file, not {bad[0]}")
+    out_dir = Path(args.output_dir)
+    targets = [str(out_dir / (Path(f).stem + ".glb")) for f in files]
+    if len(set(targets)) != len(targets):
+        raise cv.ConvertError("two inputs have the same file name: their outputs would collide")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    if args.scheduler is not None:
+        from distributed import Client
+
+        with Client(args.scheduler) as client:
+            results = client.gather(client.map(_bvh_to_glb, files, targets, pure=False))
+    else:
+        if args.workers is not None and args.workers < 1:
+            raise cv.ConvertError(f"--workers must be at least 1, got {args.workers}")
+        with concurrent.futures.ProcessPoolExecutor(args.workers) as pool:
+            results = list(pool.map(_bvh_to_glb, files, targets))
+    failed = [(f, r) for f, r in zip(files, results) if r is not None]
+    print(f"wrote {len(files) - len(failed)} of {len(files)} files to {out_dir}")
+    for f, why in failed:
+        sys.stderr.write(f"failed: {f}: {why}\n")
+    return 1 if failed else 0
 
 
 def _run_bvh_to_gltf(src: str, rest: list[str]) -> int:
@@ -157,6 +213,8 @@ def _run_convert_file(
 
 def _run_convert(args: argparse.Namespace) -> int:
     if args.kind.lower().endswith(".bvh"):
+        if args.output_dir is not None:
+            return _run_bvh_many([args.kind, *args.values], args)
         return _run_bvh_to_gltf(args.kind, args.values)
     if args.kind not in cv.KINDS:
         raise cv.ConvertError(
