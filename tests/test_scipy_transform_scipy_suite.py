@@ -25,10 +25,14 @@ from pathlib import Path
 
 import pytest
 
+import armillary
+
 scipy_tests = pytest.importorskip("scipy.spatial.transform.tests")
 
 SUITE = Path(scipy_tests.__file__).parent
-PYTHON_DIR = Path(__file__).resolve().parent.parent / "python"
+# the directory holding the armillary this process imported (site-packages after
+# `pip install .`, python/ in a development build): the child imports the same one
+PYTHON_DIR = Path(armillary.__file__).resolve().parent.parent
 
 # test id (as pytest prints it, without the file) -> why armillary fails it
 XFAIL: dict[str, dict[str, str]] = {
