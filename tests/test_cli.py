@@ -7,6 +7,8 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import pytest
+
 from armillary.cli import main
 
 
@@ -106,3 +108,34 @@ Frame Time: 0.0333333
 0 90 0 10 0 0 5 0 0
 0 90 0 20 0 0 10 0 0
 """
+
+
+def test_many_bvh_files_on_a_dask_cluster_equal_the_in_process_ones(tmp_path, capsys):
+    distributed = pytest.importorskip("distributed")
+    from armillary.interop import gltf
+
+    files = []
+    for i in range(3):
+        f = tmp_path / f"take{i}.bvh"
+        f.write_text(_TINY_BVH.replace("0 90 0 20", f"0 90 0 {20 + i}"))
+        files.append(str(f))
+    here, there = tmp_path / "here", tmp_path / "there"
+    assert main(["convert", *files, "--output-dir", str(here), "--workers", "1"]) == 0
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        code = main(
+            [
+                "convert",
+                *files,
+                "--output-dir",
+                str(there),
+                "--scheduler",
+                cluster.scheduler_address,
+            ]
+        )
+    assert code == 0, capsys.readouterr().err
+    for i in range(3):
+        a, b = (gltf.read(d / f"take{i}.glb") for d in (here, there))
+        assert (here / f"take{i}.glb").read_bytes() == (there / f"take{i}.glb").read_bytes()
+        assert len(a.clips) == len(b.clips) == 1

@@ -6,6 +6,7 @@ from __future__ import annotations
 import io
 import json
 import tracemalloc
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -135,3 +136,86 @@ def test_on_a_local_cluster_the_rows_come_back_in_order(tmp_path, capsys):
     code = main([*args, "--file", str(src), "--output", str(dest), "--workers", "2"])
     assert code == 0, capsys.readouterr().err
     assert np.array_equal(np.load(dest), _want(rows))
+
+
+def test_the_output_appears_under_its_name_only_when_complete(tmp_path):
+    """Written to a temporary name and renamed: an error leaves neither a half-written
+    file nor the temporary one, and an earlier file of that name is kept."""
+    src = tmp_path / "in.csv"
+    src.write_text("1,2,3\n" * 100 + "1,oops,3\n")
+    dest = tmp_path / "out.csv"
+    dest.write_text("an earlier result\n")
+    with pytest.raises(cv.ConvertError, match="line 101"):
+        cs.convert_file(src, dest, OPTIONS, chunk_rows=10)
+    assert dest.read_text() == "an earlier result\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["in.csv", "out.csv"]
+    src.write_text("1,2,3\n" * 100)
+    assert cs.convert_file(src, dest, OPTIONS, chunk_rows=10) == 100
+    assert len(dest.read_text().splitlines()) == 101
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["in.csv", "out.csv"]
+
+
+def test_the_progress_line_appears_on_a_terminal_and_not_in_a_pipe(tmp_path):
+    import os
+    import pty
+    import subprocess
+    import sys
+
+    src = tmp_path / "in.npy"
+    np.save(src, _rows(200_000))
+    cmd = [sys.executable, "-m", "armillary.cli", "convert", "euler", "--file", str(src),
+           "--output", str(tmp_path / "o.npy"), "--to", "quat"]  # fmt: skip
+    piped = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    assert piped.stderr == ""
+    leader, follower = pty.openpty()
+    try:
+        proc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=follower, check=True)
+        assert proc.returncode == 0
+        os.close(follower)
+        follower = -1
+        text = b""
+        while True:
+            try:
+                chunk = os.read(leader, 4096)
+            except OSError:  # the terminal closed
+                break
+            if not chunk:
+                break
+            text += chunk
+    finally:
+        if follower != -1:
+            os.close(follower)
+        os.close(leader)
+    line = text.decode()
+    assert "convert: 200.0k/200.0k rows (100%)" in line and "rows/s" in line
+
+
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="needs Linux's /proc")
+def test_memory_of_a_subprocess_stays_flat_as_the_file_grows(tmp_path):
+    """Out of core: the peak resident memory of a conversion process is the same for a
+    file of 2 million rows as for one of 8 million (144 MB more input), within 40 MB.
+    (The peak is VmHWM, which starts afresh at exec; getrusage's ru_maxrss of a child
+    would include the parent's memory at fork.)"""
+    import subprocess
+    import sys
+
+    def peak(rows: int) -> int:
+        src = tmp_path / f"in{rows}.npy"
+        np.save(src, np.tile([0.1, 0.2, 0.3], (rows, 1)))
+        code = (
+            "import sys\n"
+            "from armillary import cli_stream\n"
+            "cli_stream.convert_file(sys.argv[1], sys.argv[2], {'kind': 'rotvec', "
+            "'outputs': ['quat']})\n"
+            "hwm = [l for l in open('/proc/self/status') if l.startswith('VmHWM')][0]\n"
+            "print(hwm.split()[1])\n"
+        )
+        out = subprocess.run(
+            [sys.executable, "-c", code, str(src), str(tmp_path / f"out{rows}.npy")],
+            capture_output=True, text=True, check=True,
+        )  # fmt: skip
+        src.unlink()
+        return int(out.stdout.split()[-1]) * 1024
+
+    small, large = peak(2_000_000), peak(8_000_000)
+    assert large - small < 40e6, f"{small / 1e6:.0f} MB -> {large / 1e6:.0f} MB"

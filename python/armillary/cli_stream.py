@@ -14,6 +14,7 @@ on a terminal (standard error), never when it is piped.
 from __future__ import annotations
 
 import json
+import os
 import re
 import sys
 import time
@@ -52,32 +53,60 @@ Chunk = tuple[npt.NDArray[np.float64], list[int]]
 
 
 class NpySource:
-    """The rows of a ``.npy`` file, memory-mapped: ``(n, k)``, or ``(n, 3, 3)`` /
-    ``(n, 4, 4)`` for matrices."""
+    """The rows of a ``.npy`` file: ``(n, k)``, or ``(n, 3, 3)`` / ``(n, 4, 4)`` for
+    matrices, read a chunk at a time with plain reads (not a memory map, whose pages
+    would stay resident as the file is read through); a Fortran-ordered array is
+    memory-mapped instead."""
 
     def __init__(self, path: Path, kind: str) -> None:
         try:
-            a = np.load(path, mmap_mode="r", allow_pickle=False)
+            with path.open("rb") as f:
+                version = np.lib.format.read_magic(f)
+                read_header = (
+                    np.lib.format.read_array_header_1_0
+                    if version == (1, 0)
+                    else np.lib.format.read_array_header_2_0
+                )
+                shape, fortran, dtype = read_header(f)
+                self.offset = f.tell()
         except (ValueError, OSError) as e:
             raise cv.ConvertError(f"{path}: not a readable .npy file ({e})") from None
-        if not np.issubdtype(a.dtype, np.number):
-            raise cv.ConvertError(f"{path}: the array holds {a.dtype}, not numbers")
-        if a.ndim == 3:
-            a = a.reshape(len(a), -1)
+        if not np.issubdtype(dtype, np.number):
+            raise cv.ConvertError(f"{path}: the array holds {dtype}, not numbers")
+        if len(shape) == 3:
+            shape = (shape[0], shape[1] * shape[2])
         counts = cv.row_columns(kind)
-        if a.ndim != 2 or a.shape[1] not in counts:
+        if len(shape) != 2 or shape[1] not in counts:
             want = " or ".join(str(n) for n in counts)
-            raise cv.ConvertError(f"{path}: {kind} rows need {want} columns, array has {a.shape}")
-        self.array = a
-        self.total: int | None = len(a)
+            raise cv.ConvertError(f"{path}: {kind} rows need {want} columns, array has {shape}")
+        self.path, self.shape, self.dtype, self.fortran = path, shape, dtype, fortran
+        self.total: int | None = shape[0]
+
+    def _blocks(self, rows: int) -> Iterator[npt.NDArray[Any]]:
+        n, k = self.shape
+        if self.fortran:
+            a = np.load(self.path, mmap_mode="r", allow_pickle=False).reshape(n, k)
+            for start in range(0, n, rows):
+                yield a[start : start + rows]
+            return
+        with self.path.open("rb") as f:
+            f.seek(self.offset)
+            for start in range(0, n, rows):
+                m = min(rows, n - start)
+                block = np.fromfile(f, dtype=self.dtype, count=m * k)
+                if block.size != m * k:
+                    raise cv.ConvertError(f"{self.path}: the file ends before row {start + 1}")
+                yield block.reshape(m, k)
 
     def chunks(self, rows: int) -> Iterator[Chunk]:
-        for start in range(0, len(self.array), rows):
-            part = np.asarray(self.array[start : start + rows], dtype=np.float64)
+        start = 0
+        for block in self._blocks(rows):
+            part = np.asarray(block, dtype=np.float64)
             bad = np.flatnonzero(~np.isfinite(part).all(axis=1))
             if bad.size:
                 raise cv.ConvertError(f"row {start + bad[0] + 1}: not a finite number")
             yield part, list(range(start + 1, start + len(part) + 1))
+            start += len(part)
 
 
 _DELIMITERS = (",", ";", "\t")
@@ -298,6 +327,7 @@ class _ArrowSink:
             import pyarrow.csv as pc
 
             # the header as cli_convert writes it (pyarrow would quote the names)
+            self.own = isinstance(dest, Path)
             self.file = dest.open("wb") if isinstance(dest, Path) else dest
             self.file.write((",".join(cols) + "\n").encode())
             options = pc.WriteOptions(include_header=False, quoting_style="none")
@@ -312,6 +342,8 @@ class _ArrowSink:
         f = getattr(self, "file", None)
         if f is not None:
             f.flush()
+            if self.own:
+                f.close()
 
 
 class _TextSink:
@@ -350,12 +382,17 @@ class _TextSink:
 
 
 def open_sink(
-    dest: str | Path | None, cols: Sequence[str], as_json: bool = False, digits: int | None = None
+    dest: str | Path | None,
+    cols: Sequence[str],
+    as_json: bool = False,
+    digits: int | None = None,
+    write_to: str | Path | None = None,
 ) -> Any:
     """A writer of converted rows to ``dest`` (by suffix: ``.npy``, ``.csv``/``.txt``,
     ``.parquet``, ``.json``), or, for None, to standard output: CSV with the numbers rounded
     to ``digits`` decimals (exact when None), or JSON with ``as_json``. Files hold the exact
-    values; no sink writes a negative zero.
+    values; no sink writes a negative zero. ``write_to``: the file to write, when not
+    ``dest`` itself (a temporary name, renamed to ``dest`` when complete).
 
     Raises
     ------
@@ -373,8 +410,8 @@ def open_sink(
             return _TextSink(sys.stdout, cols, as_json, own=False, digits=digits)
         return _ArrowSink(sys.stdout.buffer, cols, parquet=False)
     cv.check_output(dest)
-    path = Path(dest)
-    suffix = path.suffix.lower()
+    suffix = Path(dest).suffix.lower()
+    path = Path(write_to if write_to is not None else dest)
     if suffix == ".npy":
         return _NpySink(path, cols)
     if suffix == ".parquet":
@@ -483,27 +520,40 @@ def convert_file(
     progress = progress if progress is not None else Progress(source.total)
     if progress.total is None:
         progress.total = source.total
+    # written under a temporary name beside dest and renamed when complete: an error (a
+    # bad row, a full disk, a worker lost for good) leaves no half-written file under dest
+    part = None if dest is None else Path(dest).with_name(f".{Path(dest).name}.part")
     sink = None
     done = 0
     ok = False
     try:
         for _, res in _results(source.chunks(chunk_rows), options, client, in_flight):
             if sink is None:  # opened once the first chunk converted: no output on an early error
-                sink = open_sink(dest, cols, as_json, digits)
+                sink = open_sink(dest, cols, as_json, digits, write_to=part)
             sink.write(res + 0.0)  # IEEE 754: -0.0 + 0.0 = +0.0, every other value unchanged
             progress(len(res))
             done += len(res)
         if sink is None:
-            sink = open_sink(dest, cols, as_json, digits)
+            sink = open_sink(dest, cols, as_json, digits, write_to=part)
+        sink.close()  # here, so that an error writing the last bytes is an error too
+        sink = None
         ok = True
     except cv.ConvertError as e:
         text = str(e)
         raise cv.ConvertError(text if text.startswith(str(src)) else f"{src}: {text}") from None
+    except OSError as e:  # e.g. the disk is full
+        raise cv.ConvertError(f"{dest}: cannot write: {e.strerror or e}") from None
     finally:
-        if sink is not None:
-            sink.close()
-            if not ok and dest is not None:
-                Path(dest).unlink(missing_ok=True)  # no partial file behind an error
+        if sink is not None:  # after an error: close what is open, then drop it
+            try:
+                sink.close()
+            except OSError:
+                pass
+        if part is not None:
+            if ok:
+                os.replace(part, dest)
+            else:
+                part.unlink(missing_ok=True)
         progress.close()
     return done
 
