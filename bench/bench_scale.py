@@ -131,11 +131,13 @@ def main() -> None:
     ap.add_argument("--rows", type=int, default=10**8, help="rows of (a)")
     ap.add_argument("--dask-rows", type=int, default=10**7, help="rows of (b)")
     ap.add_argument("--dir", default=None, help="where the files go (default: a temp dir)")
+    ap.add_argument("--only-dask", action="store_true", help="only (b)")
     args = ap.parse_args()
     print(f"load average at start: {os.getloadavg()}")
-    with tempfile.TemporaryDirectory(dir=args.dir) as d:
-        out_of_core(args.rows, Path(d))
-        csv_to_csv(Path(d))
+    if not args.only_dask:
+        with tempfile.TemporaryDirectory(dir=args.dir) as d:
+            out_of_core(args.rows, Path(d))
+            csv_to_csv(Path(d))
     dask_workers(args.dask_rows)
 
 
