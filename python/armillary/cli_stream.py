@@ -522,7 +522,8 @@ def convert_file(
         progress.total = source.total
     # written under a temporary name beside dest and renamed when complete: an error (a
     # bad row, a full disk, a worker lost for good) leaves no half-written file under dest
-    part = None if dest is None else Path(dest).with_name(f".{Path(dest).name}.part")
+    final = None if dest is None else Path(dest)
+    part = None if final is None else final.with_name(f".{final.name}.part")
     sink = None
     done = 0
     ok = False
@@ -549,9 +550,9 @@ def convert_file(
                 sink.close()
             except OSError:
                 pass
-        if part is not None:
+        if part is not None and final is not None:
             if ok:
-                os.replace(part, dest)
+                os.replace(part, final)
             else:
                 part.unlink(missing_ok=True)
         progress.close()
