@@ -22,38 +22,22 @@ use crate::{Error, Real};
 /// assert!((m[3].abs() - 1.0).abs() < 1e-15);
 /// ```
 pub fn quat_mean<T: Real>(q: &[T], w: &[T], out: &mut [T]) -> BatchResult {
-    let m = out.len() / 4;
-    let n = q.len() / 4;
-    if m == 0
-        || !out.len().is_multiple_of(4)
-        || !q.len().is_multiple_of(4)
-        || !n.is_multiple_of(m)
-        || n == 0
-    {
-        return Err(BatchError {
-            index: None,
-            error: Error::Invalid {
-                arg: "q",
-                detail: format!("{n} rows cannot be split into {m} equal groups"),
-            },
-        });
-    }
-    check_rows(w, 1, n, "weights")?;
-    let k = n / m;
-    for_each_row::<T, 4, _>(out, |j| {
-        let group = &q[4 * j * k..4 * (j + 1) * k];
-        let weights = if w.len() == 1 {
-            w
-        } else {
-            &w[j * k..(j + 1) * k]
-        };
-        Ok(crate::rotation::mean::quat_mean(group, weights)?.to_array())
-    })
+    for_each_group(q, w, out, crate::rotation::mean::quat_mean)
 }
 
 /// Geodesic (Karcher) means over `m = out.len() / 4` equal groups of rows of `q`, as
 /// [`quat_mean`]'s groups, by [`crate::rotation::mean::quat_geodesic_mean`].
 pub fn quat_geodesic_mean<T: Real>(q: &[T], w: &[T], out: &mut [T]) -> BatchResult {
+    for_each_group(q, w, out, crate::rotation::mean::quat_geodesic_mean)
+}
+
+/// Runs `mean` on each of the `m = out.len() / 4` equal groups of rows of `q` (with their
+/// weights: one per row, or one for all), writing one row of `out` per group.
+fn for_each_group<T, F>(q: &[T], w: &[T], out: &mut [T], mean: F) -> BatchResult
+where
+    T: Real,
+    F: Fn(&[T], &[T]) -> crate::Result<crate::Quat<T>> + Sync,
+{
     let m = out.len() / 4;
     let n = q.len() / 4;
     if m == 0
@@ -79,7 +63,7 @@ pub fn quat_geodesic_mean<T: Real>(q: &[T], w: &[T], out: &mut [T]) -> BatchResu
         } else {
             &w[j * k..(j + 1) * k]
         };
-        Ok(crate::rotation::mean::quat_geodesic_mean(group, weights)?.to_array())
+        Ok(mean(group, weights)?.to_array())
     })
 }
 
