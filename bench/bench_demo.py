@@ -35,24 +35,11 @@ import time
 from dataclasses import dataclass, field
 
 import msgspec
-import viser
-import websockets
 import zstandard
 
+from armillary.viewer.headless_tab import open_tab
+
 MOVES = {"SetPositionMessage", "SetOrientationMessage"}
-# What a 1280 x 800 browser tab reports about its camera when it connects.
-_CAMERA = {
-    "type": "ViewerCameraMessage",
-    "wxyz": (1.0, 0.0, 0.0, 0.0),
-    "position": (0.0, 0.0, -10.0),
-    "fov": 1.3,
-    "near": 0.01,
-    "far": 1000.0,
-    "image_height": 800,
-    "image_width": 1280,
-    "look_at": (0.0, 0.0, 0.0),
-    "up_direction": (0.0, 1.0, 0.0),
-}
 
 
 @dataclass
@@ -84,12 +71,9 @@ def _decode(frame: bytes, dctx: zstandard.ZstdDecompressor) -> list[str]:
 async def _client(url: str, client: Client, stop: asyncio.Event, measure_from: float) -> None:
     dctx = zstandard.ZstdDecompressor()
     try:
-        async with websockets.connect(
-            url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None, compression=None
-        ) as ws:
-            # a browser tab announces its camera first; viser counts a client as
-            # connected (and builds its demo) on that first camera message
-            await ws.send(msgspec.msgpack.encode(_CAMERA))
+        # a browser tab announces its camera first; viser counts a client as
+        # connected (and builds its demo) on that first camera message
+        async with await open_tab(url, compression=None) as ws:
             while not stop.is_set():
                 try:
                     frame = await asyncio.wait_for(ws.recv(), timeout=0.5)

@@ -43,6 +43,7 @@ MODULES: list[tuple[str, str, str]] = [
     ("armillary.viewer.client_view", "One browser tab's demo", "viewer"),
     ("armillary.viewer.frames", "Unity's frame in the viewer", "viewer"),
     ("armillary.viewer.file_view", "armillary view: a file in the browser", "viewer"),
+    ("armillary.viewer.headless_tab", "A tab without a browser", "viewer"),
     ("armillary.viewer.framing", "Default cameras", "viewer"),
     ("armillary.viewer.scene_view", "Lab: the scene", "viewer"),
     ("armillary.viewer.transform_lab", "Lab: transformations", "viewer"),

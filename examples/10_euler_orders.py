@@ -8,9 +8,9 @@ Unity's Euler(x, y, z) is extrinsic "zxy" with (z, x, y) = intrinsic "YXZ" with 
 # needs: conversions
 
 import matplotlib.pyplot as plt
-import numpy as np
 
 import armillary as am
+from armillary import plots
 
 angles = (30, 60, 45)
 unity = am.Quaternion.euler(*angles)
@@ -36,33 +36,9 @@ for seq in "XYZ XZY XYX XZX YXZ YZX YXY YZY ZXY ZYX ZXZ ZYZ".split():
 # use their first axis twice. Unity's ``Euler(x, y, z)`` is the gimbal YXZ.
 # Unity's (x, y, z) is drawn on matplotlib's (x, z, y) axes, so the picture is Unity's.
 
-colours = ("#dc3232", "#28aa3c", "#285ae6")
-styles = ("-", (0, (1.2, 1.2)), (0, (5, 2)))
-
-
-def to_mpl(p):
-    return np.asarray(p, dtype=float)[..., [0, 2, 1]]
-
-
-def ring(axis, radius, n=80):
-    """A circle of the given radius about the unit axis ``axis`` (0, 1, 2), as (n, 3)."""
-    u, w = np.eye(3)[(axis + 1) % 3], np.eye(3)[(axis + 2) % 3]
-    t = np.linspace(0, 2 * np.pi, n)
-    return radius * (np.outer(np.cos(t), u) + np.outer(np.sin(t), w))
-
 
 def draw_gimbal(ax, seq, angles):
-    rotation = am.Quaternion.identity
-    for i, (letter, angle) in enumerate(zip(seq, angles)):
-        axis = "XYZ".index(letter)
-        rotation = rotation * am.conversions.axis_angle_to_quat(
-            np.eye(3)[axis], angle, degrees=True
-        )
-        m = am.conversions.quat_to_matrix(rotation)
-        r = to_mpl(ring(axis, (1.0, 0.82, 0.64)[i]) @ m.T)
-        ax.plot(r[:, 0], r[:, 1], r[:, 2], color=colours[axis], ls=styles[i], lw=2)
-    forward = to_mpl(np.asarray(rotation * am.Vector3.forward))
-    ax.quiver(0, 0, 0, *forward, color="k", lw=1.5, arrow_length_ratio=0.2)
+    plots.draw_gimbal(ax, seq, angles)
     ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1), xticks=[], yticks=[], zticks=[])
     ax.set_box_aspect((1, 1, 1), zoom=1.1)
     ax.view_init(elev=20, azim=-60)

@@ -8,9 +8,9 @@ X0, and rotating about Z turns the same degree of freedom as rotating about X.
 # needs: conversions
 
 import matplotlib.pyplot as plt
-import numpy as np
 
 import armillary as am
+from armillary import plots
 
 q = am.conversions.euler_to_quat((30, 90, 0), "XYZ", degrees=True)
 print("current Z axis  =", q * am.Vector3.forward, "  slide: in line with X0")
@@ -32,31 +32,10 @@ print(
 # ring does what turning the outer ring does, and one degree of freedom is gone.
 # Unity's (x, y, z) is drawn on matplotlib's (x, z, y) axes.
 
-colours = ("#dc3232", "#28aa3c", "#285ae6")
-styles = ("-", (0, (1.2, 1.2)), (0, (5, 2)))
-
-
-def to_mpl(p):
-    return np.asarray(p, dtype=float)[..., [0, 2, 1]]
-
-
-def ring(axis, radius, n=80):
-    u, w = np.eye(3)[(axis + 1) % 3], np.eye(3)[(axis + 2) % 3]
-    t = np.linspace(0, 2 * np.pi, n)
-    return radius * (np.outer(np.cos(t), u) + np.outer(np.sin(t), w))
-
-
 fig = plt.figure(figsize=(9, 4.8), layout="constrained")
 for i, middle in enumerate((0, 90)):
     ax = fig.add_subplot(1, 2, i + 1, projection="3d")
-    rotation = am.Quaternion.identity
-    for k, angle in enumerate((30, middle, 0)):
-        rotation = rotation * am.conversions.axis_angle_to_quat(np.eye(3)[k], angle, degrees=True)
-        m = am.conversions.quat_to_matrix(rotation)
-        r = to_mpl(ring(k, (1.0, 0.82, 0.64)[k]) @ m.T)
-        ax.plot(r[:, 0], r[:, 1], r[:, 2], color=colours[k], ls=styles[k], lw=2.5)
-        spin_axis = to_mpl(m[:, k] * (1.45, 1.3, 1.15)[k])
-        ax.quiver(0, 0, 0, *spin_axis, color=colours[k], lw=(2, 2, 3.5)[k], arrow_length_ratio=0.1)
+    plots.draw_gimbal(ax, "XYZ", (30, middle, 0), lw=2.5, forward=None, ring_axes=(1.45, 1.3, 1.15))
     q_here = am.conversions.euler_to_quat((30, middle, 0), "XYZ", degrees=True)
     state = am.gimbal_lock(q_here, "XYZ")
     ax.set(xlim=(-1, 1), ylim=(-1, 1), zlim=(-1, 1), xticks=[], yticks=[], zticks=[])

@@ -192,3 +192,24 @@ def test_path_follower_catmull_rom_passes_through_points_at_constant_speed():
     assert close(o.transform.position, pts[0])
     with pytest.raises(ValueError):
         PathFollower(pts, curve="bezier")
+
+
+@pytest.mark.parametrize("make", [Mover, Orbit, Spin])
+@pytest.mark.parametrize(
+    ("axis", "message"),
+    [
+        ((1.0, 0.0), r"axis must be 3 finite numbers, got \(1\.0, 0\.0\)"),
+        ((0.0, np.nan, 1.0), "axis must be 3 finite numbers"),
+        ([[1.0, 0.0, 0.0]], "axis must be 3 finite numbers"),
+    ],
+)
+def test_behaviour_axes_are_checked(make, axis, message):
+    with pytest.raises(ValueError, match=message):
+        make(axis=axis)
+
+
+@pytest.mark.parametrize("make", [Orbit, Spin])
+def test_turning_about_a_zero_axis_is_refused(make):
+    with pytest.raises(ValueError, match="axis must not be zero"):
+        make(axis=(0, 0, 0))
+    assert tuple(make(axis=np.array([0.0, 2.0, 0.0])).axis) == (0, 2, 0)

@@ -143,8 +143,8 @@ def test_default_views_keep_every_lab_clear_of_the_panel(browser, demo, size):
             assert abs(np.degrees(cam.fov) - FOV_DEGREES) < 0.5
             panel = panel_rect(pg)
             w, h = size
-            pos = frames.point_from_viewer(cam.position)  # as the browser reports it
-            look = frames.point_from_viewer(cam.look_at)
+            pos = frames.point_to_unity(cam.position)  # as the browser reports it
+            look = frames.point_to_unity(cam.look_at)
             px = project(cls.view_points, pos, look, np.degrees(cam.fov), w, h)
             assert px[:, 0].min() > 0 and px[:, 1].min() > 0 and px[:, 1].max() < h, name
             assert px[:, 0].max() < panel["left"] - 5, (name, px[:, 0].max(), panel)

@@ -157,6 +157,38 @@ def test_old_bvh2gltf_convert():
         assert bvh2gltf.convert is bvh2gltf.bvh_to_gltf
 
 
+def test_old_profiles_quat_to_euler_in_keeps_degrees():
+    from armillary import profiles
+
+    q = profiles.euler_to_quat([10.0, 20.0, 30.0], "unreal", degrees=True)
+    with pytest.warns(DeprecationWarning, match=r"profiles\.quat_to_euler_in is deprecated"):
+        old = profiles.quat_to_euler_in
+    assert "quat_to_euler_in" not in profiles.__all__
+    np.testing.assert_allclose(old(q, "unreal"), [10.0, 20.0, 30.0])
+    np.testing.assert_allclose(old(q, "unreal", degrees=False), np.radians([10, 20, 30]))
+
+
+@pytest.mark.parametrize("name", ["euler_to_quat", "convert_euler"])
+def test_profiles_euler_without_degrees_reads_degrees_and_warns(name):
+    from armillary import profiles
+
+    args = ("unity",) if name == "euler_to_quat" else ("unity", "unreal")
+    with pytest.warns(DeprecationWarning, match=rf"profiles\.{name} without degrees="):
+        old = getattr(profiles, name)([0.0, 90.0, 0.0], *args)
+    new = getattr(profiles, name)([0.0, 90.0, 0.0], *args, degrees=True)
+    assert np.array_equal(old, new)
+
+
+def test_old_viewer_frames_names():
+    frames = pytest.importorskip("armillary.viewer.frames")
+    with pytest.warns(DeprecationWarning, match=r"frames\.point_to_unity"):
+        assert frames.point_from_viewer is frames.point_to_unity
+    with pytest.warns(DeprecationWarning, match=r"frames\.wxyz_to_unity"):
+        assert frames.quat_from_viewer is frames.wxyz_to_unity
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        frames.nope  # noqa: B018
+
+
 def test_unknown_names_are_attribute_errors():
     for module in (am, am.rotations, batch, bvh2gltf):
         with pytest.raises(AttributeError, match="no attribute 'nope'"):

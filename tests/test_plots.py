@@ -226,3 +226,22 @@ def test_slerp_vs_lerp_legend_is_outside_the_data():
             assert not _overlap(leg, _extent(t, r))
     styles = _handle_styles(legend)
     assert len(set(styles)) == len(styles) == 2
+
+
+def test_draw_gimbal_rings_carry_the_outer_turns():
+    import matplotlib.pyplot as plt
+
+    ax = plt.figure().add_subplot(projection="3d")
+    rings = plots.draw_gimbal(ax, "XYZ", (0, 90, 0), ring_axes=(1, 1, 1))
+    assert [r.axis for r in rings] == [0, 1, 2]
+    # the inner ring turns about z carried by the middle ring's 90 degrees about y: +x
+    np.testing.assert_allclose(rings[2].matrix[:, 2], [1, 0, 0], atol=1e-12)
+    assert len(ax.lines) == 3  # three rings; the arrows are quivers
+    # Unity's Euler(x, y, z) is intrinsic YXZ of (y, x, z); extrinsic is reversed intrinsic
+    assert [(r.axis, r.angle) for r in plots.draw_gimbal(ax, "unity", (10, 20, 30))] == [
+        (1, 20.0),
+        (0, 10.0),
+        (2, 30.0),
+    ]
+    assert [r.axis for r in plots.draw_gimbal(ax, "xyz", (1, 2, 3), forward=None)] == [2, 1, 0]
+    assert rings[0].style["color"] != rings[1].style["color"]

@@ -108,7 +108,7 @@ def test_composition_and_inverse():
 # ------------------------------------------------------------------ Euler in each engine's order
 def test_unity_euler_is_quaternion_euler():
     for ang in [(10, 20, 30), (-80, 170, 5), (90, 0, 45)]:
-        q = P.euler_to_quat(ang, "unity")
+        q = P.euler_to_quat(ang, "unity", degrees=True)
         assert am.Quaternion.angle(am.Quaternion(*q), am.Quaternion.euler(*ang)) < 1e-4
 
 
@@ -117,7 +117,7 @@ def test_ros_blender_threejs_euler_vs_scipy():
     pairs = [("ros", "xyz"), ("blender", "xyz"), ("threejs", "XYZ"), ("gltf", "XYZ")]
     for name, seq in pairs + [("gltf_z", "XYZ")]:
         want = Rotation.from_euler(seq, ang, degrees=True).as_quat()
-        got = P.euler_to_quat(ang, name)
+        got = P.euler_to_quat(ang, name, degrees=True)
         assert abs(np.dot(want, got)) == pytest.approx(1.0, abs=1e-12), name
 
 
@@ -130,20 +130,56 @@ def test_ros_blender_threejs_euler_vs_scipy():
     ],
 )
 def test_unreal_frotator_known_answers(pyr, axis, image):
-    q = P.euler_to_quat(pyr, "unreal")
+    q = P.euler_to_quat(pyr, "unreal", degrees=True)
     np.testing.assert_allclose(Rotation.from_quat(q).apply(axis), image, atol=1e-12)
 
 
 def test_convert_euler_between_engines():
     # a yaw to the right is a yaw to the right everywhere
-    np.testing.assert_allclose(P.convert_euler([0, 30, 0], "unity", "unreal"), [0, 30, 0])
+    np.testing.assert_allclose(
+        P.convert_euler([0, 30, 0], "unity", "unreal", degrees=True), [0, 30, 0]
+    )
     # Unity's +x tilts forward down = Unreal's negative pitch
-    np.testing.assert_allclose(P.convert_euler([20, 0, 0], "unity", "unreal"), [-20, 0, 0])
+    np.testing.assert_allclose(
+        P.convert_euler([20, 0, 0], "unity", "unreal", degrees=True), [-20, 0, 0]
+    )
     rng = np.random.default_rng(5)
     for a, b in itertools.product(NAMES, NAMES):
         ang = rng.uniform(-60, 60, 3)
-        back = P.convert_euler(P.convert_euler(ang, a, b), b, a)
+        there = P.convert_euler(ang, a, b, degrees=True)
+        back = P.convert_euler(there, b, a, degrees=True)
         np.testing.assert_allclose(back, ang, atol=1e-9)
+
+
+def test_profile_euler_is_radians_unless_degrees():
+    # ROS RPY is radians in its API: roll = pi/2 about +X (forward) takes +Y (left) to +Z.
+    q = P.euler_to_quat([np.pi / 2, 0.0, 0.0], "ros", degrees=False)
+    np.testing.assert_allclose(Rotation.from_quat(q).apply([0, 1, 0]), [0, 0, 1], atol=1e-12)
+    np.testing.assert_allclose(P.quat_to_euler(q, "ros"), [np.pi / 2, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(P.quat_to_euler(q, "ros", degrees=True), [90, 0, 0], atol=1e-9)
+    r = P.convert_euler([0.5, 0.0, 0.0], "ros", "ros", degrees=False)
+    np.testing.assert_allclose(r, [0.5, 0, 0], atol=1e-12)
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_quat_to_euler_is_the_inverse_over_arrays(name):
+    rng = np.random.default_rng(11)
+    ang = rng.uniform(-1.2, 1.2, (2, 5, 3))  # away from gimbal lock for every profile
+    q = P.euler_to_quat(ang, name, degrees=False)
+    assert q.shape == (2, 5, 4)
+    back = P.quat_to_euler(q, name)
+    assert back.shape == ang.shape
+    np.testing.assert_allclose(back, ang, atol=1e-12)
+    np.testing.assert_allclose(P.quat_to_euler(q[1, 2], name), ang[1, 2], atol=1e-12)
+
+
+def test_profile_euler_bad_input():
+    with pytest.raises(ValueError, match=r"angles must have shape \(\.\.\., 3\)"):
+        P.euler_to_quat([1.0, 2.0], "unity", degrees=True)
+    with pytest.raises(ValueError, match="angles must be finite"):
+        P.convert_euler([np.nan, 0, 0], "unity", "ros", degrees=True)
+    with pytest.raises(ValueError, match="unknown profile"):
+        P.quat_to_euler([0, 0, 0, 1], "maya")
 
 
 def test_convert_scene_world_positions_follow_the_frame():

@@ -21,19 +21,7 @@ websockets = pytest.importorskip("websockets")
 
 from armillary.viewer.app import DemoApp, release_free_memory  # noqa: E402
 from armillary.viewer.client_view import ClientView  # noqa: E402
-
-CAMERA = {
-    "type": "ViewerCameraMessage",
-    "wxyz": (1.0, 0.0, 0.0, 0.0),
-    "position": (0.0, 0.0, -10.0),
-    "fov": 1.3,
-    "near": 0.01,
-    "far": 1000.0,
-    "image_height": 800,
-    "image_width": 1280,
-    "look_at": (0.0, 0.0, 0.0),
-    "up_direction": (0.0, 1.0, 0.0),
-}
+from armillary.viewer.headless_tab import CAMERA_HELLO, open_tab  # noqa: E402
 
 
 def _wait(fn, timeout=20.0):
@@ -48,28 +36,18 @@ def _wait(fn, timeout=20.0):
 async def _tabs(url: str, n: int, connected) -> int:
     """Open n tabs, wait until the server built a demo for each, receive frames, leave."""
     frames = 0
-    async with websockets.connect(
-        url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None
-    ) as first:
-        others = [
-            await websockets.connect(
-                url, subprotocols=[f"viser-v{viser.__version__}"], max_size=None
-            )
-            for _ in range(n - 1)
-        ]
-        try:
-            for ws in (first, *others):
-                await ws.send(msgspec.msgpack.encode(CAMERA))
-            end = time.monotonic() + 20.0
-            while not connected() and time.monotonic() < end:
-                await asyncio.sleep(0.05)
-            for ws in (first, *others):
-                for _ in range(3):
-                    await asyncio.wait_for(ws.recv(), 10.0)
-                    frames += 1
-        finally:
-            for ws in others:
-                await ws.close()
+    tabs = [await open_tab(url) for _ in range(n)]
+    try:
+        end = time.monotonic() + 20.0
+        while not connected() and time.monotonic() < end:
+            await asyncio.sleep(0.05)
+        for ws in tabs:
+            for _ in range(3):
+                await asyncio.wait_for(ws.recv(), 10.0)
+                frames += 1
+    finally:
+        for ws in tabs:
+            await ws.close()
     return frames
 
 
@@ -98,3 +76,27 @@ def test_each_connection_gets_its_own_demo_and_leaving_frees_it():
 def test_release_free_memory_is_safe_to_call():
     assert release_free_memory() in (True, False)
     assert release_free_memory() in (True, False)  # twice: idempotent
+
+
+def test_headless_tab_speaks_as_a_browser_tab():
+    """open_tab's camera message is one viser decodes as a tab's camera, and an http://
+    address is accepted."""
+    from viser import _messages
+
+    decoded = msgspec.msgpack.decode(msgspec.msgpack.encode(CAMERA_HELLO))
+    assert decoded["type"] == "ViewerCameraMessage"
+    assert hasattr(_messages, "ViewerCameraMessage")
+    app = DemoApp(port=0)
+    try:
+
+        async def one() -> int:
+            ws = await open_tab(app.url)  # http:// address
+            try:
+                return len(await asyncio.wait_for(ws.recv(), 20.0))
+            finally:
+                await ws.close()
+
+        assert asyncio.run(one()) > 0
+        assert _wait(lambda: not app.views)
+    finally:
+        app.stop()

@@ -251,8 +251,8 @@ def _yellow_pixels_in_box(page, view, lo, hi) -> int:
     h, w = a.shape[:2]
     px = project(
         box_corners(lo, hi),
-        frames.point_from_viewer(cam.position),
-        frames.point_from_viewer(cam.look_at),
+        frames.point_to_unity(cam.position),
+        frames.point_to_unity(cam.look_at),
         np.degrees(cam.fov),
         w,
         h,

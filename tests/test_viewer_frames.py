@@ -99,7 +99,7 @@ def test_pose_places_every_point_where_unity_does_property(q, t, p):
 
 @given(unit_quats())
 def test_quaternion_round_trip_property(q):
-    back = frames.quat_from_viewer(frames.wxyz(q))
+    back = frames.wxyz_to_unity(frames.wxyz(q))
     assert back.approx_equal(q.normalized, atol=1e-12, rotation=True)
 
 

@@ -4,21 +4,26 @@ docs/conventions.md, "Names", states the rule the new names follow. Every old na
 ``DeprecationWarning`` when it is looked up (module ``__getattr__``), attributed to the code
 that looks it up, and then behaves exactly as before. The table:
 
-===========================================  ===============================================
-old name                                     new name
-===========================================  ===============================================
-``armillary.rotations`` (module)             ``armillary.conversions``
-``armillary.rotation`` (module)              ``armillary.scipy_transform``
-``armillary.scenes`` (module)                ``armillary.scene``
-``armillary.scenes.lecture``                 ``armillary.scene.lecture``
-``armillary.convert`` (module)               ``armillary.cli_convert``
-``armillary.interop.bvh2gltf.convert``       ``armillary.interop.bvh2gltf.bvh_to_gltf``
-``armillary.batch.quat_from_euler``          ``armillary.batch.euler_to_quat``
-``armillary.batch.quat_from_mrp``            ``armillary.batch.mrp_to_quat``
+=============================================  =================================================
+old name                                       new name
+=============================================  =================================================
+``armillary.rotations`` (module)               ``armillary.conversions``
+``armillary.rotation`` (module)                ``armillary.scipy_transform``
+``armillary.scenes`` (module)                  ``armillary.scene``
+``armillary.scenes.lecture``                   ``armillary.scene.lecture``
+``armillary.convert`` (module)                 ``armillary.cli_convert``
+``armillary.interop.bvh2gltf.convert``         ``armillary.interop.bvh2gltf.bvh_to_gltf``
+``armillary.batch.quat_from_euler``            ``armillary.batch.euler_to_quat``
+``armillary.batch.quat_from_mrp``              ``armillary.batch.mrp_to_quat``
+``armillary.profiles.quat_to_euler_in``        ``armillary.profiles.quat_to_euler`` (radians
+                                               unless ``degrees=True``; the old name keeps
+                                               degrees)
+``armillary.viewer.frames.point_from_viewer``  ``armillary.viewer.frames.point_to_unity``
+``armillary.viewer.frames.quat_from_viewer``   ``armillary.viewer.frames.wxyz_to_unity``
 ``armillary.X`` and ``armillary.rotations.X``  ``armillary.conversions.X`` with ``degrees=True``
-for X in :data:`DEGREES_DEFAULT`             (the old names default to degrees, the new
-                                             ones to radians)
-===========================================  ===============================================
+for X in :data:`DEGREES_DEFAULT`               (the old names default to degrees, the new
+                                               ones to radians)
+=============================================  =================================================
 
 The other conversion functions (``quat_to_matrix``, ``rotvec_to_quat``, ``mirror_quat`` …)
 kept their names and units: ``armillary.quat_to_matrix`` is ``conversions.quat_to_matrix``,

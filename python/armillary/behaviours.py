@@ -30,6 +30,16 @@ def _finite(x: float, arg: str, positive: bool = False) -> float:
     return x
 
 
+def _vec3(v: _Vec3Like, arg: str, nonzero: bool = False) -> Vector3:
+    """``v`` as a finite Vector3 (``ValueError`` naming ``arg`` otherwise)."""
+    a = np.asarray(v, dtype=float)
+    if a.shape != (3,) or not np.isfinite(a).all():
+        raise ValueError(f"{arg} must be 3 finite numbers, got {v!r}")
+    if nonzero and not a.any():
+        raise ValueError(f"{arg} must not be zero")
+    return Vector3(*a)
+
+
 class Mover(Behaviour):
     """Moves its object back and forth along an axis, sinusoidally.
 
@@ -54,7 +64,7 @@ class Mover(Behaviour):
         self, axis: _Vec3Like = (1.0, 0.0, 0.0), amplitude: float = 1.0, period: float = 2.0
     ) -> None:
         super().__init__()
-        self.axis = Vector3(*np.asarray(axis, dtype=float).reshape(3))
+        self.axis = _vec3(axis, "axis")
         self.amplitude = _finite(amplitude, "amplitude")
         self.period = _finite(period, "period", positive=True)
         self.elapsed = 0.0
@@ -98,9 +108,7 @@ class Orbit(Behaviour):
     ) -> None:
         super().__init__()
         self.degrees_per_second = _finite(degrees_per_second, "degrees_per_second")
-        self.axis = Vector3(*np.asarray(axis, dtype=float).reshape(3))
-        if self.axis.magnitude == 0:
-            raise ValueError("axis must not be zero")
+        self.axis = _vec3(axis, "axis", nonzero=True)
         if target is not None and not isinstance(target, Transform):
             raise TypeError(f"target must be a Transform, not {type(target).__name__}")
         self.target = target
@@ -138,9 +146,7 @@ class Spin(Behaviour):
     ) -> None:
         super().__init__()
         self.degrees_per_second = _finite(degrees_per_second, "degrees_per_second")
-        self.axis = Vector3(*np.asarray(axis, dtype=float).reshape(3))
-        if self.axis.magnitude == 0:
-            raise ValueError("axis must not be zero")
+        self.axis = _vec3(axis, "axis", nonzero=True)
         if not isinstance(space, Space):
             raise TypeError(f"space must be a Space, not {type(space).__name__}")
         self.space = space

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import numpy.typing as npt
@@ -39,6 +39,8 @@ __all__ = [
     "DPI",
     "FIGURES",
     "SAVE_DPI",
+    "GimbalRing",
+    "draw_gimbal",
     "gimbal_lock",
     "gimbal_lock_figure",
     "path_frames",
@@ -253,6 +255,82 @@ _RING_STYLES = ("-", (0, (1.2, 1.2)), (0, (5, 2)))
 _RING_NAMES = ("outer", "middle", "inner")
 
 
+class GimbalRing(NamedTuple):
+    """One ring drawn by :func:`draw_gimbal`, outer ring first."""
+
+    axis: int
+    """The coordinate axis (0, 1, 2 for x, y, z) the ring turns about."""
+    angle: float
+    """Its angle in degrees."""
+    style: dict[str, Any]
+    """The matplotlib line style it was drawn with (colour, line style, width)."""
+    matrix: npt.NDArray[np.float64]
+    """(3, 3), the rotation carrying the ring: the product of its own and the outer rings'."""
+
+
+def draw_gimbal(
+    ax: Any,
+    seq: str,
+    angles: Sequence[float],
+    *,
+    radii: Sequence[float] = (1.0, 0.82, 0.64),
+    lw: float = 2.0,
+    forward: float | None = 1.0,
+    ring_axes: Sequence[float] | None = None,
+) -> list[GimbalRing]:
+    """Draw the three nested rings of an Euler sequence on a matplotlib 3D axes.
+
+    The outer ring turns about the sequence's first (intrinsic) axis, the middle one,
+    carried by it, about the second, the inner one, carried by both, about the third.
+    Ring ``i`` is drawn rotated by ``R₁ ⋯ Rᵢ`` (a ring is unchanged by its own turn), in
+    Unity's coordinates on matplotlib's axes (module docstring).
+
+    Parameters
+    ----------
+    ax : matplotlib 3D axes
+    seq : str
+        ``"unity"`` (``Quaternion.Euler(x, y, z)``: intrinsic YXZ of (y, x, z)), an
+        intrinsic sequence (``"XYZ"``) or an extrinsic one (``"xyz"``, drawn as the
+        intrinsic sequence of reversed letters and angles).
+    angles : sequence of 3 float
+        Degrees, in the order of ``seq`` (Unity's (x, y, z) for ``"unity"``).
+    radii : sequence of 3 float, default (1.0, 0.82, 0.64)
+        Ring radii, outer first.
+    lw : float, default 2.0
+        Line width of the rings.
+    forward : float or None, default 1.0
+        Length of a black arrow along the object's forward axis (+z), or None for none.
+    ring_axes : sequence of 3 float or None
+        Lengths of an arrow along each ring's own axis (in its colour), or None for none.
+
+    Returns
+    -------
+    list of GimbalRing
+        The three rings, outer first.
+    """
+    from armillary.viewer.orientation_lab import gimbal_axes
+
+    rot = Quaternion.identity
+    rings = []
+    for i, (axis, angle) in enumerate(gimbal_axes(seq, tuple(angles))):  # type: ignore[arg-type]
+        rot = rot * conversions.axis_angle_to_quat(np.eye(3)[axis], angle, degrees=True)
+        m = np.asarray(conversions.quat_to_matrix(rot), dtype=float)
+        t = np.linspace(0.0, 2.0 * np.pi, 97)
+        u, w = np.eye(3)[(axis + 1) % 3], np.eye(3)[(axis + 2) % 3]
+        circle = radii[i] * (np.outer(np.cos(t), u) + np.outer(np.sin(t), w))
+        ring = _xzy(circle @ m.T)
+        style: dict[str, Any] = {"color": _AXIS_COLOURS[axis], "ls": _RING_STYLES[i], "lw": lw}
+        ax.plot(ring[:, 0], ring[:, 1], ring[:, 2], **style)
+        if ring_axes is not None:
+            tip = _xzy(m[:, axis] * ring_axes[i])
+            ax.quiver(0, 0, 0, *tip, color=style["color"], lw=lw, arrow_length_ratio=0.1)
+        rings.append(GimbalRing(axis, angle, style, m))
+    if forward is not None:
+        fwd = _xzy(np.asarray(rot * Vector3.forward, dtype=float) * forward)
+        ax.quiver(0, 0, 0, *fwd, color="k", lw=lw + 0.5, arrow_length_ratio=0.2)
+    return rings
+
+
 def gimbal_lock_figure(angles: Sequence[float] = (90.0, 30.0, 20.0)) -> Any:
     """The gimbal of Unity's ``Quaternion.Euler(x, y, z)``, locked when x = ±90.
 
@@ -274,30 +352,17 @@ def gimbal_lock_figure(angles: Sequence[float] = (90.0, 30.0, 20.0)) -> Any:
     plt = _plt()
     from matplotlib.lines import Line2D
 
-    from armillary.viewer._widgets import circle
-    from armillary.viewer.orientation_lab import gimbal_axes
-
     x, y, z = (float(a) for a in angles)
-    q = Quaternion.euler(x, y, z)
-    g = conversions.gimbal_lock(q, "YXZ")
+    g = conversions.gimbal_lock(Quaternion.euler(x, y, z), "YXZ")
     fig = plt.figure(figsize=(8.2, 5.0), dpi=DPI)
     ax = fig.add_axes((0.0, 0.05, 0.54, 0.81), projection="3d")
-    rot = Quaternion.identity
     handles = []
-    rings = gimbal_axes("unity", (x, y, z))
-    for i, (axis, angle) in enumerate(rings):
-        rot = rot * conversions.axis_angle_to_quat(np.eye(3)[axis], angle, degrees=True)
-        m = conversions.quat_to_matrix(rot)
-        segs = circle(axis, (2.0, 1.72, 1.44)[i]) @ m.T
-        ring = _xzy(np.vstack([segs[:, 0], segs[-1:, 1]]))
-        style: dict[str, Any] = {"color": _AXIS_COLOURS[axis], "ls": _RING_STYLES[i], "lw": 3}
-        ax.plot(ring[:, 0], ring[:, 1], ring[:, 2], **style)
+    rings = draw_gimbal(ax, "unity", (x, y, z), radii=(2.0, 1.72, 1.44), lw=3, forward=1.0)
+    for i, r in enumerate(rings):
         note = f", locked with ring {3 - i}" if g.locked and i != 1 else ""
-        label = f"ring {i + 1}, {_RING_NAMES[i]}: {'xyz'[axis]} = {angle:g}°{note}"
-        handles.append(Line2D([], [], label=label, **style))
-    fwd = _xzy(np.asarray(q * Vector3.forward, dtype=float))
-    ax.quiver(0, 0, 0, *fwd, color="k", lw=2.5, arrow_length_ratio=0.2)
-    handles.append(Line2D([], [], color="k", lw=2.5, label="object forward (+z)"))
+        label = f"ring {i + 1}, {_RING_NAMES[i]}: {'xyz'[r.axis]} = {r.angle:g}°{note}"
+        handles.append(Line2D([], [], label=label, **r.style))
+    handles.append(Line2D([], [], color="k", lw=3.5, label="object forward (+z)"))
     ax.set(xlim=(-2, 2), ylim=(-2, 2), zlim=(-2, 2))
     ax.set_box_aspect((1, 1, 1), zoom=1.0)
     _label_3d_axes(ax)

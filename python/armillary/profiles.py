@@ -38,6 +38,7 @@ array([300., 100., 200.])
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -45,8 +46,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from armillary import batch
-from armillary._core import FrameChange, quat_to_euler
+from armillary import _deprecated, batch
+from armillary._core import FrameChange
 
 __all__ = [
     "GLTF_MIRROR",
@@ -61,7 +62,7 @@ __all__ = [
     "euler_to_quat",
     "frame_change",
     "profile",
-    "quat_to_euler_in",
+    "quat_to_euler",
 ]
 
 _AXES = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0)}
@@ -192,38 +193,134 @@ def convert_matrices(m: npt.ArrayLike, src: str | Profile, dst: str | Profile) -
     raise ValueError(f"m must have shape (..., 3, 3) or (..., 4, 4), got {a.shape}")
 
 
-def euler_to_quat(angles: npt.ArrayLike, p: str | Profile, degrees: bool = True) -> Any:
+def _degrees(degrees: bool | None, name: str) -> bool:
+    """The unit flag of a profile Euler function; ``None`` (not given) is the old default.
+
+    The functions follow the package rule (docs/conventions.md, "Names"): radians unless
+    ``degrees=True``. They used to default to degrees, so a call that leaves ``degrees`` out
+    still gets degrees, with a ``DeprecationWarning`` that asks for the unit explicitly.
+    """
+    if degrees is None:
+        warnings.warn(
+            f"profiles.{name} without degrees= reads degrees, as it used to; the default "
+            "becomes radians (degrees=False) as everywhere else in armillary: pass "
+            "degrees=True or degrees=False",
+            DeprecationWarning,
+            stacklevel=3,
+        )
+        return True
+    return bool(degrees)
+
+
+def _api_angles(a: npt.ArrayLike, name: str) -> npt.NDArray[np.float64]:
+    arr = np.asarray(a, dtype=float)
+    if arr.shape[-1:] != (3,):
+        raise ValueError(f"{name} must have shape (..., 3), got {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise ValueError(f"{name} must be finite")
+    return arr
+
+
+def euler_to_quat(angles: npt.ArrayLike, p: str | Profile, degrees: bool | None = None) -> Any:
     """Quaternions (..., 4) of Euler angles (..., 3) given in profile ``p``'s own API order
-    (Unity (x, y, z), Unreal (pitch, yaw, roll), ROS (roll, pitch, yaw), …)."""
+    (Unity (x, y, z), Unreal (pitch, yaw, roll), ROS (roll, pitch, yaw), …).
+
+    Parameters
+    ----------
+    angles : array_like, shape (..., 3)
+        The engine's angles, in the order its API takes them (``Profile.euler_names``).
+    p : str or Profile
+        The profile (:data:`PROFILES`).
+    degrees : bool
+        Whether ``angles`` are in degrees. Pass it: left out, it reads degrees with a
+        ``DeprecationWarning`` (the old default); the default becomes radians.
+
+    Returns
+    -------
+    ndarray, shape (..., 4)
+        Quaternions (x, y, z, w) in ``p``'s frame.
+
+    Examples
+    --------
+    >>> from armillary import profiles
+    >>> q = profiles.euler_to_quat([0.0, 90.0, 0.0], "unity", degrees=True)
+    >>> print(q.round(6))
+    [0.       0.707107 0.       0.707107]
+    """
     pr = profile(p)
-    a = np.asarray(angles, dtype=float)
-    if a.shape[-1:] != (3,):
-        raise ValueError(f"angles must have shape (..., 3), got {a.shape}")
-    if not np.isfinite(a).all():
-        raise ValueError("angles must be finite")
+    deg = _degrees(degrees, "euler_to_quat")
+    a = _api_angles(angles, "angles")
     seq_angles = a[..., list(pr.euler_order)] * np.asarray(pr.euler_signs)
-    return batch.euler_to_quat(seq_angles, pr.euler_seq, degrees)
+    return batch.euler_to_quat(seq_angles, pr.euler_seq, deg)
 
 
-def quat_to_euler_in(q: Sequence[float], p: str | Profile, degrees: bool = True) -> Any:
-    """Euler angles (3,) in profile ``p``'s API order of one quaternion (inverse of
-    :func:`euler_to_quat`; at gimbal lock the third angle of the sequence is 0)."""
+def quat_to_euler(q: npt.ArrayLike, p: str | Profile, degrees: bool = False) -> Any:
+    """Euler angles (..., 3) in profile ``p``'s API order of quaternions (..., 4); the
+    inverse of :func:`euler_to_quat` (at gimbal lock the third angle of the sequence is 0).
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions (x, y, z, w), any non-zero norm, in ``p``'s frame.
+    p : str or Profile
+        The profile (:data:`PROFILES`).
+    degrees : bool, default False
+        Whether to return degrees.
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+        The engine's angles in the order its API takes them.
+
+    Examples
+    --------
+    >>> from armillary import profiles
+    >>> print(profiles.quat_to_euler([0.0, 0.0, 0.0, 1.0], "ros"))
+    [0. 0. 0.]
+    """
     pr = profile(p)
-    seq = np.asarray(quat_to_euler(q, pr.euler_seq, degrees)) * np.asarray(pr.euler_signs)
-    out = np.empty(3)
-    out[list(pr.euler_order)] = seq
+    seq = batch.quat_to_euler(q, pr.euler_seq, bool(degrees)) * np.asarray(pr.euler_signs)
+    out = np.empty_like(seq)
+    out[..., list(pr.euler_order)] = seq
     return out
 
 
 def convert_euler(
-    angles: npt.ArrayLike, src: str | Profile, dst: str | Profile, degrees: bool = True
+    angles: npt.ArrayLike, src: str | Profile, dst: str | Profile, degrees: bool | None = None
 ) -> Any:
     """Euler angles in ``src``'s API order, of a rotation expressed in ``src``'s frame, to
-    ``dst``'s API order of the same rotation in ``dst``'s frame; shape (3,) or (n, 3)."""
-    a = np.asarray(angles, dtype=float)
-    q = frame_change(src, dst).quats(euler_to_quat(a.reshape(-1, 3), src, degrees))
-    out = np.array([quat_to_euler_in(qq, dst, degrees) for qq in q])
-    return out.reshape(a.shape)
+    ``dst``'s API order of the same rotation in ``dst``'s frame; shape (..., 3).
+
+    ``degrees`` is the unit of both ``angles`` and the result; as for :func:`euler_to_quat`,
+    leaving it out reads degrees with a ``DeprecationWarning``.
+
+    Examples
+    --------
+    >>> from armillary import profiles
+    >>> pyr = profiles.convert_euler([20.0, 30.0, 0.0], "unity", "unreal", degrees=True)
+    >>> print(pyr.round(6))  # Unity's +x tilts the nose down: Unreal's negative pitch
+    [-20.  30.   0.]
+    """
+    deg = _degrees(degrees, "convert_euler")
+    a = _api_angles(angles, "angles")
+    q = frame_change(src, dst).quats(euler_to_quat(a, src, deg))
+    return quat_to_euler(q, dst, deg)
+
+
+def _quat_to_euler_in(q: Sequence[float], p: str | Profile, degrees: bool = True) -> Any:
+    """The old ``quat_to_euler_in``: :func:`quat_to_euler` with degrees by default."""
+    return quat_to_euler(q, p, degrees)
+
+
+__getattr__ = _deprecated.module_getattr(
+    __name__,
+    {
+        "quat_to_euler_in": (
+            "armillary.profiles.quat_to_euler (radians unless degrees=True)",
+            lambda: _quat_to_euler_in,
+        )
+    },
+)
 
 
 def convert_scene(scene: Any, src: str | Profile, dst: str | Profile) -> Any:

@@ -18,7 +18,8 @@ mesh vertices       ``S v``, triangle winding reversed    :func:`armillary.mirro
 =================  ====================================  ===============================
 
 with ``S = diag(-1, 1, 1)``. Since ``S`` is its own inverse the same functions take viewer
-coordinates back to Unity's (:func:`point_from_viewer`, used for the path lab's gizmos).
+coordinates back to Unity's (:func:`point_to_unity`, used for the path lab's gizmos, and
+:func:`wxyz_to_unity`).
 
 Every other module of :mod:`armillary.viewer` calls this one and nothing else to place
 things; ``handed="right"`` (the orientation lab's handedness switch) shows Unity's numbers
@@ -35,7 +36,7 @@ from typing import Any, NamedTuple
 import numpy as np
 import numpy.typing as npt
 
-from armillary import conversions, profiles
+from armillary import _deprecated, conversions, profiles
 from armillary._core import Matrix4x4, Quaternion
 from armillary.primitives import Mesh
 
@@ -45,11 +46,11 @@ __all__ = [
     "matrix",
     "mesh",
     "point",
-    "point_from_viewer",
+    "point_to_unity",
     "points",
     "pose",
-    "quat_from_viewer",
     "wxyz",
+    "wxyz_to_unity",
 ]
 
 #: Which axis of Unity's frame is mirrored to reach the viewer's frame: glTF's mirror.
@@ -83,7 +84,7 @@ def point(p: Any, handed: str = "left") -> npt.NDArray[np.float64]:
     return np.asarray(conversions.mirror_point(p, MIRROR), dtype=float)
 
 
-def point_from_viewer(p: Any) -> npt.NDArray[np.float64]:
+def point_to_unity(p: Any) -> npt.NDArray[np.float64]:
     """A viewer point back in Unity coordinates, shape (3,) (the mirror is an involution)."""
     return np.asarray(conversions.mirror_point(np.asarray(p, dtype=float), MIRROR), dtype=float)
 
@@ -103,7 +104,7 @@ def wxyz(q: Any, handed: str = "left") -> npt.NDArray[np.float64]:
     return np.array([w, x, y, z])
 
 
-def quat_from_viewer(wxyz_: Any) -> Quaternion:
+def wxyz_to_unity(wxyz_: Any) -> Quaternion:
     """A viewer quaternion ``(w, x, y, z)`` back as a Unity rotation ``(x, y, z, w)``."""
     w, x, y, z = (float(c) for c in wxyz_)
     return conversions.mirror_quat((x, y, z, w), MIRROR)
@@ -147,3 +148,13 @@ def mesh(m: Mesh, handed: str = "left") -> tuple[npt.NDArray[np.float32], npt.ND
     if handed == "left":
         f = f[:, ::-1].copy()
     return v, f
+
+
+# The old names (b_from_a), kept as deprecated aliases of the a_to_b names.
+__getattr__ = _deprecated.module_getattr(
+    __name__,
+    {
+        "point_from_viewer": ("armillary.viewer.frames.point_to_unity", lambda: point_to_unity),
+        "quat_from_viewer": ("armillary.viewer.frames.wxyz_to_unity", lambda: wxyz_to_unity),
+    },
+)

@@ -109,7 +109,7 @@ def frame(
     b = float(np.mean(interval(pu, ty, *window_y, d)))
     cam = c0 + a * r + b * u - d * f
     look = cam + f * float(np.mean((p - cam) @ f))
-    return frames.point_from_viewer(cam), frames.point_from_viewer(look)
+    return frames.point_to_unity(cam), frames.point_to_unity(look)
 
 
 def project(

@@ -62,9 +62,7 @@ class PathLab:
             sc.add_icosphere(f"{root}/control_{i}/ball", radius=0.12, color=(240, 200, 0))
             # the name, as in the panel's list (it moves with the point)
             sc.add_label(f"{root}/control_{i}/label", f"P{i}", position=(0.0, 0.4, 0.0))
-            c.on_update(
-                lambda e, i=i: self.move_point(i, frames.point_from_viewer(e.target.position))
-            )
+            c.on_update(lambda e, i=i: self.move_point(i, frames.point_to_unity(e.target.position)))
             self.controls.append(c)
         self.follower = sc.add_frame(f"{root}/follower", show_axes=False)
         _widgets.add_object(sc, f"{root}/follower/mesh", _widgets.pointer(1.0), (60, 170, 220))
