@@ -43,6 +43,23 @@ def unit_quats(draw) -> am.Quaternion:
     return am.Quaternion(*(x / n for x in c))
 
 
+def trs_np(p, q, s) -> np.ndarray:
+    """T·R·S built by hand (an independent reference for the scene tests): the rotation
+    matrix of the unit quaternion (x, y, z, w), its columns scaled, the translation added."""
+    x, y, z, w = (float(c) for c in q)
+    r = np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+    m = np.eye(4)
+    m[:3, :3] = r * np.asarray(s, dtype=float)
+    m[:3, 3] = np.asarray(p, dtype=float)
+    return m
+
+
 def close(a, b, atol: float = 1e-9) -> bool:
     """Component-wise closeness of anything array-like (Vector3, Quaternion, arrays)."""
     return bool(

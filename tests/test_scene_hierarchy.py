@@ -11,25 +11,9 @@ from hypothesis import strategies as st
 import armillary as am
 from armillary import Quaternion, Scene
 from armillary.scene import DestroyedError
-from conftest import close, same_rotation, unit_quats
+from conftest import close, same_rotation, trs_np, unit_quats
 
 E = Quaternion.euler
-
-
-def trs_np(p, q, s) -> np.ndarray:
-    """TRS by hand: rotation matrix of the unit quaternion (x, y, z, w), columns scaled."""
-    x, y, z, w = (float(c) for c in q)
-    r = np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-    m = np.eye(4)
-    m[:3, :3] = r * np.asarray(s, dtype=float)
-    m[:3, 3] = np.asarray(p, dtype=float)
-    return m
 
 
 def local_np(t) -> np.ndarray:

@@ -9,23 +9,7 @@ import pytest
 
 from armillary import Mover, Orbit
 from armillary.scene import lecture
-from conftest import close
-
-
-def trs_np(p, q, s) -> np.ndarray:
-    """A TRS matrix built by hand from position, unit quaternion (x, y, z, w) and scale."""
-    x, y, z, w = (float(c) for c in q)
-    r = np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
-    m = np.eye(4)
-    m[:3, :3] = r * np.asarray(s, dtype=float)
-    m[:3, 3] = np.asarray(p, dtype=float)
-    return m
+from conftest import close, trs_np
 
 
 def local(t):
