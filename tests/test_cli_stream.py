@@ -219,3 +219,76 @@ def test_memory_of_a_subprocess_stays_flat_as_the_file_grows(tmp_path):
 
     small, large = peak(2_000_000), peak(8_000_000)
     assert large - small < 40e6, f"{small / 1e6:.0f} MB -> {large / 1e6:.0f} MB"
+
+
+def test_a_quoted_header_is_a_header(tmp_path):
+    """pyarrow's (and R's) CSV writers quote the column names."""
+    pa = pytest.importorskip("pyarrow")
+    import pyarrow.csv as pc
+
+    rows = _rows(500, seed=3)
+    src = tmp_path / "in.csv"
+    table = pa.table({"x": rows[:, 0], "y": rows[:, 1], "z": rows[:, 2]})
+    pc.write_csv(table, src, write_options=pc.WriteOptions(quoting_style="needed"))
+    assert src.read_text().startswith('"x","y","z"\n')
+    dest = tmp_path / "out.npy"
+    assert cs.convert_file(src, dest, OPTIONS, chunk_rows=64) == 500
+    assert np.array_equal(np.load(dest), _want(rows))
+    a, lines = cv.read_rows(src, "euler")  # the in-memory reader agrees
+    assert np.array_equal(a, rows) and lines[0] == 2
+
+
+def test_a_nan_row_of_an_npy_is_named_by_its_row(tmp_path):
+    rows = _rows(1000)
+    rows[700, 1] = np.nan
+    src = tmp_path / "in.npy"
+    np.save(src, rows)
+    with pytest.raises(cv.ConvertError, match=r"in\.npy: row 701: euler must be finite"):
+        cs.convert_file(src, tmp_path / "out.npy", OPTIONS, chunk_rows=128)
+    assert not (tmp_path / "out.npy").exists()
+    # huge finite values overflow the quick sum, and are still converted
+    big = np.full((3, 3), 1e308)
+    assert cv.first_nonfinite_row(big) is None
+    assert cv.first_nonfinite_row(np.vstack([big, [[0, np.inf, 0]]])) == 3
+
+
+@pytest.mark.parametrize(
+    ("text", "plain"),
+    [
+        (b"1,2,3\n4,5,6\n7,8,9\n", True),
+        (b"1,2,3\n#,5,6\n7,8,9\n", False),
+        (b"1,2,3\n\n4,5,6\n", False),
+        (b"1,2,3\r\n\r\n4,5,6\r\n", False),
+        (b"1,2,3\n 4,5,6\n", False),
+        (b"1,2,3\r\n4,5,6\r\n7,8,9", True),
+    ],
+)
+@pytest.mark.parametrize("block_size", [1, 2, 5, 6, 7, 1 << 24])
+def test_the_scan_sees_every_line_break_whatever_the_blocks(tmp_path, text, plain, block_size):
+    """Comments, blank and indented lines are found where a block ends after the line
+    break, too (the seam between two blocks)."""
+    src = tmp_path / "in.csv"
+    src.write_bytes(text)
+    lines, got_plain, first = cs._scan(src, block_size)
+    assert got_plain is plain
+    assert lines == len(text.splitlines())
+    assert first == text.split(b"\n", 1)[0].decode().strip()
+
+
+def test_a_write_that_fails_in_the_background_is_an_error_and_leaves_no_file(tmp_path, monkeypatch):
+    pytest.importorskip("pyarrow")
+    calls = []
+
+    def full_disk(self, text):
+        calls.append(len(text))
+        if len(calls) == 3:
+            raise OSError(28, "No space left on device")
+        self.file.write(text)
+
+    monkeypatch.setattr(cs._ArrowSink, "put", full_disk)
+    src = tmp_path / "in.npy"
+    np.save(src, _rows(2000))
+    dest = tmp_path / "out.csv"
+    with pytest.raises(cv.ConvertError, match=r"out\.csv: cannot write: No space left"):
+        cs.convert_file(src, dest, OPTIONS, chunk_rows=100)
+    assert not dest.exists() and not list(tmp_path.glob(".out.csv*"))

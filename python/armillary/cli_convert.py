@@ -404,7 +404,8 @@ def text_report(rep: dict[str, Any], digits: int = 6) -> str:
 
 # ------------------------------------------------------------------ files (batch)
 
-_HEADER = re.compile(r"^[A-Za-z_][A-Za-z0-9_ ]*$")
+# A column name; quoted or not (pyarrow's and R's writers quote the names, pandas' do not).
+_HEADER = re.compile(r"^([\"']?)[A-Za-z_][A-Za-z0-9_ ]*\1$")
 
 
 def read_rows(path: str | Path, kind: str) -> tuple[npt.NDArray[np.float64], list[int]]:
@@ -443,9 +444,9 @@ def read_rows(path: str | Path, kind: str) -> tuple[npt.NDArray[np.float64], lis
         if a.ndim != 2 or a.shape[1] not in counts:
             want = " or ".join(str(n) for n in counts)
             raise ConvertError(f"{path}: {kind} rows need {want} columns, array has {a.shape}")
-        bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
-        if bad.size:
-            raise ConvertError(f"{path}: row {bad[0] + 1}: not a finite number")
+        bad = first_nonfinite_row(a)
+        if bad is not None:
+            raise ConvertError(f"{path}: row {bad + 1}: not a finite number")
         return a, list(range(1, len(a) + 1))
     rows: list[list[float]] = []
     lines: list[int] = []
@@ -594,6 +595,20 @@ class _RowError(ConvertError):
 _FLAT_INDEX = re.compile(r"\s*\(at flat index (\d+)\)")
 
 
+def first_nonfinite_row(a: npt.NDArray[np.floating[Any]]) -> int | None:
+    """The index of the first row of ``a`` (n, k) holding a NaN or an infinity, or None.
+
+    One sum over the array first (a NaN or an infinity makes it non-finite); rows are looked
+    at only when it is not finite, which huge finite values can also cause (an overflow):
+    then the rows decide.
+    """
+    with np.errstate(over="ignore", invalid="ignore"):
+        if np.isfinite(np.sum(a)):
+            return None
+    bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
+    return int(bad[0]) if bad.size else None
+
+
 def convert_rows(
     kind: str,
     rows: npt.ArrayLike,
@@ -606,13 +621,15 @@ def convert_rows(
     outputs: Sequence[str] = OUTPUTS,
     progress: Callable[[int, int], None] | None = None,
     chunk: int = 65536,
+    where: str = "line",
 ) -> tuple[list[str], npt.NDArray[np.float64]]:
     """Convert many rows: ``(column names, array (n, n_columns))``.
 
     Each chunk of ``chunk`` rows goes through the batch array kernels of
     :mod:`armillary.batch` (the same formulas as the scalar API, in Rust, without the GIL);
     ``progress(done, total)`` is called after each chunk. A row that fails raises
-    :class:`ConvertError` naming its line (``lines[i]``, default the 1-based row number).
+    :class:`ConvertError` naming it as ``f"{where} {lines[i]}"`` (``lines`` defaults to the
+    1-based row numbers; ``where`` is "line" for text files, "row" for arrays).
     """
     _check_kind(kind)
     a = np.asarray(rows, dtype=float)
@@ -625,24 +642,30 @@ def convert_rows(
     out_seq = seq if out_seq is None else out_seq
     check_sequence(out_seq)
     cols = _columns(outputs, out_seq)
-    lines = list(lines) if lines is not None else list(range(1, len(a) + 1))
-    bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
-    if bad.size:
-        raise ConvertError(f"line {lines[int(bad[0])]}: {kind} must be finite (NaN or infinity)")
+    lines = lines if lines is not None else range(1, len(a) + 1)
+    bad = first_nonfinite_row(a)
+    if bad is not None:
+        raise ConvertError(f"{where} {lines[bad]}: {kind} must be finite (NaN or infinity)")
     res = np.empty((len(a), len(cols)))
     for start in range(0, len(a), chunk):
         part = a[start : start + chunk]
         try:
             q = _batch_quats(kind, part, seq, order, degrees)
-            res[start : start + len(part)] = np.hstack(_batch_outputs(q, outputs, out_seq, degrees))
+            outs = _batch_outputs(q, outputs, out_seq, degrees)
+            if len(outs) == 1 and len(part) == len(a):  # one chunk, one output: no copy
+                res = np.asarray(outs[0], dtype=np.float64)
+                if np.shares_memory(res, a):  # the caller's rows are never handed back
+                    res = res.copy()
+            else:
+                np.concatenate(outs, axis=1, out=res[start : start + len(part)])
         except _RowError as e:
-            raise ConvertError(f"line {lines[start + e.index]}: {e}") from None
+            raise ConvertError(f"{where} {lines[start + e.index]}: {e}") from None
         except ValueError as e:
             m = _FLAT_INDEX.search(str(e))
             if m is None:
                 raise ConvertError(f"{kind}: {e}") from None
             line = lines[start + int(m.group(1))]
-            raise ConvertError(f"line {line}: {kind}: {_FLAT_INDEX.sub('', str(e))}") from None
+            raise ConvertError(f"{where} {line}: {kind}: {_FLAT_INDEX.sub('', str(e))}") from None
         if progress is not None:
             progress(min(start + chunk, len(a)), len(a))
     return cols, res

@@ -1,6 +1,6 @@
 """``armillary convert --file``, streamed: files of any size in bounded memory.
 
-A source yields chunks of rows (:class:`NpySource`: a memory-mapped ``.npy``;
+A source yields chunks of rows (:class:`NpySource`: a ``.npy`` read with plain reads;
 :class:`CsvSource`: CSV read by pyarrow's streaming reader, or line by line where the file
 has comments or blank lines, so that every error names its true line), the chunks are
 converted by :func:`armillary.cli_convert.convert_rows` (in this process, or on a
@@ -45,7 +45,7 @@ CHUNK_ROWS = 1 << 16
 OUTPUT_SUFFIXES = cv.OUTPUT_SUFFIXES
 """The output files :func:`open_sink` writes, by suffix (``armillary.cli_convert``'s list)."""
 
-Chunk = tuple[npt.NDArray[np.float64], list[int]]
+Chunk = tuple[npt.NDArray[np.float64], Sequence[int]]
 """Rows ``(m, k)`` and the 1-based line (CSV) or row (NPY) number of each."""
 
 
@@ -99,13 +99,11 @@ class NpySource:
                 yield block.reshape(m, k)
 
     def chunks(self, rows: int) -> Iterator[Chunk]:
+        # NaN and infinities are found by convert_rows, which names the row ("row N")
         start = 0
         for block in self._blocks(rows):
             part = np.asarray(block, dtype=np.float64)
-            bad = np.flatnonzero(~np.isfinite(part).all(axis=1))
-            if bad.size:
-                raise cv.ConvertError(f"row {start + bad[0] + 1}: not a finite number")
-            yield part, list(range(start + 1, start + len(part) + 1))
+            yield part, range(start + 1, start + len(part) + 1)
             start += len(part)
 
 
@@ -177,7 +175,7 @@ class CsvSource:
                 count += len(block)
                 while count >= rows:
                     part, buffered, count = _take(buffered, rows)
-                    yield part, list(range(first_line + done, first_line + done + rows))
+                    yield part, range(first_line + done, first_line + done + rows)
                     done += rows
         except (pa.ArrowInvalid, ValueError):
             # pyarrow's message does not always name the line: the line parser reads on
@@ -186,7 +184,7 @@ class CsvSource:
             return
         if count:
             part, _, _ = _take(buffered, count)
-            yield part, list(range(first_line + done, first_line + done + count))
+            yield part, range(first_line + done, first_line + done + count)
 
     def _line_chunks(self, rows: int, skip: int = 0) -> Iterator[Chunk]:
         """Chunks by the line parser, after the first ``skip`` rows (parsed, not yielded)."""
@@ -244,21 +242,31 @@ def _delimiter(line: str) -> str | None:
     return found[0]
 
 
-def _scan(path: Path) -> tuple[int, bool, str | None]:
+#: What may follow a line break in a "plain" file: not a blank line (LF or CRLF), a
+#: ``#`` comment or an indented line.
+_NOT_AFTER_BREAK = np.frombuffer(b"\n\r# ", dtype=np.uint8)
+
+
+def _scan(path: Path, block_size: int = 1 << 24) -> tuple[int, bool, str | None]:
     """``(lines, plain, first line)``: the number of lines, whether the file has no
-    comments and no blank lines (a byte scan, about 1 GB/s), and its first line."""
+    comments, no blank lines and no indented lines (a vectorised byte scan: the line
+    breaks found with NumPy, then the byte after each), and its first line."""
     lines = 0
     plain = True
     first: str | None = None
     last = b"\n"
     with path.open("rb") as f:
-        while block := f.read(1 << 24):
-            if first is None:
-                first = block.split(b"\n", 1)[0].decode("utf-8", "replace").strip()
-            lines += block.count(b"\n")
-            joined = last + block
-            if b"\n\n" in joined or b"\n#" in joined or b"\n\r\n" in joined or b"\n " in joined:
-                plain = False
+        head = f.readline()
+        first = head.decode("utf-8", "replace").strip() if head else None
+        f.seek(0)
+        while block := f.read(block_size):
+            a = np.frombuffer(block, dtype=np.uint8)
+            breaks = np.flatnonzero(a == 10)
+            lines += breaks.size
+            if plain:
+                after = a[breaks[breaks + 1 < a.size] + 1]
+                seam = last == b"\n" and block[0] in _NOT_AFTER_BREAK
+                plain = not (seam or np.isin(after, _NOT_AFTER_BREAK).any())
             last = block[-1:]
     if last != b"\n" and first is not None:
         lines += 1  # a last line without a newline
@@ -302,7 +310,7 @@ class _NpySink:
         return b"\x93NUMPY\x01\x00" + len(text).to_bytes(2, "little") + text.encode("latin1")
 
     def write(self, rows: npt.NDArray[np.float64]) -> None:
-        self.f.write(np.ascontiguousarray(rows, dtype="<f8").tobytes())
+        np.ascontiguousarray(rows, dtype="<f8").tofile(self.f)
         self.n += len(rows)
 
     def close(self) -> None:
@@ -317,7 +325,7 @@ class _ArrowSink:
     def __init__(self, dest: Path | IO[bytes], cols: Sequence[str], parquet: bool) -> None:
         import pyarrow as pa
 
-        self.pa, self.cols = pa, list(cols)
+        self.pa, self.cols, self.parquet = pa, list(cols), parquet
         schema = pa.schema([(c, pa.float64()) for c in cols])
         if parquet:
             import pyarrow.parquet as pq
@@ -330,12 +338,30 @@ class _ArrowSink:
             self.own = isinstance(dest, Path)
             self.file = dest.open("wb") if isinstance(dest, Path) else dest
             self.file.write((",".join(cols) + "\n").encode())
-            options = pc.WriteOptions(include_header=False, quoting_style="none")
-            self.writer = pc.CSVWriter(self.file, schema, write_options=options)
+            self.options = pc.WriteOptions(include_header=False, quoting_style="none")
+            self.writer = pc.CSVWriter(self.file, schema, write_options=self.options)
+
+    def _batch(self, rows: npt.NDArray[np.float64]) -> Any:
+        arrays = [self.pa.array(rows[:, i]) for i in range(rows.shape[1])]
+        return self.pa.record_batch(arrays, names=self.cols)
 
     def write(self, rows: npt.NDArray[np.float64]) -> None:
-        arrays = [self.pa.array(rows[:, i]) for i in range(rows.shape[1])]
-        self.writer.write(self.pa.record_batch(arrays, names=self.cols))
+        self.writer.write(self._batch(rows))
+
+    def encode(self, rows: npt.NDArray[np.float64]) -> bytes | None:
+        """The CSV text of ``rows``, formatted apart from the file, so that chunks can be
+        formatted in parallel (:class:`_Background`) and written in order by :meth:`put`;
+        None for Parquet, whose writer holds state across chunks."""
+        if self.parquet:
+            return None
+        import pyarrow.csv as pc
+
+        out = self.pa.BufferOutputStream()
+        pc.write_csv(self._batch(rows), out, write_options=self.options)
+        return out.getvalue().to_pybytes()
+
+    def put(self, text: bytes) -> None:
+        self.file.write(text)
 
     def close(self) -> None:
         self.writer.close()
@@ -425,6 +451,52 @@ def open_sink(
     return _TextSink(path.open("w", encoding="utf-8"), cols, False, own=True)
 
 
+class _Background:
+    """A sink whose work runs beside the reading and converting of the next chunks.
+
+    pyarrow's CSV formatting, file writes and the kernels all release the GIL, so they
+    overlap. A sink with an ``encode`` method (CSV by pyarrow) has its chunks formatted by
+    two threads and the text written in order by ``put``; any other sink's ``write`` runs
+    in order on one thread. At most ``depth`` chunks wait; an error is raised by the next
+    :meth:`write` or by :meth:`close`.
+    """
+
+    def __init__(self, sink: Any, depth: int = 3) -> None:
+        from concurrent.futures import ThreadPoolExecutor
+
+        probe = getattr(sink, "encode", None)
+        self.encode = probe if probe is not None and not getattr(sink, "parquet", False) else None
+        self.sink, self.depth = sink, depth
+        workers = 2 if self.encode is not None else 1
+        self.pool = ThreadPoolExecutor(workers, thread_name_prefix="armillary-sink")
+        self.pending: deque[Any] = deque()
+        self.closed = False
+
+    def _finish_one(self) -> None:
+        done = self.pending.popleft().result()
+        if self.encode is not None:
+            self.sink.put(done)
+
+    def write(self, rows: npt.NDArray[np.float64]) -> None:
+        while len(self.pending) >= self.depth:
+            self._finish_one()
+        work = self.encode if self.encode is not None else self.sink.write
+        self.pending.append(self.pool.submit(work, rows))
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        self.closed = True
+        try:
+            while self.pending:
+                self._finish_one()
+        finally:
+            for f in self.pending:
+                f.cancel()
+            self.pool.shutdown(wait=True)
+            self.sink.close()
+
+
 # ------------------------------------------------------------------ progress
 
 
@@ -475,9 +547,11 @@ def _si(x: float) -> str:
 # ------------------------------------------------------------------ the pipeline
 
 
-def _convert_chunk(options: dict[str, Any], rows: npt.NDArray[np.float64], lines: list[int]) -> Any:
+def _convert_chunk(
+    options: dict[str, Any], rows: npt.NDArray[np.float64], lines: Sequence[int], where: str
+) -> Any:
     """One task: ``convert_rows`` of one chunk (module level, so that it pickles)."""
-    return cv.convert_rows(rows=rows, lines=lines, chunk=len(rows) or 1, **options)
+    return cv.convert_rows(rows=rows, lines=lines, chunk=len(rows) or 1, where=where, **options)
 
 
 def convert_file(
@@ -528,10 +602,13 @@ def convert_file(
     done = 0
     ok = False
     try:
-        for _, res in _results(source.chunks(chunk_rows), options, client, in_flight):
+        where = "row" if isinstance(source, NpySource) else "line"
+        chunks = source.chunks(chunk_rows)
+        for _, res in _results(chunks, options, where, client, in_flight):
             if sink is None:  # opened once the first chunk converted: no output on an early error
-                sink = open_sink(dest, cols, as_json, digits, write_to=part)
-            sink.write(res + 0.0)  # IEEE 754: -0.0 + 0.0 = +0.0, every other value unchanged
+                sink = _Background(open_sink(dest, cols, as_json, digits, write_to=part))
+            np.add(res, 0.0, out=res)  # IEEE 754: -0.0 + 0.0 = +0.0, every other value unchanged
+            sink.write(res)
             progress(len(res))
             done += len(res)
         if sink is None:
@@ -560,17 +637,21 @@ def convert_file(
 
 
 def _results(
-    chunks: Iterator[Chunk], options: dict[str, Any], client: Any, in_flight: int | None
+    chunks: Iterator[Chunk],
+    options: dict[str, Any],
+    where: str,
+    client: Any,
+    in_flight: int | None,
 ) -> Iterator[Any]:
     if client is None:
         for rows, lines in chunks:
-            yield _convert_chunk(options, rows, lines)
+            yield _convert_chunk(options, rows, lines, where)
         return
     if in_flight is None:
         in_flight = max(2, 2 * sum(client.nthreads().values()))
     pending: deque[Any] = deque()
     for rows, lines in chunks:
-        pending.append(client.submit(_convert_chunk, options, rows, lines, pure=False))
+        pending.append(client.submit(_convert_chunk, options, rows, lines, where, pure=False))
         if len(pending) >= in_flight:
             yield pending.popleft().result()
     while pending:
