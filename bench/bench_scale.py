@@ -7,7 +7,8 @@
     ``batch.unity_euler_to_quat`` call, ``np.save``), each in a fresh process, with its
     peak resident memory (VmHWM);
 (b) a compute-heavy batch function (``quat_to_euler``) on a dask array on a
-    ``LocalCluster`` of 1 and of 2 worker processes (one thread each);
+    ``LocalCluster`` of 1 to ``--max-workers`` single-threaded worker processes, and a
+    chart of throughput against the worker count (``--chart docs/images/scaling.png``);
 (c) CSV → CSV of 10⁶ rows end to end (the command, as a user runs it).
 
 Prints one line per measurement; docs/performance.md records a run.
@@ -85,31 +86,75 @@ def out_of_core(rows: int, where: Path) -> None:
     src.unlink()
 
 
-def dask_workers(rows: int) -> None:
+def _dask_seconds(rows: int, workers: int, kernel_threads: int | None) -> float:
+    """Best of three: seconds of ``quat_to_euler`` over ``rows`` quaternions (made on the
+    workers, 16 chunks) on a LocalCluster of ``workers`` processes of one dask thread each;
+    ``kernel_threads`` caps each process's rayon pool (None: all cores)."""
     import dask.array as da
     from distributed import Client, LocalCluster
 
     from armillary import batch
 
-    q = da.random.default_rng(1).normal(size=(rows, 4), chunks=(rows // 16, 4))
-    q = (q / da.linalg.norm(q, axis=1, keepdims=True)).persist()
-    times = {}
-    for workers in (1, 2):
-        with (
-            LocalCluster(
-                n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
-            ) as cluster,
-            Client(cluster) as client,
-        ):
-            qq = client.persist(q)
-            client.compute(batch.quat_to_euler(qq, "ZXY").sum()).result()  # warm-up
+    env = {} if kernel_threads is None else {"RAYON_NUM_THREADS": str(kernel_threads)}
+    with (
+        LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+            env=env,
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        q = da.random.default_rng(1).normal(size=(rows, 4), chunks=(rows // 16, 4))
+        qq = client.persist(q / da.linalg.norm(q, axis=1, keepdims=True))
+        client.compute(batch.quat_to_euler(qq, "ZXY").sum()).result()  # warm-up
+        best = float("inf")
+        for _ in range(3):
             t0 = time.perf_counter()
             client.compute(batch.quat_to_euler(qq, "ZXY").sum()).result()
-            times[workers] = time.perf_counter() - t0
+            best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def dask_workers(rows: int, max_workers: int = 4, chart: Path | None = None) -> None:
+    """(b): throughput against the number of worker processes.
+
+    Each worker is one process with one dask thread and a one-thread kernel pool
+    (``RAYON_NUM_THREADS=1``), so that a worker is one core's worth of work, as on a
+    cluster where each worker is given its share of a node. For comparison, one worker
+    whose kernels use every core (the default).
+    """
+    counts = list(range(1, max_workers + 1))
+    seconds = {w: _dask_seconds(rows, w, kernel_threads=1) for w in counts}
+    default = _dask_seconds(rows, 1, kernel_threads=None)
+    for w in counts:
         print(
-            f"(b) quat_to_euler of {rows:.3g} rows on {workers} worker(s): {times[workers]:.2f} s"
+            f"(b) quat_to_euler of {rows:.3g} rows, {w} single-threaded worker(s): "
+            f"{seconds[w]:.2f} s, {rows / seconds[w] / 1e6:.1f} M rows/s, "
+            f"{seconds[1] / seconds[w]:.2f}x one worker"
         )
-    print(f"(b) 2 workers / 1 worker: {times[1] / times[2]:.2f}x")
+    print(
+        f"(b) one worker, kernels on all {os.cpu_count()} cores: {default:.2f} s, "
+        f"{rows / default / 1e6:.1f} M rows/s"
+    )
+    if chart is not None:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(6, 3.6), dpi=100, layout="constrained")
+        ax.plot(counts, [rows / seconds[w] / 1e6 for w in counts], "o-", label="measured")
+        ideal = [min(w, os.cpu_count() or 1) * rows / seconds[1] / 1e6 for w in counts]
+        ax.plot(counts, ideal, "--", color="grey", label=f"linear up to {os.cpu_count()} cores")
+        ax.axhline(rows / default / 1e6, color="C1", ls=":", label="1 worker, kernels on all cores")
+        ax.set(xlabel="worker processes (one thread each)", ylabel="M rows/s", xticks=counts)
+        ax.set_title(f"batch.quat_to_euler on dask, {rows:.0e} rows, {os.cpu_count()} cores")
+        ax.set_ylim(bottom=0)
+        ax.legend(fontsize=8)
+        fig.savefig(chart, dpi=200)
+        print(f"(b) chart: {chart}")
 
 
 def csv_to_csv(where: Path, rows: int = 1_000_000) -> None:
@@ -132,13 +177,15 @@ def main() -> None:
     ap.add_argument("--dask-rows", type=int, default=10**7, help="rows of (b)")
     ap.add_argument("--dir", default=None, help="where the files go (default: a temp dir)")
     ap.add_argument("--only-dask", action="store_true", help="only (b)")
+    ap.add_argument("--max-workers", type=int, default=4, help="(b) from 1 to this many workers")
+    ap.add_argument("--chart", type=Path, default=None, help="(b): write the chart (PNG) here")
     args = ap.parse_args()
     print(f"load average at start: {os.getloadavg()}")
     if not args.only_dask:
         with tempfile.TemporaryDirectory(dir=args.dir) as d:
             out_of_core(args.rows, Path(d))
             csv_to_csv(Path(d))
-    dask_workers(args.dask_rows)
+    dask_workers(args.dask_rows, args.max_workers, args.chart)
 
 
 if __name__ == "__main__":

@@ -283,7 +283,7 @@ def _take(
 
 
 def open_source(path: str | Path, kind: str) -> NpySource | CsvSource:
-    """The rows of ``path`` (``.npy``: memory-mapped; anything else: CSV/text)."""
+    """The rows of ``path`` (``.npy``: :class:`NpySource`; anything else: CSV/text)."""
     path = Path(path)
     if not path.exists():
         raise cv.ConvertError(f"{path}: no such file")
