@@ -23,7 +23,7 @@ Examples
 
 from __future__ import annotations
 
-from armillary.interop import bvh, gltf, skin
+from armillary.interop import bvh, gltf, morph, skin
 from armillary.interop.animation import Channel, Clip, FormatError, bake
 
-__all__ = ["Channel", "Clip", "FormatError", "bake", "bvh", "gltf", "skin"]
+__all__ = ["Channel", "Clip", "FormatError", "bake", "bvh", "gltf", "morph", "skin"]

@@ -2,13 +2,16 @@
 
 Export writes a :class:`~armillary.Scene`'s hierarchy as TRS nodes, each primitive as a
 mesh (Unity's default meshes, :mod:`armillary.primitives`) with a plain-colour PBR
-material, and :class:`~armillary.interop.Clip` s as animations (STEP, LINEAR,
-CUBICSPLINE). Import reads the node hierarchy of one glTF scene (TRS or ``matrix`` nodes),
-every translation/rotation/scale animation channel, the triangle primitives of the meshes
-the nodes instantiate (positions, normals, indices, ``JOINTS_0``/``WEIGHTS_0``:
+material, extra meshes with their morph targets (:class:`~armillary.interop.morph.MorphTargets`),
+and :class:`~armillary.interop.Clip` s as animations (STEP, LINEAR, CUBICSPLINE; paths
+translation, rotation, scale and weights). Import reads the node hierarchy of one glTF
+scene (TRS or ``matrix`` nodes), every translation/rotation/scale/weights animation
+channel, the triangle primitives of the meshes the nodes instantiate (positions, normals,
+tangents, indices, ``JOINTS_0``/``WEIGHTS_0``, morph targets and their default weights:
 :class:`GltfMesh`) and the skins (joints, inverse bind matrices, skeleton root:
-:class:`GltfSkin`; skinning by :mod:`armillary.interop.skin`); morph-target ``weights``
-channels, materials and textures are not read.
+:class:`GltfSkin`; skinning by :mod:`armillary.interop.skin`, morphing by
+:mod:`armillary.interop.morph`, morph first, then skin); materials and textures are not
+read.
 
 Frames. armillary's numbers are in Unity's left-handed frame, glTF's in a right-handed one
 (glTF 2.0 specification §3.4 "Coordinate System and Units": +Y up, the asset's front faces
@@ -48,6 +51,7 @@ import numpy.typing as npt
 from armillary import primitives, profiles
 from armillary._core import Matrix4x4
 from armillary.interop.animation import Channel, Clip, FormatError
+from armillary.interop.morph import MorphTargets
 from armillary.scene import GameObject, Scene
 
 __all__ = ["GltfAsset", "GltfMesh", "GltfSkin", "read", "read_bytes", "write", "to_bytes"]
@@ -130,26 +134,38 @@ class _Blob:
         return out + b"\0" * ((-len(out)) % 4)
 
 
-def _mesh(blob: _Blob, m: primitives.Mesh, material: int, f: Any) -> dict[str, Any]:
-    """One glTF mesh of ``m`` (Unity's frame and winding) converted by ``f``."""
+def _mesh(
+    blob: _Blob, m: primitives.Mesh, material: int, f: Any, morphs: MorphTargets | None = None
+) -> dict[str, Any]:
+    """One glTF mesh of ``m`` (Unity's frame and winding) converted by ``f``, with its
+    morph targets (glTF 2.0 §3.7.2.2: displacements are directions, converted like
+    normals; a target's POSITION accessor must have min and max)."""
     pos = f.points(m.vertices)
     nrm = f.directions(m.normals)
     # the mirror reverses orientation: swap two vertices of each triangle to keep fronts
     tris = m.triangles[:, [0, 2, 1]].astype(np.uint32).reshape(-1)
-    return {
-        "name": m.name,
-        "primitives": [
-            {
-                "attributes": {
-                    "POSITION": blob.accessor(pos, "VEC3", 34962, minmax=True),
-                    "NORMAL": blob.accessor(nrm, "VEC3", 34962),
-                },
-                "indices": blob.accessor(tris, "SCALAR", 34963),
-                "material": material,
-                "mode": 4,
-            }
-        ],
+    prim: dict[str, Any] = {
+        "attributes": {
+            "POSITION": blob.accessor(pos, "VEC3", 34962, minmax=True),
+            "NORMAL": blob.accessor(nrm, "VEC3", 34962),
+        },
+        "indices": blob.accessor(tris, "SCALAR", 34963),
+        "material": material,
+        "mode": 4,
     }
+    out: dict[str, Any] = {"name": m.name, "primitives": [prim]}
+    if morphs is not None:
+        targets = []
+        for i in range(morphs.count):
+            tg = {"POSITION": blob.accessor(f.directions(morphs.positions[i]), "VEC3", 34962, True)}
+            if morphs.normals is not None:
+                tg["NORMAL"] = blob.accessor(f.directions(morphs.normals[i]), "VEC3", 34962)
+            targets.append(tg)
+        prim["targets"] = targets
+        out["weights"] = [float(x) for x in np.asarray(morphs.weights)]
+        if morphs.names:
+            out["extras"] = {"targetNames": list(morphs.names)}
+    return out
 
 
 def _channel_arrays(
@@ -194,15 +210,42 @@ def _extra_meshes(scene: Scene, meshes: Any) -> dict[int, primitives.Mesh]:
     return out
 
 
+def _morphs(scene: Scene, morphs: Any, extra: dict[int, primitives.Mesh]) -> dict[int, Any]:
+    """``morphs`` ({GameObject: MorphTargets}) keyed by transform index, checked against
+    the meshes they displace."""
+    out: dict[int, MorphTargets] = {}
+    if morphs is None:
+        return out
+    if not hasattr(morphs, "items"):
+        raise ValueError(f"morphs must be a mapping of GameObject to MorphTargets, got {morphs!r}")
+    for go, mt in morphs.items():
+        if not isinstance(go, GameObject) or go.scene is not scene:
+            raise ValueError(f"morphs: {go!r} is not an object of the exported scene")
+        if not isinstance(mt, MorphTargets):
+            raise ValueError(f"morphs[{go.name!r}] must be an armillary.interop.morph.MorphTargets")
+        m = extra.get(go.transform.index)
+        if m is None:
+            raise ValueError(f"morphs[{go.name!r}]: the object has no mesh in meshes")
+        if mt.positions.shape[1] != len(m.vertices):
+            raise ValueError(
+                f"morphs[{go.name!r}]: {mt.positions.shape[1]} displacements per target for "
+                f"mesh {m.name!r}'s {len(m.vertices)} vertices"
+            )
+        out[go.transform.index] = mt
+    return out
+
+
 def _build(
     scene: Scene,
     clips: list[Clip],
     bake_fps: float,
     frame: str = "gltf",
     extra_meshes: Any = None,
+    morphs: Any = None,
 ) -> tuple[dict[str, Any], _Blob]:
     f = _to_gltf(frame)
     extra = _extra_meshes(scene, extra_meshes)
+    morph = _morphs(scene, morphs, extra)
     materials_by_name: dict[str, int] = {}
     doc: dict[str, Any] = {"asset": {"version": "2.0", "generator": "armillary"}}
     blob = _Blob(doc)
@@ -254,7 +297,9 @@ def _build(
                     }
                 )
                 materials_by_name["mesh"] = len(materials) - 1
-            mesh_list.append(_mesh(blob, extra[t.index], materials_by_name["mesh"], f))
+            mesh_list.append(
+                _mesh(blob, extra[t.index], materials_by_name["mesh"], f, morph.get(t.index))
+            )
             node["mesh"] = len(mesh_list) - 1
         nodes.append(node)
         k = len(nodes) - 1
@@ -279,11 +324,23 @@ def _build(
             ti = c.target.transform.index
             if c.target.scene is not scene or ti not in index:
                 raise ValueError(f"channel {c.name!r} targets an object outside the scene")
+            if c.path == "weights":
+                mt = morph.get(ti)
+                if mt is None:
+                    raise ValueError(
+                        f"channel {c.name!r}: the object has no morph targets (morphs)"
+                    )
+                if c.values.shape[1] != mt.count:
+                    raise ValueError(
+                        f"channel {c.name!r}: {c.values.shape[1]} weights per key for "
+                        f"{mt.count} morph targets"
+                    )
             times, vals, interp, tin, tout = _channel_arrays(c, bake_fps)
             conv = {
                 "translation": f.points,
                 "rotation": f.quats,
                 "scale": lambda v: v @ np.abs(f.basis).T,
+                "weights": lambda v: v,
             }[c.path]
             vals = conv(np.asarray(vals))
             if interp == "cubic":
@@ -291,7 +348,11 @@ def _build(
                 vals = vals.reshape(-1, vals.shape[-1])
             elif c.path == "rotation":
                 vals = vals / np.linalg.norm(vals, axis=1, keepdims=True)
-            kind = "VEC4" if c.path == "rotation" else "VEC3"
+            kind = {"rotation": "VEC4", "weights": "SCALAR"}.get(c.path, "VEC3")
+            if c.path == "weights":
+                # glTF 2.0 §3.11: T scalars per key, key after key (per CUBICSPLINE key:
+                # T in-tangents, T values, T out-tangents)
+                vals = vals.reshape(-1, 1)
             samplers.append(
                 {
                     "input": blob.accessor(np.asarray(times), "SCALAR", minmax=True),
@@ -317,12 +378,21 @@ def to_bytes(
     bake_fps: float = 60.0,
     frame: str = "gltf",
     meshes: Mapping[GameObject, primitives.Mesh] | None = None,
+    morphs: Mapping[GameObject, MorphTargets] | None = None,
 ) -> bytes:
     """The scene (and clips) as a ``.glb`` (``binary=True``) or as a ``.gltf`` JSON with
-    the buffer embedded as a base64 data URI (``frame`` and ``meshes`` as for
-    :func:`write`)."""
+    the buffer embedded as a base64 data URI (``frame``, ``meshes`` and ``morphs`` as for
+    :func:`write`).
+
+    Examples
+    --------
+    >>> import armillary as am
+    >>> from armillary.interop import gltf
+    >>> gltf.to_bytes(am.scene.lecture())[:4]
+    b'glTF'
+    """
     clip_list = [clips] if isinstance(clips, Clip) else list(clips)
-    doc, blob = _build(scene, clip_list, bake_fps, frame, meshes)
+    doc, blob = _build(scene, clip_list, bake_fps, frame, meshes, morphs)
     data = blob.data()
     if data:
         doc["buffers"] = [{"byteLength": len(data)}]
@@ -348,6 +418,7 @@ def write(
     bake_fps: float = 60.0,
     frame: str = "gltf",
     meshes: Mapping[GameObject, primitives.Mesh] | None = None,
+    morphs: Mapping[GameObject, MorphTargets] | None = None,
 ) -> None:
     """Write ``scene`` and ``clips`` to ``path``.
 
@@ -374,18 +445,39 @@ def write(
         Geometry to draw at objects without a primitive (object space, Unity's frame and
         winding), e.g. :func:`armillary.interop.bvh2gltf.bone_meshes`; one plain-colour
         material is shared by all of them.
+    morphs : mapping of GameObject to morph.MorphTargets, optional
+        Morph targets of meshes given in ``meshes`` (glTF 2.0 §3.7.2.2: ``targets``,
+        ``mesh.weights``, target names as ``mesh.extras.targetNames``); ``"weights"``
+        channels of ``clips`` animate them (one weight per target and key).
+
+    Examples
+    --------
+    >>> import armillary as am, tempfile, os
+    >>> from armillary.interop import gltf
+    >>> path = os.path.join(tempfile.mkdtemp(), "lecture.gltf")
+    >>> gltf.write(path, am.scene.lecture())
+    >>> sorted(os.listdir(os.path.dirname(path)))
+    ['lecture.bin', 'lecture.gltf']
     """
     path = os.fspath(path)
     if path.lower().endswith(".glb"):
-        data = to_bytes(scene, clips, binary=True, bake_fps=bake_fps, frame=frame, meshes=meshes)
+        data = to_bytes(
+            scene, clips, binary=True, bake_fps=bake_fps, frame=frame, meshes=meshes, morphs=morphs
+        )
     elif path.lower().endswith(".gltf"):
         if embed:
             data = to_bytes(
-                scene, clips, binary=False, bake_fps=bake_fps, frame=frame, meshes=meshes
+                scene,
+                clips,
+                binary=False,
+                bake_fps=bake_fps,
+                frame=frame,
+                meshes=meshes,
+                morphs=morphs,
             )
         else:
             clip_list = [clips] if isinstance(clips, Clip) else list(clips)
-            doc, blob = _build(scene, clip_list, bake_fps, frame, meshes)
+            doc, blob = _build(scene, clip_list, bake_fps, frame, meshes, morphs)
             raw = blob.data()
             if raw:
                 bin_name = os.path.splitext(os.path.basename(path))[0] + ".bin"
@@ -455,6 +547,28 @@ class GltfMesh:
         the asset's ``warnings`` say which).
     skin : GltfSkin or None
         The node's skin.
+    tangents : ndarray, shape (N, 4), or None
+        ``TANGENT`` (xyz mirrored like every direction, w negated: the mirror flips the
+        bitangent's handedness).
+    morph_positions, morph_normals, morph_tangents : ndarray, shape (T, N, 3), or None
+        The ``T`` morph targets' displacements of ``POSITION``, ``NORMAL`` and the
+        tangents' xyz (glTF 2.0 §3.7.2.2), Unity's frame; zeros for a target without the
+        attribute, None when no target has it.
+    morph_weights : ndarray, shape (T,)
+        The default weights: ``node.weights``, else ``mesh.weights``, else zeros (empty
+        for a mesh without targets).
+    target_names : list of str
+        ``mesh.extras.targetNames`` when the file gives them, else empty.
+
+    Examples
+    --------
+    >>> import numpy as np, armillary as am
+    >>> from armillary.interop.gltf import GltfMesh
+    >>> scene = am.Scene()
+    >>> m = GltfMesh("quad", scene.create("q"), np.zeros((3, 3)), np.array([[0, 1, 2]]),
+    ...              morph_positions=np.ones((1, 3, 3)), morph_weights=np.zeros(1))
+    >>> m.morphed_vertices([0.5])[0]
+    array([0.5, 0.5, 0.5])
     """
 
     name: str
@@ -465,21 +579,72 @@ class GltfMesh:
     joints: npt.NDArray[np.int64] | None = None
     weights: npt.NDArray[np.float64] | None = None
     skin: GltfSkin | None = None
+    tangents: npt.NDArray[np.float64] | None = None
+    morph_positions: npt.NDArray[np.float64] | None = None
+    morph_normals: npt.NDArray[np.float64] | None = None
+    morph_tangents: npt.NDArray[np.float64] | None = None
+    morph_weights: npt.NDArray[np.float64] = field(default_factory=lambda: np.zeros(0))
+    target_names: list[str] = field(default_factory=list)
 
-    def skinned_vertices(self, dtype: Any = np.float64) -> npt.NDArray[Any]:
-        """The vertices deformed by the skin at the joints' current pose, world space
-        (Unity's frame), shape (N, 3); the bind-pose vertices placed by the node's world
-        matrix when the mesh has no skin. glTF 2.0 §3.7.3: a skinned mesh ignores its
-        node's transform. ``dtype`` float32 or float64 (the core's kernel)."""
+    @property
+    def n_targets(self) -> int:
+        """The number of morph targets ``T`` (0 without)."""
+        return len(self.morph_weights)
+
+    def _weights(self, weights: npt.ArrayLike | None) -> npt.NDArray[np.float64]:
+        if weights is None:
+            return self.morph_weights
+        w = np.asarray(weights, dtype=float)
+        if w.shape != (self.n_targets,):
+            raise ValueError(
+                f"weights must have shape ({self.n_targets},) for mesh {self.name!r}'s "
+                f"{self.n_targets} morph targets, got {w.shape}"
+            )
+        return w
+
+    def morphed_vertices(self, weights: npt.ArrayLike | None = None) -> npt.NDArray[np.float64]:
+        """``vertices + Σᵢ weights[i] · morph_positions[i]``, object space (N, 3) (glTF 2.0
+        §3.7.2.2; :func:`armillary.interop.morph.apply`). ``weights`` (T,) default
+        :attr:`morph_weights`; the vertices themselves for a mesh without targets."""
+        from armillary.interop import morph
+
+        w = self._weights(weights)
+        if self.morph_positions is None:
+            return self.vertices
+        return morph.apply(self.vertices, self.morph_positions, w)
+
+    def morphed_normals(
+        self, weights: npt.ArrayLike | None = None
+    ) -> npt.NDArray[np.float64] | None:
+        """``normals + Σᵢ weights[i] · morph_normals[i]``, normalised (N, 3); None for a
+        mesh without normals."""
+        from armillary.interop import morph
+
+        w = self._weights(weights)
+        if self.normals is None or self.morph_normals is None:
+            return self.normals
+        n = morph.apply(self.normals, self.morph_normals, w)
+        length = np.linalg.norm(n, axis=1, keepdims=True)
+        return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+    def skinned_vertices(
+        self, dtype: Any = np.float64, morph_weights: npt.ArrayLike | None = None
+    ) -> npt.NDArray[Any]:
+        """The vertices morphed (``morph_weights``, default :attr:`morph_weights`), then
+        deformed by the skin at the joints' current pose, world space (Unity's frame),
+        shape (N, 3); the morphed vertices placed by the node's world matrix when the mesh
+        has no skin. glTF 2.0 §3.7.3: a skinned mesh ignores its node's transform, and
+        morphing comes first. ``dtype`` float32 or float64 (the core's kernel)."""
         from armillary.interop import skin
 
+        v = self.morphed_vertices(morph_weights)
         if self.skin is None or self.joints is None or self.weights is None:
             m = self.node.scene.world_matrices()[self.node.transform.index][None]
-            k = np.zeros((len(self.vertices), 1), dtype=np.uint32)
-            one = np.ones((len(self.vertices), 1))
-            return skin.linear_blend_skinning(m, self.vertices, k, one, dtype=dtype)
+            k = np.zeros((len(v), 1), dtype=np.uint32)
+            one = np.ones((len(v), 1))
+            return skin.linear_blend_skinning(m, v, k, one, dtype=dtype)
         return skin.linear_blend_skinning(
-            self.skin.joint_matrices(), self.vertices, self.joints, self.weights, dtype=dtype
+            self.skin.joint_matrices(), v, self.joints, self.weights, dtype=dtype
         )
 
 
@@ -492,14 +657,15 @@ class GltfAsset:
     scene : Scene
         The imported hierarchy (Unity's frame).
     clips : list of Clip
-        One per glTF animation (translation/rotation/scale channels).
+        One per glTF animation (translation/rotation/scale/weights channels).
     nodes : list of GameObject or None
         ``nodes[i]`` is the object made from glTF node ``i`` (None for nodes outside the
         imported glTF scene).
     json : dict
         The parsed glTF JSON.
     skipped : list of str
-        What was not imported (e.g. ``"animations[0].channels[2]: path 'weights'"``).
+        What was not imported (e.g. ``"meshes[0].primitives[1]: mode 1 (only triangles,
+        mode 4, are read)"``).
     meshes : list of GltfMesh
         Every triangle primitive of the meshes the imported nodes instantiate.
     skins : list of GltfSkin
@@ -761,6 +927,7 @@ def _read_meshes(
         mw = f"meshes[{mi}]"
         prims = r.get(mesh, "primitives", mw, list)
         mname = r.get(mesh, "name", mw, str, f"mesh{mi}")
+        n_targets, default_w, names = _morph_header(r, mesh, mw, mname, nd, w)
         for pi, pr in enumerate(prims):
             pw = f"{mw}.primitives[{pi}]"
             mode = r.get(pr, "mode", pw, int, 4)
@@ -835,6 +1002,14 @@ def _read_meshes(
                         )
                     # a joint with zero weight may hold any index: point it at joint 0
                     joints = np.where(weights > 0, joints, 0).astype(np.int64)
+            tan = attr("TANGENT", 4)
+            if tan is not None and len(tan) != n:
+                raise r.err(f"{pw}.attributes.TANGENT", f"{len(tan)} tangents for {n} vertices")
+            if tan is not None:
+                # xyz is a direction; w (±1) is the bitangent's sign, cross(N, T)·w: a mirror
+                # turns cross(SN, ST) into −S·cross(N, T), so w changes sign
+                tan = np.column_stack([f.directions(tan[:, :3]), -tan[:, 3]])
+            dp, dn, dt = _read_targets(r, doc, glb_bin, pr, pw, mname, n, n_targets, f)
             out.append(
                 GltfMesh(
                     mname if len(prims) == 1 else f"{mname}/{pi}",
@@ -845,9 +1020,98 @@ def _read_meshes(
                     joints,
                     weights,
                     sk,
+                    tangents=tan,
+                    morph_positions=dp,
+                    morph_normals=dn,
+                    morph_tangents=dt,
+                    morph_weights=default_w.copy(),
+                    target_names=list(names),
                 )
             )
     return out
+
+
+def _morph_header(
+    r: _Reader, mesh: Any, mw: str, mname: str, nd: Any, nw: str
+) -> tuple[int, npt.NDArray[np.float64], list[str]]:
+    """(target count, default weights, target names) of a mesh instantiated by node ``nd``.
+
+    glTF 2.0 §3.7.2.2 "Morph Targets": all primitives have the same number of targets;
+    ``mesh.weights`` and ``node.weights`` (which overrides it) hold one weight per target.
+    """
+    prims = mesh.get("primitives", [])
+    counts = []
+    for pi, pr in enumerate(prims):
+        tg = r.get(pr, "targets", f"{mw}.primitives[{pi}]", list, [])
+        counts.append(len(tg))
+    t = counts[0] if counts else 0
+    for pi, c in enumerate(counts):
+        if c != t:
+            raise r.err(
+                f"{mw}.primitives[{pi}].targets",
+                f"mesh {mname!r}: {c} morph targets, but primitive 0 has {t} (every primitive "
+                "of a mesh must have the same number)",
+            )
+    weights = np.zeros(t)
+    for obj, where, whose in ((mesh, mw, "mesh.weights"), (nd, nw, "node.weights")):
+        if "weights" not in obj:
+            continue
+        v = r.get(obj, "weights", where, list)
+        if not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v) or not all(
+            math.isfinite(x) for x in v
+        ):
+            raise r.err(f"{where}.weights", f"mesh {mname!r}: must be finite numbers")
+        if len(v) != t:
+            raise r.err(
+                f"{where}.weights",
+                f"mesh {mname!r}: {len(v)} weights ({whose}) for {t} morph targets",
+            )
+        weights = np.asarray(v, dtype=float)
+    names: list[str] = []
+    extras = mesh.get("extras")
+    tn = extras.get("targetNames") if isinstance(extras, dict) else None
+    if isinstance(tn, list) and len(tn) == t and all(isinstance(x, str) for x in tn):
+        names = list(tn)  # not in the specification; the convention Blender and three.js use
+    return t, weights, names
+
+
+def _read_targets(
+    r: _Reader,
+    doc: dict[str, Any],
+    glb_bin: bytes | None,
+    pr: Any,
+    pw: str,
+    mname: str,
+    n: int,
+    t: int,
+    f: Any,
+) -> tuple[Any, Any, Any]:
+    """A primitive's morph target displacements (T, N, 3) of POSITION, NORMAL, TANGENT, each
+    None when no target has it (zeros for the targets that lack it). glTF 2.0 §3.7.2.2:
+    they are VEC3 floats (or normalised integers), one per vertex; tangent displacements
+    have no w."""
+    if not t:
+        return None, None, None
+    accs = doc.get("accessors", [])
+    out: dict[str, Any] = {}
+    for ti, tg in enumerate(pr["targets"]):
+        tw = f"{pw}.targets[{ti}]"
+        if not isinstance(tg, dict):
+            raise r.err(tw, f"mesh {mname!r}: a morph target must be an object")
+        for key in ("POSITION", "NORMAL", "TANGENT"):
+            ai = r.index(tg, key, tw, accs, None)
+            if ai is None:
+                continue
+            a = r.accessor(doc, ai, glb_bin)
+            if a.shape[1] != 3:
+                raise r.err(f"{tw}.{key}", f"mesh {mname!r}: must be VEC3 displacements")
+            if len(a) != n:
+                raise r.err(
+                    f"{tw}.{key}",
+                    f"mesh {mname!r}: {len(a)} displacements for the primitive's {n} vertices",
+                )
+            out.setdefault(key, np.zeros((t, n, 3)))[ti] = f.directions(a)
+    return out.get("POSITION"), out.get("NORMAL"), out.get("TANGENT")
 
 
 def _parse_glb(name: str, data: bytes) -> tuple[Any, bytes | None]:
@@ -1009,6 +1273,12 @@ def read_bytes(
     warnings: list[str] = []
     skins = _read_skins(r, doc, glb_bin, made, f)
     meshes = _read_meshes(r, doc, glb_bin, made, skins, f, skipped, warnings)
+    targets_of: dict[int, int] = {}  # node -> the morph target count of its mesh
+    for ni, nd in enumerate(nodes_js):
+        mi = nd.get("mesh") if isinstance(nd, dict) else None
+        if made[ni] is not None and isinstance(mi, int) and not isinstance(mi, bool):
+            prims = doc["meshes"][mi].get("primitives") or [{}]
+            targets_of[ni] = len(prims[0].get("targets") or [])
 
     # ---- animations
     clips = []
@@ -1022,12 +1292,20 @@ def read_bytes(
             tgt = r.get(ch, "target", cw, dict)
             path = r.get(tgt, "path", f"{cw}.target", str)
             node = r.index(tgt, "node", f"{cw}.target", nodes_js, None)
-            if path not in ("translation", "rotation", "scale"):
+            if path not in ("translation", "rotation", "scale", "weights"):
                 skipped.append(f"{cw}: path {path!r}")
                 continue
             if node is None or made[node] is None:
                 skipped.append(f"{cw}: node outside the imported scene")
                 continue
+            if path == "weights":
+                # glTF 2.0 §3.11: the node's mesh must have morph targets, one weight each
+                nt = targets_of.get(node, 0)
+                if not nt:
+                    raise r.err(
+                        f"{cw}.target",
+                        f"animates the weights of node {node}, whose mesh has no morph targets",
+                    )
             sw = f"{w}.samplers[{smi}]"
             sm = samplers[smi]
             accs = doc.get("accessors", [])
@@ -1041,19 +1319,35 @@ def read_bytes(
             times = inp[:, 0]
             if np.any(np.diff(times) <= 0):
                 raise r.err(f"{sw}.input", "key times must be strictly increasing")
-            k = 4 if path == "rotation" else 3
-            if outp.shape[1] != k:
-                raise r.err(f"{sw}.output", f"must have {k} components for {path}")
             m = 3 if interp == "CUBICSPLINE" else 1
-            if outp.shape[0] != m * len(times):
-                raise r.err(
-                    f"{sw}.output",
-                    f"{outp.shape[0]} values for {len(times)} keys ({interp} needs {m} per key)",
-                )
+            if path == "weights":
+                # §3.11: a SCALAR output of T weights per key (CUBICSPLINE: in-tangents,
+                # values, out-tangents, T each, per key), read as (keys·m·T, 1) -> (keys·m, T)
+                if outp.shape[1] != 1:
+                    raise r.err(f"{sw}.output", "must be SCALAR for weights")
+                if outp.shape[0] != m * len(times) * nt:
+                    raise r.err(
+                        f"{sw}.output",
+                        f"{outp.shape[0]} weights for {len(times)} keys of node {node}'s "
+                        f"{nt} morph targets ({interp} needs {m * nt} per key)",
+                    )
+                outp = outp.reshape(m * len(times), nt)
+                k = nt
+            else:
+                k = 4 if path == "rotation" else 3
+                if outp.shape[1] != k:
+                    raise r.err(f"{sw}.output", f"must have {k} components for {path}")
+                if outp.shape[0] != m * len(times):
+                    raise r.err(
+                        f"{sw}.output",
+                        f"{outp.shape[0]} values for {len(times)} keys "
+                        f"({interp} needs {m} per key)",
+                    )
             conv = {
                 "translation": f.points,
                 "rotation": f.quats,
                 "scale": lambda v: v @ np.abs(f.basis).T,
+                "weights": lambda v: v,  # weights are numbers, not geometry: no frame change
             }[path]
             o = outp.reshape(len(times), m, k)
             tin = tout = None
