@@ -62,6 +62,24 @@ def test_load_reads_meshes_bones_and_clips(tmp_path):
         file_view.load(tmp_path / "x.obj")
 
 
+def test_load_deforms_morph_targets_by_the_weights_channel():
+    from test_interop_gltf import real_file
+    from test_interop_morph import MORPH_CUBE
+
+    g = file_view.load(real_file(MORPH_CUBE))
+    (m,) = g.skinned  # a mesh with morph targets is deformed every frame, like a skinned one
+    assert m.n_targets == 2 and not g.static
+    world = g.scene.world_matrices()[m.node.transform.index]
+    for t in (0.0, 1.0, 3.3):
+        _, (v,) = g.pose_at(0, t)
+        w = g.clips[0].sample_weights(t)[m.node]
+        want = m.morphed_vertices(w) @ world[:3, :3].T + world[:3, 3]
+        np.testing.assert_allclose(v, want, rtol=1e-5, atol=1e-5)
+    _, (v0,) = g.pose_at(0, 0.0)
+    _, (v1,) = g.pose_at(0, 1.0)
+    assert np.abs(v1 - v0).max() > 0.1  # the cube changes shape
+
+
 def _view_pixels(page) -> np.ndarray:
     from PIL import Image
 

@@ -327,9 +327,9 @@ def _build(
             if c.path == "weights":
                 mt = morph.get(ti)
                 if mt is None:
-                    raise ValueError(
-                        f"channel {c.name!r}: the object has no morph targets (morphs)"
-                    )
+                    # §3.11: a weights channel needs a mesh with morph targets; an imported
+                    # scene re-exported without its meshes has none to animate
+                    continue
                 if c.values.shape[1] != mt.count:
                     raise ValueError(
                         f"channel {c.name!r}: {c.values.shape[1]} weights per key for "
@@ -448,7 +448,9 @@ def write(
     morphs : mapping of GameObject to morph.MorphTargets, optional
         Morph targets of meshes given in ``meshes`` (glTF 2.0 §3.7.2.2: ``targets``,
         ``mesh.weights``, target names as ``mesh.extras.targetNames``); ``"weights"``
-        channels of ``clips`` animate them (one weight per target and key).
+        channels of ``clips`` animate them (one weight per target and key). Weights
+        channels of objects without morph targets here are left out (a glTF weights
+        channel needs a mesh with targets, §3.11).
 
     Examples
     --------

@@ -3,7 +3,9 @@
 The file is read once (:func:`load`); every browser tab gets its own :class:`FileView`
 (its own clip, time, play/pause), like the demo. Meshes are drawn at their objects (glTF
 meshes without a skin, a BVH's bones from :func:`armillary.interop.bvh2gltf.bone_meshes`);
-skinned glTF meshes are deformed by the core's linear blend skinning at every frame. The
+skinned glTF meshes are deformed by the core's linear blend skinning at every frame, and
+meshes with morph targets by the clip's ``weights`` channels (morph first, then skin,
+glTF 2.0 §3.7.2.2; the file's default weights without a clip). The
 scene is in Unity's frame (the readers convert), shown through :mod:`armillary.viewer.frames`
 like everything in the viewer, with the world axes labelled at the origin.
 
@@ -55,7 +57,7 @@ class Loaded:
     static : list of (GameObject, Mesh)
         Meshes drawn at objects (object space).
     skinned : list of GltfMesh
-        Skinned meshes (deformed every frame).
+        Skinned meshes and meshes with morph targets (deformed every frame).
     extent : ndarray, shape (8, 3)
         The corners of the bounding box (Unity) of the rest pose and of 9 times of each
         clip, for the camera.
@@ -72,10 +74,15 @@ class Loaded:
     def pose_at(self, clip: int | None, t: float) -> tuple[Any, list[npt.NDArray[Any]]]:
         """World matrices (n, 4, 4) and the skinned meshes' vertices at time ``t``."""
         with self.lock:
+            weights = {}
             if clip is not None:
                 self.clips[clip].apply(t)
+                weights = self.clips[clip].sample_weights(t)
             world = self.scene.world_matrices()
-            skinned = [m.skinned_vertices(np.float32) for m in self.skinned]
+            skinned = [
+                m.skinned_vertices(np.float32, morph_weights=weights.get(m.node))
+                for m in self.skinned
+            ]
         return world, skinned
 
 
@@ -111,10 +118,10 @@ def load(path: str | os.PathLike[str]) -> Loaded:
         clips = [c for c in a.clips if c.channels]
         static = []
         for m in a.meshes:
-            if m.skin is None:
+            if m.skin is None and not m.n_targets:
                 nrm = m.normals if m.normals is not None else np.zeros_like(m.vertices)
                 static.append((m.node, Mesh(m.vertices, nrm, m.triangles.astype(np.int32), m.name)))
-        skinned = [m for m in a.meshes if m.skin is not None]
+        skinned = [m for m in a.meshes if m.skin is not None or m.n_targets]
     else:
         raise FormatError(f"{path}: armillary view opens .gltf, .glb and .bvh files")
     # what the camera must hold: the meshes and objects at the rest pose and at 9 times of
@@ -125,14 +132,16 @@ def load(path: str | os.PathLike[str]) -> Loaded:
         end = max(float(ch.times[-1]) for ch in clip.channels)
         poses += [(clip, float(t)) for t in np.linspace(0.0, end, 9)]
     for c, t in poses:
+        weights = {}
         if c is not None:
             c.apply(t)
+            weights = c.sample_weights(t)
         world = scene.world_matrices()
         for go, mesh in static:
             w = world[go.transform.index]
             pts.append(mesh.vertices @ w[:3, :3].T + w[:3, 3])
         for m in skinned:
-            pts.append(m.skinned_vertices())
+            pts.append(m.skinned_vertices(morph_weights=weights.get(m.node)))
         pts.append(world[:, :3, 3])
     if clips:
         clips[0].apply(0.0)
