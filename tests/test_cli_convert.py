@@ -4,6 +4,7 @@ against the core), bad input gets a one-line error and a non-zero exit, files in
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -304,3 +305,73 @@ def test_a_normalised_quaternion_is_reported(capsys):
     assert "input" not in rep  # a unit quaternion is taken as it is
     code, out, _ = run(capsys, "convert", "quat", "0", "0", "0", "1")
     assert "normalised" not in out
+
+
+# ------------------------------------------------------------------ 4x4 rows in files
+def _trs_rows():
+    """Three 4x4 rows by rows: a TRS matrix, a reflected and sheared one, a pure rotation."""
+    q = am.Quaternion.euler(10, 20, 30)
+    h = np.eye(4)
+    h[0, 1], h[1, 2] = 0.5, -0.25
+    return [
+        np.asarray(am.Matrix4x4.trs((5, 1, -2), q, (2, 3, 4))),
+        np.asarray(am.Matrix4x4.trs((1, 2, 3), am.Quaternion.euler(0, 45, 0), (1, 2, -1))) @ h,
+        np.asarray(am.Matrix4x4.rotate(Q)),
+    ]
+
+
+def test_file_rows_of_4x4_matrices_are_decomposed_like_one_matrix(tmp_path, capsys):
+    ms = _trs_rows()
+    rows = np.stack([m.ravel() for m in ms])
+    cols, res = cv.convert_rows("matrix", rows, outputs=["quat"])
+    assert cols == [*cv.TRS_COLUMNS, "qx", "qy", "qz", "qw"]
+    for m, r in zip(ms, res):
+        d = cv.decompose_matrices(m.ravel()[None])  # the single-matrix path's function
+        np.testing.assert_array_equal(r[:3], d["position"][0])
+        np.testing.assert_array_equal(r[3:6], d["scale"][0])
+        np.testing.assert_array_equal(r[6:9], d["shear"][0])
+        np.testing.assert_array_equal(r[9:], d["rotation"][0])
+    np.testing.assert_allclose(res[0, :6], [5, 1, -2, 2, 3, 4], atol=1e-12)
+    np.testing.assert_allclose(res[1, 3:9], [1, 2, -1, 0.5, 0, -0.25], atol=1e-12)
+    np.testing.assert_allclose(res[2, :9], [0, 0, 0, 1, 1, 1, 0, 0, 0], atol=1e-12)
+    assert am.Quaternion(*res[2, 9:]).approx_equal(Q, atol=1e-12, rotation=True)
+    # the command agrees with a pasted matrix, row by row (CSV, 16 columns)
+    f = tmp_path / "m.csv"
+    f.write_text("\n".join(",".join(repr(float(x)) for x in m.ravel()) for m in ms) + "\n")
+    code, out, err = run(capsys, "convert", "matrix", "--file", str(f), "--json", "--to", "quat")
+    assert code == 0, err
+    got = json.loads(out)
+    for m, r in zip(ms, got):
+        one = as_json(capsys, "convert", "matrix", *_nums(m), "--to", "quat")
+        d = one.get("decomposition", {"position": [0] * 3, "scale": [1] * 3, "shear": [0] * 3})
+        np.testing.assert_allclose([r["px"], r["py"], r["pz"]], d["position"], atol=1e-15)
+        np.testing.assert_allclose([r["sx"], r["sy"], r["sz"]], d["scale"], atol=1e-15)
+        np.testing.assert_allclose([r["hxy"], r["hxz"], r["hyz"]], d["shear"], atol=1e-15)
+        a, b = (
+            am.Quaternion(r["qx"], r["qy"], r["qz"], r["qw"]),
+            am.Quaternion(*one["quat"]["xyzw"]),
+        )
+        assert a.approx_equal(b, atol=1e-12, rotation=True)
+
+
+def test_file_rows_of_bad_4x4_matrices_name_the_row(tmp_path, capsys):
+    good = _trs_rows()[0].ravel()
+    proj = np.eye(4)
+    proj[3, 2] = -1.0
+    singular = np.diag([1.0, 0.0, 1.0, 1.0])
+    for bad, what in ((proj, "matrix: a projective"), (singular, "matrix:")):
+        rows = np.stack([good, good, bad.ravel()])
+        with pytest.raises(cv.ConvertError, match=f"line 3: {re.escape(what)}"):
+            cv.convert_rows("matrix", rows)
+        one = run(capsys, "convert", "matrix", *_nums(bad))[2].strip()
+        f = tmp_path / "bad.csv"
+        f.write_text(
+            "# two good rows, then a bad one\n"
+            + "\n".join(" ".join(repr(float(x)) for x in r) for r in rows)
+            + "\n"
+        )
+        code, out, err = run(capsys, "convert", "matrix", "--file", str(f))
+        assert code != 0 and out == ""
+        assert "line 4" in err and what in err
+        # the same message as the pasted matrix, after the file and line
+        assert err.strip().endswith(one.split("error: ", 1)[1]), (err, one)

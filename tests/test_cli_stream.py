@@ -219,3 +219,60 @@ def test_memory_of_a_subprocess_stays_flat_as_the_file_grows(tmp_path):
 
     small, large = peak(2_000_000), peak(8_000_000)
     assert large - small < 40e6, f"{small / 1e6:.0f} MB -> {large / 1e6:.0f} MB"
+
+
+# ------------------------------------------------------------------ 4x4 rows, streamed
+def _trs(n: int, seed: int = 1) -> np.ndarray:
+    """n affine 4x4 matrices by rows (translation, rotation, scale, a little shear)."""
+    import armillary as am
+
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(n):
+        q = am.Quaternion.euler(*rng.uniform(-170, 170, 3))
+        m = np.asarray(am.Matrix4x4.trs(rng.normal(size=3), q, rng.uniform(0.5, 2, 3)))
+        h = np.eye(4)
+        h[0, 1:3] = rng.normal(size=2) * 0.1
+        out.append((m @ h).ravel())
+    return np.array(out)
+
+
+@pytest.mark.parametrize("form", ["csv", "txt", "npy", "npy44"])
+def test_streamed_4x4_rows_match_in_memory(tmp_path, form):
+    rows = _trs(50)
+    src = tmp_path / ("m.npy" if form.startswith("npy") else f"m.{form}")
+    if form == "npy44":
+        np.save(src, rows.reshape(-1, 4, 4))
+    elif form == "npy":
+        np.save(src, rows)
+    elif form == "csv":  # one delimiter, no comments: pyarrow's reader
+        src.write_text("\n".join(",".join(repr(float(x)) for x in r) for r in rows) + "\n")
+    else:  # comments and spaces: the line parser
+        src.write_text(
+            "# 4x4\n" + "\n".join(" ".join(repr(float(x)) for x in r) for r in rows) + "\n"
+        )
+    opts = dict(OPTIONS, kind="matrix", outputs=["quat", "matrix4"])
+    dest = tmp_path / "out.csv"
+    assert cs.convert_file(src, dest, opts, chunk_rows=16) == 50
+    want_cols, want = cv.convert_rows(
+        "matrix", rows, **{k: v for k, v in opts.items() if k != "kind"}
+    )
+    assert dest.read_text().splitlines()[0] == ",".join(want_cols)
+    assert want_cols[:9] == list(cv.TRS_COLUMNS)
+    np.testing.assert_array_equal(np.loadtxt(dest, delimiter=",", skiprows=1), want + 0.0)
+
+
+def test_streamed_bad_4x4_row_names_its_line(tmp_path, capsys):
+    rows = _trs(40)
+    rows[33, 12:] = [0, 0, 0.5, 1]  # projective
+    src = tmp_path / "m.csv"
+    src.write_text("\n".join(",".join(repr(float(x)) for x in r) for r in rows) + "\n")
+    with pytest.raises(cv.ConvertError, match=r"m\.csv: line 34: matrix: a projective matrix"):
+        cs.convert_file(src, tmp_path / "o.npy", dict(OPTIONS, kind="matrix"), chunk_rows=8)
+    assert not (tmp_path / "o.npy").exists()
+    rows[33, 12:] = [0, 0, 0, 1]
+    rows[20, :12] = 0  # singular
+    np.save(tmp_path / "m.npy", rows)
+    code = main(["convert", "matrix", "--file", str(tmp_path / "m.npy"), "--quiet"])
+    err = capsys.readouterr().err
+    assert code != 0 and "line 21: matrix:" in err

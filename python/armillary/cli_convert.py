@@ -17,7 +17,9 @@ kind            numbers  meaning
 ``rotvec``      3        rotation vector, radians (its length is the angle)
 ``matrix``      9 or 16  a 3x3 rotation, or a 4x4 affine matrix, by rows: a 4x4 with
                          translation, scale or shear is decomposed (``T·R·S·H``,
-                         :meth:`armillary.Matrix4x4.decompose`); projective refused
+                         :meth:`armillary.Matrix4x4.decompose`); projective refused.
+                         Rows of 16 in a file are decomposed likewise: position, scale
+                         and shear columns (:data:`TRS_COLUMNS`) come first
 ==============  =======  =======================================================
 
 Every representation goes to the quaternion first (the hub) and from there to all the
@@ -44,8 +46,11 @@ __all__ = [
     "OUTPUTS",
     "SEQUENCES",
     "ConvertError",
+    "TRS_COLUMNS",
     "check_sequence",
+    "columns",
     "convert_rows",
+    "decompose_matrices",
     "fmt",
     "fmt_matrix",
     "fmt_vec",
@@ -115,9 +120,64 @@ def _matrix(vals: Sequence[float]) -> npt.NDArray[np.float64]:
     return a.reshape(3, 3) if len(a) == 9 else a.reshape(4, 4)
 
 
+def decompose_matrices(rows: npt.ArrayLike) -> dict[str, npt.NDArray[np.float64]]:
+    """The decompositions ``M = T·R·S·H`` of 4x4 affine matrices (the core's
+    :meth:`armillary.Matrix4x4.decompose`, one matrix at a time): the one function behind a
+    pasted 4x4 matrix (:func:`matrix_parts`) and the 16-column rows of ``--file``
+    (:func:`convert_rows`).
+
+    Parameters
+    ----------
+    rows : array_like, shape (n, 16) or (n, 4, 4)
+        The matrices by rows.
+
+    Returns
+    -------
+    dict of ndarray
+        ``position`` (n, 3), ``rotation`` (n, 4) unit quaternions (x, y, z, w), ``scale``
+        (n, 3) (a negative determinant gives a negative ``scale[:, 2]``) and ``shear``
+        (n, 3), ``(xy, xz, yz)``.
+
+    Raises
+    ------
+    ConvertError
+        A projective matrix (last row not 0 0 0 1) or a singular one; the error's
+        ``index`` attribute is the 0-based row.
+
+    Examples
+    --------
+    >>> import armillary as am
+    >>> from armillary.cli_convert import decompose_matrices
+    >>> m = am.Matrix4x4.trs((5, 1, -2), am.Quaternion.identity, (2, 3, 4))
+    >>> d = decompose_matrices([np.asarray(m).ravel()])
+    >>> d["position"], d["scale"]
+    (array([[ 5.,  1., -2.]]), array([[2., 3., 4.]]))
+    """
+    m4 = np.asarray(rows, dtype=float).reshape(-1, 4, 4)
+    n = len(m4)
+    out = {k: np.empty((n, c)) for k, c in (("position", 3), ("rotation", 4), ("scale", 3))}
+    out["shear"] = np.empty((n, 3))
+    for i, m in enumerate(m4):
+        if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
+            raise _RowError(
+                i,
+                f"matrix: a projective matrix (last row {fmt_vec(m[3], 4)}, not 0 0 0 1) has "
+                "no position/rotation/scale decomposition",
+            )
+        try:
+            d = Matrix4x4.from_rows(m).decompose()
+        except ValueError as e:
+            raise _RowError(i, f"matrix: {e}") from None
+        out["position"][i] = tuple(d.translation)
+        out["rotation"][i] = tuple(d.rotation.normalized)
+        out["scale"][i] = tuple(d.scale)
+        out["shear"][i] = tuple(d.shear)
+    return out
+
+
 def matrix_parts(values: Sequence[float]) -> dict[str, Any] | None:
     """The decomposition ``M = T·R·S·H`` of a 4x4 affine matrix that is not a pure
-    rotation (:meth:`armillary.Matrix4x4.decompose`), or None for a rotation.
+    rotation (:func:`decompose_matrices`), or None for a rotation.
 
     Parameters
     ----------
@@ -140,26 +200,21 @@ def matrix_parts(values: Sequence[float]) -> dict[str, Any] | None:
     if len(vals) != 16:
         return None
     m = _matrix(vals)
-    if not np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
-        raise ConvertError(
-            f"matrix: a projective matrix (last row {fmt_vec(m[3], 4)}, not 0 0 0 1) has no "
-            "position/rotation/scale decomposition"
-        )
-    if not np.any(m[:3, 3] != 0):
+    if np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]) and not np.any(m[:3, 3] != 0):
         try:
             conversions.matrix_to_quat(m[:3, :3])
             return None
         except ValueError:
             pass
     try:
-        d = Matrix4x4.from_rows(m).decompose()
-    except ValueError as e:
-        raise ConvertError(f"matrix: {e}") from None
+        d = decompose_matrices(m[None])
+    except _RowError as e:
+        raise ConvertError(str(e)) from None
     return {
-        "position": [float(c) for c in d.translation],
-        "rotation": d.rotation.normalized,
-        "scale": [float(c) for c in d.scale],
-        "shear": [float(c) for c in d.shear],
+        "position": [float(c) for c in d["position"][0]],
+        "rotation": Quaternion(*d["rotation"][0]),
+        "scale": [float(c) for c in d["scale"][0]],
+        "shear": [float(c) for c in d["shear"][0]],
     }
 
 
@@ -478,6 +533,19 @@ def read_rows(path: str | Path, kind: str) -> tuple[npt.NDArray[np.float64], lis
     return np.asarray(rows, dtype=float), lines
 
 
+#: The columns a ``--file`` of 4x4 matrices (16 numbers a row) starts with: each row's
+#: decomposition ``T·R·S·H`` (:func:`decompose_matrices`) beside its rotation's outputs.
+TRS_COLUMNS = ("px", "py", "pz", "sx", "sy", "sz", "hxy", "hxz", "hyz")
+
+
+def columns(kind: str, width: int, outputs: Sequence[str], seq: str) -> list[str]:
+    """The output column names of rows of ``width`` numbers of ``kind``: 4x4 matrices
+    (``matrix``, 16) start with :data:`TRS_COLUMNS`, then every kind has its ``outputs``'
+    columns (Euler columns named after ``seq``)."""
+    lead = list(TRS_COLUMNS) if kind == "matrix" and width == 16 else []
+    return lead + _columns(outputs, seq)
+
+
 def _columns(outputs: Sequence[str], seq: str) -> list[str]:
     cols: list[str] = []
     for name in outputs:
@@ -536,19 +604,9 @@ def _batch_quats(kind: str, a: npt.NDArray[np.float64], seq: str, order: str, de
         return batch.axis_angle_to_quat(a, degrees)
     if kind == "rotvec":
         return batch.rotvec_to_quat(a)
-    if a.shape[1] == 16:
-        m4 = a.reshape(-1, 4, 4)
-        for i in range(len(m4)):  # the same checks, and messages, as a single 4x4
-            if not np.array_equal(m4[i, 3], [0.0, 0.0, 0.0, 1.0]):
-                raise _RowError(i, f"matrix: a 4x4 rotation has last row 0 0 0 1, got {m4[i, 3]}")
-            if np.any(m4[i, :3, 3] != 0):
-                raise _RowError(
-                    i, f"matrix: a 4x4 rotation has no translation, got {fmt_vec(m4[i, :3, 3], 4)}"
-                )
-        m3 = np.ascontiguousarray(m4[:, :3, :3])
-    else:
-        m3 = a.reshape(-1, 3, 3)
-    return batch.matrix_to_quat(m3)
+    if a.shape[1] == 16:  # decomposed by convert_rows (position, scale, shear columns)
+        return decompose_matrices(a)["rotation"]
+    return batch.matrix_to_quat(a.reshape(-1, 3, 3))
 
 
 def _batch_outputs(
@@ -624,7 +682,8 @@ def convert_rows(
     check_sequence(seq)
     out_seq = seq if out_seq is None else out_seq
     check_sequence(out_seq)
-    cols = _columns(outputs, out_seq)
+    cols = columns(kind, a.shape[1], outputs, out_seq)
+    trs = kind == "matrix" and a.shape[1] == 16
     lines = list(lines) if lines is not None else list(range(1, len(a) + 1))
     bad = np.flatnonzero(~np.isfinite(a).all(axis=1))
     if bad.size:
@@ -633,8 +692,15 @@ def convert_rows(
     for start in range(0, len(a), chunk):
         part = a[start : start + chunk]
         try:
-            q = _batch_quats(kind, part, seq, order, degrees)
-            res[start : start + len(part)] = np.hstack(_batch_outputs(q, outputs, out_seq, degrees))
+            lead: list[npt.NDArray[np.floating[Any]]] = []
+            if trs:  # one decomposition gives the rotation and the T, S, H columns
+                d = decompose_matrices(part)
+                q = d["rotation"]
+                lead = [d["position"], d["scale"], d["shear"]]
+            else:
+                q = _batch_quats(kind, part, seq, order, degrees)
+            got = lead + _batch_outputs(q, outputs, out_seq, degrees)
+            res[start : start + len(part)] = np.hstack(got)
         except _RowError as e:
             raise ConvertError(f"line {lines[start + e.index]}: {e}") from None
         except ValueError as e:

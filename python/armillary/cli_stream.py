@@ -514,9 +514,12 @@ def convert_file(
     """
     cv.check_output(dest)  # before any work
     source = open_source(src, options["kind"])
-    cols = cv._columns(
-        options.get("outputs", cv.OUTPUTS), options.get("out_seq") or options.get("seq", "unity")
-    )
+    outputs = options.get("outputs", cv.OUTPUTS)
+    out_seq = options.get("out_seq") or options.get("seq", "unity")
+    # the columns of rows of the source's width (NPY: known now; CSV: known from the first
+    # chunk, when the sink opens), so a file of 4x4 matrices gets its position/scale/shear
+    width = getattr(source, "shape", (0, 0))[1]
+    cols = cv.columns(options["kind"], width, outputs, out_seq)
     progress = progress if progress is not None else Progress(source.total)
     if progress.total is None:
         progress.total = source.total
@@ -528,8 +531,9 @@ def convert_file(
     done = 0
     ok = False
     try:
-        for _, res in _results(source.chunks(chunk_rows), options, client, in_flight):
+        for got_cols, res in _results(source.chunks(chunk_rows), options, client, in_flight):
             if sink is None:  # opened once the first chunk converted: no output on an early error
+                cols = got_cols
                 sink = open_sink(dest, cols, as_json, digits, write_to=part)
             sink.write(res + 0.0)  # IEEE 754: -0.0 + 0.0 = +0.0, every other value unchanged
             progress(len(res))
