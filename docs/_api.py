@@ -33,6 +33,7 @@ MODULES: list[tuple[str, str, str]] = [
     ("armillary.interop.animation", "Animation clips", "files"),
     ("armillary.interop.bvh2gltf", "BVH to glTF", "files"),
     ("armillary.interop.skin", "Skinning: joint matrices and linear blend skinning", "files"),
+    ("armillary.interop.morph", "Morph targets (blend shapes)", "files"),
     ("armillary.plots", "Static figures (matplotlib)", "tools"),
     ("armillary.tour", "The text tour", "tools"),
     ("armillary.cli", "The armillary command", "tools"),

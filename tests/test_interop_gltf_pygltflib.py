@@ -12,7 +12,7 @@ import pytest
 
 import armillary as am
 from armillary import primitives
-from armillary.interop import Channel, Clip, bake, gltf
+from armillary.interop import Channel, bake, gltf
 from armillary.interop.morph import MorphTargets
 
 pygltflib = pytest.importorskip("pygltflib")

@@ -96,10 +96,9 @@ class WeightsTrack:
                 {"in_tangents": ti[:, 3 * g : 3 * g + 3], "out_tangents": to[:, 3 * g : 3 * g + 3]}
                 for g in range(groups)
             ]
+        ts = np.asarray(times, dtype=float)
         self.tracks = [
-            Vec3Track(
-                times, np.ascontiguousarray(pv[:, 3 * g : 3 * g + 3]), interpolation, **tan[g]
-            )
+            Vec3Track(ts, np.ascontiguousarray(pv[:, 3 * g : 3 * g + 3]), interpolation, **tan[g])
             for g in range(groups)
         ]
 
