@@ -163,6 +163,7 @@ _TESTED_AS = {
     "_snake_case": "snake_case",
     "_batch_dask": "batch_dask",
     "_batch_array_api": "batch_array_api",
+    "_array_api_boundary": "scipy_transform_array_api",
     "rotations": "deprecated",
     "rotation": "deprecated",
     "scenes": "deprecated",

@@ -6,7 +6,9 @@ imported from armillary instead of scipy. scipy's array-API decorators
 (``make_xp_test_case``, ``make_xp_pytest_marks``) keep scipy's functions, which they use as
 keys of scipy's tables, and scipy's private functions (``_rotation_spline``'s,
 ``normalize_dual_quaternion``) stay scipy's. The suites run in a child pytest with scipy's
-``conftest`` as a plugin and ``SCIPY_ARRAY_API`` unset, so the ``xp`` fixture is NumPy only.
+``conftest`` as a plugin and ``SCIPY_ARRAY_API=1``, so the ``xp`` fixture is every array
+library installed (NumPy, and array_api_strict and JAX with the test extra; PyTorch and
+CuPy where they are installed): arrays of each go in, and the same library's come out.
 
 The tests armillary is known to fail are listed below with the reason, and marked
 ``xfail(strict=True)`` in the child run: a new failure fails the test, and so does a listed
@@ -46,6 +48,33 @@ XFAIL: dict[str, dict[str, str]] = {
     "test_rotation_groups.py": {},
     "test_rigid_transform.py": {},
 }
+
+# With a lazy array library (JAX), scipy does not raise for bad values, because a JAX array
+# may be traced (its values unknown): it returns NaN where it would raise for NumPy, and
+# these tests check that. armillary reads JAX arrays' values (through DLPack, computing
+# eagerly), so it raises as for NumPy.
+LAZY = (
+    "with JAX, scipy returns NaN for bad values instead of raising (a traced array's "
+    "values are unknown); armillary computes eagerly and raises as for NumPy"
+)
+for _suite, _names in {
+    "test_rotation.py": [
+        "test_zero_norms_from_quat", "test_from_matrix_non_positive_determinant",
+        "test_mean_input_validation", "test_align_vectors_invalid_input",
+        "test_slerp_equal_times", "test_slerp_decreasing_times",
+        "test_slerp_call_time_out_of_range", "test_from_davenport_invalid_input",
+    ],
+    "test_rigid_transform.py": [
+        "test_from_matrix[jax.numpy-1]", "test_from_matrix[jax.numpy-2]",
+        "test_from_matrix[jax.numpy-3]", "test_input_validation",
+        "test_mean_invalid_weights",
+    ],
+}.items():  # fmt: skip
+    for _name in _names:
+        XFAIL[_suite][_name if "[" in _name else f"{_name}[jax.numpy]"] = LAZY
+
+# The libraries whose parameterisations must run (they are in the test extra).
+REQUIRED_LIBRARIES = ("numpy", "array_api_strict", "jax.numpy")
 
 # The names each suite imports from scipy.spatial.transform, and which of them are
 # armillary's under test.
@@ -132,6 +161,7 @@ def run_suite(tmp_path: Path, name: str) -> dict[str, int]:
     (tmp_path / "conftest.py").write_text(CONFTEST.format(xfail=json.dumps(XFAIL)))
     report = tmp_path / "report.json"
     env = {k: v for k, v in os.environ.items() if not k.startswith("SCIPY_ARRAY_API")}
+    env["SCIPY_ARRAY_API"] = "1"
     env["PYTHONPATH"] = os.pathsep.join([str(PYTHON_DIR), env.get("PYTHONPATH", "")])
     plugin = tmp_path / "outcomes.py"
     plugin.write_text(
@@ -141,16 +171,23 @@ def run_suite(tmp_path: Path, name: str) -> dict[str, int]:
             counts = {{}}
             ids = set()
 
+            passed = {{}}
+
             def pytest_runtest_logreport(report):
                 if report.when == "call" or report.outcome != "passed":
                     key = "xfailed" if hasattr(report, "wasxfail") else report.outcome
                     if report.when == "call" or report.outcome == "skipped":
                         counts[key] = counts.get(key, 0) + 1
                         ids.add(report.nodeid.split("::", 1)[1])
+                    if report.when == "call" and key == "passed" and "[" in report.nodeid:
+                        xp = report.nodeid.split("[", 1)[1].split("-", 1)[0].rstrip("]")
+                        if xp in {{"numpy", "array_api_strict", "jax.numpy", "torch", "cupy",
+                                  "dask.array"}}:
+                            passed[xp] = passed.get(xp, 0) + 1
 
             def pytest_sessionfinish(session):
                 with open({str(report)!r}, "w") as f:
-                    json.dump({{"counts": counts, "ids": sorted(ids)}}, f)
+                    json.dump({{"counts": counts, "ids": sorted(ids), "by_library": passed}}, f)
             """
         )
     )
@@ -168,8 +205,16 @@ def run_suite(tmp_path: Path, name: str) -> dict[str, int]:
     stale = set(XFAIL[name]) - set(result["ids"])
     assert not stale, f"listed in XFAIL but not collected: {sorted(stale)}"
     counts: dict[str, int] = result["counts"]
+    counts.update({f"passed[{k}]": v for k, v in result["by_library"].items()})
     print(name, counts)
     return counts
+
+
+def _each_library_ran(counts: dict[str, int], at_least: int) -> None:
+    """Every required library's parameterisation passed at least ``at_least`` tests."""
+    short = {k: v for k, v in counts.items() if k.startswith("passed[")}
+    for lib in REQUIRED_LIBRARIES:
+        assert counts.get(f"passed[{lib}]", 0) >= at_least, (lib, short)
 
 
 def test_rewrite_keeps_the_decorators_on_scipys_functions() -> None:
@@ -196,12 +241,14 @@ def test_rewrite_keeps_the_decorators_on_scipys_functions() -> None:
 
 def test_scipys_rotation_suite(tmp_path: Path) -> None:
     counts = run_suite(tmp_path, "test_rotation.py")
-    assert counts.get("passed", 0) > 250
+    assert counts.get("passed", 0) > 800
+    _each_library_ran(counts, 250)
 
 
 def test_scipys_rigid_transform_suite(tmp_path: Path) -> None:
     counts = run_suite(tmp_path, "test_rigid_transform.py")
-    assert counts.get("passed", 0) > 80
+    assert counts.get("passed", 0) > 250
+    _each_library_ran(counts, 80)
 
 
 def test_scipys_rotation_groups_suite(tmp_path: Path) -> None:

@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from armillary import batch
+from armillary import _array_api_boundary, batch
 from armillary.scipy_transform import Rotation
 
 __all__ = ["RigidTransform"]
@@ -98,7 +98,9 @@ class RigidTransform:
     orthogonalises the rotation block).
     """
 
-    __slots__ = ("_matrix", "_single", "__weakref__")
+    # _xp: the array library of the arrays it was made from (None: NumPy), whose arrays its
+    # methods return (_array_api_boundary)
+    __slots__ = ("_m", "_single", "_xp", "__weakref__")
 
     def __init__(self, matrix: npt.ArrayLike, normalize: bool = True, copy: bool = True) -> None:
         m = matrix if isinstance(matrix, np.ndarray) and matrix.dtype == np.float64 else None
@@ -112,14 +114,25 @@ class RigidTransform:
             m = _orthogonalized(m)
         elif copy:
             m = m.copy()
-        self._matrix: Array = m
+        self._m: Array = m
         self._single = m.ndim == 2
+        self._xp: Any = None
+
+    @property
+    def _matrix(self) -> Any:
+        """The 4x4 matrices as scipy's ``RigidTransform`` holds them: in the array library
+        the transform was made from (scipy's own tests look at this attribute)."""
+        xp = getattr(self, "_xp", None)
+        if xp is None or not _array_api_boundary.outside():
+            return self._m
+        return _array_api_boundary.to_library(self._m, xp)
 
     @classmethod
     def _raw(cls, m: np.ndarray) -> RigidTransform:
         tf = cls.__new__(cls)
-        tf._matrix = m
+        tf._m = m
         tf._single = m.ndim == 2
+        tf._xp = None
         return tf
 
     # ------------------------------------------------------------------ constructors
@@ -221,11 +234,11 @@ class RigidTransform:
 
     # ------------------------------------------------------------------ converters
     def _stack(self) -> Array:
-        return self._matrix[None] if self._single else self._matrix
+        return self._m[None] if self._single else self._m
 
     def as_matrix(self) -> Array:
         """The 4x4 matrices, shape (4, 4) or (..., 4, 4) (a copy)."""
-        return self._matrix.copy()
+        return self._m.copy()
 
     def as_components(self) -> tuple[Array, Rotation]:
         """``(translation, rotation)``: the translations (..., 3) and a :class:`Rotation`."""
@@ -233,12 +246,12 @@ class RigidTransform:
 
     def as_exp_coords(self) -> Array:
         """Exponential coordinates ``(ω, v)``, shape (6,) or (..., 6) (``|ω| ≤ π``)."""
-        return batch.matrix_to_exp_coords(self._matrix)
+        return batch.matrix_to_exp_coords(self._m)
 
     def as_dual_quat(self, *, scalar_first: bool = False) -> Array:
         """Unit dual quaternions, shape (8,) or (..., 8); the real part has scipy's sign
         (Shoemake's pivot component positive)."""
-        d = batch.matrix_to_dual_quat(self._matrix)
+        d = batch.matrix_to_dual_quat(self._m)
         if scalar_first:
             d = np.concatenate(
                 [np.roll(d[..., :4], 1, axis=-1), np.roll(d[..., 4:], 1, axis=-1)], axis=-1
@@ -248,12 +261,12 @@ class RigidTransform:
     @property
     def rotation(self) -> Rotation:
         """The rotations, as a :class:`Rotation`."""
-        return Rotation.from_matrix(self._matrix[..., :3, :3])
+        return Rotation.from_matrix(self._m[..., :3, :3])
 
     @property
     def translation(self) -> Array:
         """The translations, shape (3,) or (..., 3) (a copy)."""
-        return self._matrix[..., :3, 3].copy()
+        return self._m[..., :3, 3].copy()
 
     # ------------------------------------------------------------------ algebra
     def apply(self, vector: npt.ArrayLike, inverse: bool = False) -> Array:
@@ -262,7 +275,7 @@ class RigidTransform:
         v = _f64(vector)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected vector to have shape (N, 3), or (3,), got {v.shape}.")
-        m = self.inv()._matrix if inverse else self._matrix
+        m = self.inv()._m if inverse else self._m
         try:
             np.broadcast_shapes(m.shape[:-2], v.shape[:-1])
         except ValueError:
@@ -300,17 +313,17 @@ class RigidTransform:
             elif n.ndim != 0:
                 raise ValueError("Array exponent must be a scalar")
         if n == 0:
-            return RigidTransform.identity(shape=self._matrix.shape[:-2])
+            return RigidTransform.identity(shape=self._m.shape[:-2])
         if n == -1:
             return self.inv()
         if n == 1:
-            return RigidTransform._raw(self._matrix.copy())
-        e = batch.matrix_to_exp_coords(self._matrix)
+            return RigidTransform._raw(self._m.copy())
+        e = batch.matrix_to_exp_coords(self._m)
         return RigidTransform._raw(batch.exp_coords_to_matrix(float(n) * e))
 
     def inv(self) -> RigidTransform:
         """The inverse transforms ``[Rᵀ, −Rᵀ t; 0, 1]``."""
-        return RigidTransform._raw(batch.rigid_inverse(self._matrix))
+        return RigidTransform._raw(batch.rigid_inverse(self._m))
 
     def mean(
         self, weights: npt.ArrayLike | None = None, axis: int | tuple[int, ...] | None = None
@@ -365,12 +378,12 @@ class RigidTransform:
     @property
     def shape(self) -> tuple[int, ...]:
         """The shape of the stack (``()`` for a single transform)."""
-        return tuple(self._matrix.shape[:-2])
+        return tuple(self._m.shape[:-2])
 
     def __len__(self) -> int:
         if self._single:
             raise TypeError("Single transform has no len")
-        return int(self._matrix.shape[0])
+        return int(self._m.shape[0])
 
     def __bool__(self) -> bool:
         return True
@@ -379,8 +392,8 @@ class RigidTransform:
         if self._single:
             raise TypeError("Single transform is not subscriptable.")
         if indexer is Ellipsis:
-            return RigidTransform._raw(self._matrix.copy())
-        return RigidTransform._raw(np.array(self._matrix[indexer, ...]))
+            return RigidTransform._raw(self._m.copy())
+        return RigidTransform._raw(np.array(self._m[indexer, ...]))
 
     def __setitem__(self, indexer: Any, value: RigidTransform) -> None:
         """Replaces the transform(s) at ``indexer`` (in place), as scipy."""
@@ -388,23 +401,48 @@ class RigidTransform:
             raise TypeError("Single transform is not subscriptable.")
         if not isinstance(value, RigidTransform):
             raise TypeError("value must be a RigidTransform object")
-        if not self._matrix.flags.writeable:
-            self._matrix = self._matrix.copy()
+        if not self._m.flags.writeable:
+            self._m = self._m.copy()
         if indexer is Ellipsis:
-            self._matrix[...] = value._matrix
+            self._m[...] = value._m
         else:
-            self._matrix[indexer, ...] = value._matrix
+            self._m[indexer, ...] = value._m
 
     def __iter__(self) -> Iterator[RigidTransform]:
         if self._single:
             raise TypeError("Single transform is not iterable.")
-        for i in range(self._matrix.shape[0]):
-            yield RigidTransform._raw(self._matrix[i].copy())
+        xp = getattr(self, "_xp", None)
+        for i in range(self._m.shape[0]):
+            tf = RigidTransform._raw(self._m[i].copy())
+            tf._xp = xp
+            yield tf
 
     def __repr__(self) -> str:
-        m = f"{self.as_matrix()!r}".splitlines()
+        m = f"{self._m!r}".splitlines()
         m[1:] = [" " * 27 + line for line in m[1:]]
         return "RigidTransform.from_matrix(" + "\n".join(m) + ")"
 
-    def __reduce__(self) -> tuple[Any, tuple[Array]]:
-        return (RigidTransform.from_matrix, (self._matrix,))
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        xp = _array_api_boundary.namespace_name(self)
+        if xp is None:
+            return (RigidTransform.from_matrix, (self._m,))
+        return (_unpickle, (self._m, xp))
+
+
+def _unpickle(m: Array, xp: str) -> RigidTransform:
+    """A pickled transform of the array library named ``xp``."""
+    tf = RigidTransform.from_matrix(m)
+    tf._xp = _array_api_boundary.restore_namespace(xp)
+    return tf
+
+
+# Arrays of other libraries in, the same library out (scipy's array-API support).
+_array_api_boundary.install(
+    RigidTransform,
+    [
+        "__init__", "from_matrix", "from_rotation", "from_translation", "from_components",
+        "from_exp_coords", "from_dual_quat", "concatenate", "as_matrix", "as_components",
+        "as_exp_coords", "as_dual_quat", "rotation", "translation", "apply", "__mul__",
+        "__pow__", "inv", "mean", "__getitem__",
+    ],
+)  # fmt: skip

@@ -51,7 +51,7 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 
-from armillary import _core, batch
+from armillary import _array_api_boundary, _core, batch
 
 __all__ = ["Rotation", "RotationSpline", "Slerp"]
 
@@ -328,7 +328,9 @@ class Rotation:
     ``p * q`` applies ``q`` first (docs/conventions.md).
     """
 
-    __slots__ = ("_quat", "_single", "__weakref__")  # weak references, as scipy's
+    # weak references, as scipy's; _xp: the array library of the arrays it was made from
+    # (None: NumPy), whose arrays its methods return (_array_api_boundary)
+    __slots__ = ("_q", "_single", "_xp", "__weakref__")
 
     def __init__(
         self,
@@ -346,14 +348,28 @@ class Rotation:
             q = _normalized(q)
         elif copy:
             q = q.copy()
-        self._quat: Array = q
+        self._q: Array = q  # float64 (..., 4), unit; NumPy whatever _xp is
         self._single = q.ndim == 1
+        self._xp: Any = None
+
+    def _xp_or_none(self) -> Any:
+        return getattr(self, "_xp", None)  # unset only in an object unpickled from an old pickle
+
+    @property
+    def _quat(self) -> Any:
+        """The quaternions as scipy's ``Rotation`` holds them: in the array library the
+        rotation was made from (scipy's own tests look at this attribute)."""
+        xp = self._xp_or_none()
+        if xp is None or not _array_api_boundary.outside():
+            return self._q
+        return _array_api_boundary.to_library(self._q, xp)
 
     @classmethod
     def _raw(cls, q: np.ndarray) -> Rotation:
         r = cls.__new__(cls)
-        r._quat = q
+        r._q = q
         r._single = q.ndim == 1
+        r._xp = None
         return r
 
     # ------------------------------------------------------------------ constructors
@@ -528,7 +544,7 @@ class Rotation:
         rs = list(rotations)
         if not all(isinstance(x, Rotation) for x in rs):
             raise TypeError("input must contain Rotation objects only")
-        return Rotation._raw(np.concatenate([np.atleast_2d(x._quat) for x in rs]))
+        return Rotation._raw(np.concatenate([np.atleast_2d(x._q) for x in rs]))
 
     @staticmethod
     def align_vectors(
@@ -675,18 +691,18 @@ class Rotation:
     # ------------------------------------------------------------------ converters
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> Array:
         """Unit quaternions, shape (4,) or (..., 4); ``canonical`` gives w ≥ 0."""
-        q = batch.quat_canonical(self._quat) if canonical else self._quat.copy()
+        q = batch.quat_canonical(self._q) if canonical else self._q.copy()
         if scalar_first:
             q = np.roll(q, 1, axis=-1)
         return q
 
     def as_matrix(self) -> Array:
         """Rotation matrices, shape (3, 3) or (..., 3, 3)."""
-        return batch.quat_to_matrix(self._quat)
+        return batch.quat_to_matrix(self._q)
 
     def as_rotvec(self, degrees: bool = False) -> Array:
         """Rotation vectors (angle in [0, π]), shape (3,) or (..., 3)."""
-        return batch.quat_to_rotvec(self._quat, bool(degrees))
+        return batch.quat_to_rotvec(self._q, bool(degrees))
 
     def as_euler(
         self, seq: str, degrees: bool = False, *, suppress_warnings: bool = False
@@ -700,7 +716,7 @@ class Rotation:
         """
         _check_seq(seq, 3)
         degrees = bool(degrees)  # scipy's truthiness
-        e = batch.quat_to_euler(self._quat, seq, degrees)
+        e = batch.quat_to_euler(self._q, seq, degrees)
         low, high = _near_lock(e, seq, degrees)
         lock = low | high
         if np.any(lock):
@@ -746,7 +762,7 @@ class Rotation:
             raise ValueError(f"Expected 3 axes, got {ax.shape}.")
         if ax.shape[-1] != 3:
             raise ValueError("Axes must be vectors of length 3.")
-        q = np.atleast_2d(self._quat)
+        q = np.atleast_2d(self._q)
         if not _broadcastable(ax.shape[:-2], q.shape[:-1]):
             raise ValueError(
                 f"Expected `axes` to match number of rotations, got {ax.shape} axes "
@@ -775,7 +791,7 @@ class Rotation:
 
     def as_mrp(self) -> Array:
         """Modified Rodrigues parameters ``â tan(θ/4)`` (θ ≤ π), shape (..., 3)."""
-        return batch.quat_to_mrp(self._quat)
+        return batch.quat_to_mrp(self._q)
 
     # ------------------------------------------------------------------ algebra
     def apply(self, vectors: npt.ArrayLike, inverse: bool = False) -> Array:
@@ -783,7 +799,7 @@ class Rotation:
         v = _f64(vectors)
         if v.ndim == 0 or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (..., 3), got {v.shape}.")
-        q = batch.quat_conjugate(self._quat) if inverse else self._quat
+        q = batch.quat_conjugate(self._q) if inverse else self._q
         try:
             np.broadcast_shapes(q.shape[:-1], v.shape[:-1])
         except ValueError:
@@ -796,13 +812,13 @@ class Rotation:
         if not isinstance(other, Rotation):
             return NotImplemented
         try:
-            np.broadcast_shapes(self._quat.shape, other._quat.shape)
+            np.broadcast_shapes(self._q.shape, other._q.shape)
         except ValueError:
             raise ValueError(
-                f"Cannot broadcast {self._quat.shape[:-1]} rotations in "
-                f"first to {other._quat.shape[:-1]} rotations in second object."
+                f"Cannot broadcast {self._q.shape[:-1]} rotations in "
+                f"first to {other._q.shape[:-1]} rotations in second object."
             ) from None
-        q = batch.quat_normalize(batch.quat_multiply(self._quat, other._quat))
+        q = batch.quat_normalize(batch.quat_multiply(self._q, other._q))
         return Rotation._raw(q)
 
     def __pow__(self, n: float, modulus: None = None) -> Rotation:
@@ -815,20 +831,20 @@ class Rotation:
             elif n.ndim != 0:
                 raise ValueError("Array exponent must be a scalar")
         if n == 0:
-            return Rotation.identity(shape=self._quat.shape[:-1])
+            return Rotation.identity(shape=self._q.shape[:-1])
         if n == -1:
             return self.inv()
         if n == 1:
-            return Rotation._raw(self._quat.copy())
+            return Rotation._raw(self._q.copy())
         return Rotation._raw(batch.rotvec_to_quat(n * self.as_rotvec()))
 
     def inv(self) -> Rotation:
         """The inverse rotations (conjugate quaternions)."""
-        return Rotation._raw(batch.quat_conjugate(self._quat))
+        return Rotation._raw(batch.quat_conjugate(self._q))
 
     def magnitude(self) -> Any:
         """Rotation angles in [0, π] (radians), float or shape (...)."""
-        a = batch.quat_magnitude(self._quat)
+        a = batch.quat_magnitude(self._q)
         return np.float64(a) if self._single else a
 
     def approx_equal(
@@ -853,7 +869,7 @@ class Rotation:
             atol = 1e-8
         elif degrees:
             atol = np.deg2rad(atol)
-        p, q = self._quat, other._quat
+        p, q = self._q, other._q
         if not _broadcastable(p.shape, q.shape):
             # scipy's wording: lengths for two 1-D stacks, shapes otherwise
             first, second = (
@@ -864,6 +880,8 @@ class Rotation:
                 f"first and {second} rotations in second object."
             )
         d = (other * self.inv()).magnitude()
+        if self._single and other._single and (self._xp_or_none() or other._xp_or_none()):
+            return d < atol  # scipy's array-API path: 0-dimensional for two single rotations
         return np.atleast_1d(d < atol)  # scipy: an array, also for two single rotations
 
     def mean(
@@ -881,7 +899,7 @@ class Rotation:
         finite"; scipy's eigensolver raises it there), a negative weight or −∞
         ``ValueError``, None ``TypeError``. All-zero weights give the identity, as scipy.
         """
-        q = np.atleast_2d(self._quat)
+        q = np.atleast_2d(self._q)
         if q.shape[0] == 0:
             raise ValueError("Mean of an empty rotation set is undefined.")
         nd = q.ndim - 1
@@ -948,12 +966,12 @@ class Rotation:
         equally small. Stacks of any shape are reduced (scipy's takes only 1-D stacks).
         """
         if left is None and right is None:
-            r = Rotation._raw(self._quat.copy())
+            r = Rotation._raw(self._q.copy())
             return (r, None, None) if return_indices else r
-        p = np.atleast_2d(self._quat).reshape(-1, 4)
+        p = np.atleast_2d(self._q).reshape(-1, 4)
         ident = np.array([[0.0, 0.0, 0.0, 1.0]])
-        lq = ident if left is None else np.atleast_2d(left._quat).reshape(-1, 4)
-        rq = ident if right is None else np.atleast_2d(right._quat).reshape(-1, 4)
+        lq = ident if left is None else np.atleast_2d(left._q).reshape(-1, 4)
+        rq = ident if right is None else np.atleast_2d(right._q).reshape(-1, 4)
         ps, pv = p[:, 3], p[:, :3]
         ls, lv = lq[:, 3], lq[:, :3]
         rs, rv = rq[:, 3], rq[:, :3]
@@ -970,7 +988,7 @@ class Rotation:
         if self._single:
             red = red[0]
         else:
-            red = red.reshape(self._quat.shape)
+            red = red.reshape(self._q.shape)
         r = Rotation._raw(red)
         if return_indices:
             return r, (lb if left is not None else None), (rb if right is not None else None)
@@ -991,12 +1009,12 @@ class Rotation:
     @property
     def shape(self) -> tuple[int, ...]:
         """The shape of the stack of rotations (``()`` for a single one)."""
-        return self._quat.shape[:-1]
+        return self._q.shape[:-1]
 
     def __len__(self) -> int:
         if self._single:
             raise TypeError("Single rotation has no len().")
-        return int(self._quat.shape[0])
+        return int(self._q.shape[0])
 
     def __bool__(self) -> bool:
         return True
@@ -1004,7 +1022,7 @@ class Rotation:
     def __getitem__(self, indexer: Any) -> Rotation:
         if self._single:
             raise TypeError("Single rotation is not subscriptable.")
-        return Rotation._raw(np.array(self._quat[indexer, ...]))
+        return Rotation._raw(np.array(self._q[indexer, ...]))
 
     def __setitem__(self, indexer: Any, value: Rotation) -> None:
         """Replaces the rotation(s) at ``indexer`` (in place), as scipy."""
@@ -1012,27 +1030,32 @@ class Rotation:
             raise TypeError("Single rotation is not subscriptable.")
         if not isinstance(value, Rotation):
             raise TypeError("value must be a Rotation object")
-        if not self._quat.flags.writeable:
-            self._quat = self._quat.copy()
-        self._quat[indexer, ...] = value._quat
+        if not self._q.flags.writeable:
+            self._q = self._q.copy()
+        self._q[indexer, ...] = value._q
 
     def __iter__(self) -> Iterator[Rotation]:
         if self._single:
             raise TypeError("Single rotation is not iterable.")
-        for i in range(self._quat.shape[0]):
-            yield Rotation._raw(self._quat[i].copy())
+        xp = getattr(self, "_xp", None)
+        for i in range(self._q.shape[0]):
+            r = Rotation._raw(self._q[i].copy())
+            r._xp = xp
+            yield r
 
     def __repr__(self) -> str:
-        m = f"{self.as_matrix()!r}".splitlines()
+        m = f"{batch.quat_to_matrix(self._q)!r}".splitlines()
         m[1:] = [" " * 21 + line for line in m[1:]]
         return "Rotation.from_matrix(" + "\n".join(m) + ")"
 
-    def __getstate__(self) -> tuple[Array, bool]:
-        return (self._quat, self._single)
+    def __getstate__(self) -> tuple[Any, ...]:
+        xp = _array_api_boundary.namespace_name(self)
+        return (self._q, self._single) if xp is None else (self._q, self._single, xp)
 
-    def __setstate__(self, state: tuple[Array, bool]) -> None:
-        self._quat = np.array(state[0], dtype=np.float64)
+    def __setstate__(self, state: tuple[Any, ...]) -> None:
+        self._q = np.array(state[0], dtype=np.float64)
         self._single = bool(state[1])
+        self._xp = _array_api_boundary.restore_namespace(state[2] if len(state) > 2 else None)
 
 
 class Slerp:
@@ -1050,6 +1073,13 @@ class Slerp:
     rotations : Rotation
         N key rotations (a 1-dimensional stack).
     """
+
+    _xp: Any = None  # the array library of the arguments (_array_api_boundary)
+    # scipy's public attributes, in that library
+    times = _array_api_boundary.LibraryAttribute()
+    timedelta = _array_api_boundary.LibraryAttribute()
+    rotvecs = _array_api_boundary.LibraryAttribute()
+    rotations = _array_api_boundary.LibraryAttribute()
 
     def __init__(self, times: npt.ArrayLike, rotations: Rotation) -> None:
         if not isinstance(rotations, Rotation):
@@ -1134,6 +1164,11 @@ class RotationSpline:
     MAX_ITER = 10
     TOL = 1e-9
 
+    _xp: Any = None  # the array library of the arguments (_array_api_boundary)
+    # scipy's public attributes, in that library
+    times = _array_api_boundary.LibraryAttribute()
+    rotations = _array_api_boundary.LibraryAttribute()
+
     def __init__(self, times: npt.ArrayLike, rotations: Rotation) -> None:
         if not isinstance(rotations, Rotation):
             raise TypeError("`rotations` must be a `Rotation` instance.")
@@ -1198,6 +1233,20 @@ class RotationSpline:
         if single:
             r = r[0]
         return Rotation._raw(r) if order == 0 else r
+
+
+# Arrays of other libraries in, the same library out (scipy's array-API support).
+_array_api_boundary.install(
+    Rotation,
+    [
+        "__init__", "from_quat", "from_matrix", "from_rotvec", "from_euler", "from_mrp",
+        "from_davenport", "concatenate", "align_vectors", "as_quat", "as_matrix", "as_rotvec",
+        "as_euler", "as_davenport", "as_mrp", "apply", "__mul__", "__pow__", "inv",
+        "magnitude", "approx_equal", "mean", "reduce", "__getitem__",
+    ],
+)  # fmt: skip
+_array_api_boundary.install(Slerp, ["__init__", "__call__"])
+_array_api_boundary.install(RotationSpline, ["__init__", "__call__"])
 
 
 def __getattr__(name: str) -> Any:
