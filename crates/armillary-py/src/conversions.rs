@@ -162,14 +162,52 @@ fn matrix_to_euler(
 }
 
 /// Result of `gimbal_lock`: whether a rotation is (near) gimbal lock in a sequence.
+/// True in a boolean context when locked.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion
+/// >>> from armillary.conversions import gimbal_lock
+/// >>> bool(gimbal_lock(Quaternion.euler(90, 0, 0), "ZXY"))
+/// True
+/// >>> bool(gimbal_lock(Quaternion.euler(10, 20, 30), "ZXY"))
+/// False
 #[pyclass(module = "armillary", name = "GimbalLock", frozen)]
 pub struct PyGimbalLock {
+    /// Whether the middle angle is within the tolerance of a singular value.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.conversions import gimbal_lock
+    /// >>> gimbal_lock(Quaternion.euler(90, 0, 0), "ZXY").locked
+    /// True
     #[pyo3(get)]
     locked: bool,
+    /// How far, in degrees, the middle angle is from the nearest singular value.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.conversions import gimbal_lock
+    /// >>> round(gimbal_lock(Quaternion.euler(60, 0, 0), "ZXY").margin_degrees, 6)
+    /// 30.0
     #[pyo3(get)]
     margin_degrees: f64,
+    /// When locked, how the angles of the undetermined pair were chosen; else None.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.conversions import gimbal_lock
+    /// >>> gimbal_lock(Quaternion.euler(90, 0, 0), "ZXY").assumption
+    /// 'third angle set to 0; only the sum/difference of first and third is determined (the first angle carries it)'
     #[pyo3(get)]
     assumption: Option<String>,
+    /// The Euler sequence diagnosed.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.conversions import gimbal_lock
+    /// >>> gimbal_lock(Quaternion.identity, "zyx").sequence
+    /// 'zyx'
     #[pyo3(get)]
     sequence: String,
 }

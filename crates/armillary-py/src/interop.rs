@@ -40,6 +40,15 @@ fn out<'py>(py: Python<'py>, data: Vec<f64>, shape: Vec<usize>) -> PyResult<Boun
 
 /// A change of frame between engines: points `p' = s B p`, rotations `R' = B R Bᵀ`, with
 /// `B` a signed permutation (det ±1) and `s > 0` a unit scale. Immutable.
+///
+/// Examples
+/// --------
+/// >>> from armillary.profiles import frame_change
+/// >>> to_blender = frame_change("unity", "blender")
+/// >>> to_blender
+/// FrameChange(basis=[[-1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]], scale=1)
+/// >>> to_blender.points([1, 2, 3]), to_blender.determinant
+/// (array([-1., -3.,  2.]), -1.0)
 #[pyclass(module = "armillary", name = "FrameChange", frozen)]
 pub struct PyFrameChange {
     inner: FrameChange<f64>,
@@ -56,34 +65,75 @@ impl PyFrameChange {
         })
     }
     /// The basis matrix `B`, shape (3, 3), rows.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> frame_change("unity", "blender").basis
+    /// array([[-1.,  0.,  0.],
+    ///        [ 0.,  0., -1.],
+    ///        [ 0.,  1.,  0.]])
     #[getter]
     fn basis<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let r = self.inner.basis().to_rows();
         out(py, r.iter().flatten().copied().collect(), vec![3, 3])
     }
     /// The unit scale `s`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> frame_change("unity", "unreal").scale
+    /// 100.0
     #[getter]
     fn scale(&self) -> f64 {
         self.inner.scale()
     }
     /// `det B`: −1 when the change flips handedness.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> frame_change("unity", "blender").determinant, frame_change("unity", "unreal").determinant
+    /// (-1.0, 1.0)
     #[getter]
     fn determinant(&self) -> f64 {
         self.inner.determinant()
     }
     /// The inverse change.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> to_blender = frame_change("unity", "blender")
+    /// >>> to_blender.inverse().points(to_blender.points([1, 2, 3]))
+    /// array([1., 2., 3.])
     fn inverse(&self) -> Self {
         Self {
             inner: self.inner.inverse(),
         }
     }
     /// `self` applied after `first`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> unity_to_gltf = frame_change("blender", "gltf").after(frame_change("unity", "blender"))
+    /// >>> unity_to_gltf.points([1, 2, 3]), frame_change("unity", "gltf").points([1, 2, 3])
+    /// (array([-1.,  2.,  3.]), array([-1.,  2.,  3.]))
     fn after(&self, first: PyRef<'_, PyFrameChange>) -> Self {
         Self {
             inner: self.inner.after(&first.inner),
         }
     }
     /// Points (or displacements), shape (..., 3): `s B p`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> frame_change("unity", "unreal").points([[1, 2, 3], [0, 0, 1]])
+    /// array([[300., 100., 200.],
+    ///        [100.,   0.,   0.]])
     fn points<'py>(&self, py: Python<'py>, p: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let (shape, d) = trailing(p, "p", &[3])?;
         let f = self.inner;
@@ -95,6 +145,12 @@ impl PyFrameChange {
         out(py, r, shape)
     }
     /// Unit-free directions (normals), shape (..., 3): `B d`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> frame_change("unity", "unreal").directions([0, 0, 1])
+    /// array([1., 0., 0.])
     fn directions<'py>(
         &self,
         py: Python<'py>,
@@ -110,6 +166,14 @@ impl PyFrameChange {
         out(py, r, shape)
     }
     /// Quaternions (x, y, z, w), shape (..., 4): `(det(B) B v, w)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> import math
+    /// >>> yaw90 = [0, math.sin(math.pi / 4), 0, math.cos(math.pi / 4)]
+    /// >>> np.round(frame_change("unity", "blender").quats(yaw90), 4) + 0.0
+    /// array([ 0.    ,  0.    , -0.7071,  0.7071])
     fn quats<'py>(&self, py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         let (shape, v) = trailing(q, "q", &[4])?;
         let f = self.inner;
@@ -121,6 +185,14 @@ impl PyFrameChange {
         out(py, r, shape)
     }
     /// 3x3 linear maps (rows), shape (..., 3, 3): `B M Bᵀ`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> np.round(frame_change("unity", "blender").matrices3(np.diag([1.0, 2.0, 3.0])), 4) + 0.0
+    /// array([[1., 0., 0.],
+    ///        [0., 3., 0.],
+    ///        [0., 0., 2.]])
     fn matrices3<'py>(
         &self,
         py: Python<'py>,
@@ -143,6 +215,14 @@ impl PyFrameChange {
         out(py, r, shape)
     }
     /// Affine 4x4 matrices (rows), shape (..., 4, 4): `[B L Bᵀ, s B t; 0 1]`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary.profiles import frame_change
+    /// >>> m = np.eye(4)
+    /// >>> m[:3, 3] = (1, 2, 3)
+    /// >>> frame_change("unity", "unreal").matrices4(m)[:3, 3]
+    /// array([300., 100., 200.])
     fn matrices4<'py>(
         &self,
         py: Python<'py>,
@@ -176,6 +256,17 @@ impl PyFrameChange {
 /// World positions of a skeleton over frames: `parents` (J,) with −1 for roots and each
 /// parent before its child, `offsets` (J, 3), `translations` (F, J, 3), `rotations`
 /// (F, J, 4) (x, y, z, w) → (F, J, 3).
+///
+/// Examples
+/// --------
+/// >>> import math
+/// >>> from armillary import forward_kinematics
+/// >>> parents, offsets = [-1, 0], [[0, 0, 0], [0, 1, 0]]
+/// >>> about_z = [0, 0, math.sin(math.pi / 4), math.cos(math.pi / 4)]
+/// >>> rotations = [[about_z, [0, 0, 0, 1]]]
+/// >>> np.round(forward_kinematics(parents, offsets, [[[0, 0, 0], [0, 0, 0]]], rotations), 4) + 0.0
+/// array([[[ 0.,  0.,  0.],
+///         [-1.,  0.,  0.]]])
 #[pyfunction]
 fn forward_kinematics<'py>(
     py: Python<'py>,

@@ -150,6 +150,13 @@ fn unit(q: Quat<f64>, arg: &str) -> PyResult<Quat<f64>> {
 
 /// Spherical linear interpolation between unit quaternions; the short way unless
 /// `shortest=False`; `t` is not clamped.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion, slerp
+/// >>> a, b = Quaternion.identity, Quaternion.euler(0, 90, 0)
+/// >>> slerp(a, b, 0.5) == Quaternion.euler(0, 45, 0), slerp(a, b, 1.5) == Quaternion.euler(0, 135, 0)
+/// (True, True)
 #[pyfunction]
 #[pyo3(signature = (p, q, t, *, shortest = true))]
 fn slerp(
@@ -164,6 +171,13 @@ fn slerp(
 }
 
 /// Normalised linear interpolation; the short way unless `shortest=False`; `t` not clamped.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion, nlerp
+/// >>> a, b = Quaternion.identity, Quaternion.euler(0, 90, 0)
+/// >>> nlerp(a, b, 0.5) == Quaternion.euler(0, 45, 0), round(nlerp(a, b, 0.25).angle(a), 3)
+/// (True, 21.598)
 #[pyfunction]
 #[pyo3(signature = (p, q, t, *, shortest = true))]
 fn nlerp(
@@ -184,6 +198,13 @@ fn nlerp(
 }
 
 /// `squad(q0, q1, a0, b0, t) = slerp(slerp(q0, q1, t), slerp(a0, b0, t), 2t(1 − t))`.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion, squad
+/// >>> a, b = Quaternion.identity, Quaternion.euler(0, 90, 0)
+/// >>> squad(a, b, a, b, 0.5) == Quaternion.euler(0, 45, 0)
+/// True
 #[pyfunction]
 fn squad(
     q0: &Bound<'_, PyAny>,
@@ -201,6 +222,13 @@ fn squad(
 }
 
 /// The squad control point at `q` between neighbours `prev` and `next`.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion, squad_control_point
+/// >>> keys = [Quaternion.euler(0, 0, 0), Quaternion.euler(0, 45, 0), Quaternion.euler(0, 90, 0)]
+/// >>> squad_control_point(*keys) == keys[1]
+/// True
 #[pyfunction]
 #[pyo3(signature = (prev, q, next, dt_prev = 1.0, dt_next = 1.0))]
 fn squad_control_point(
@@ -225,6 +253,14 @@ fn squad_control_point(
 
 /// Flips signs along a sequence of quaternions (shape (n, 4)) so neighbours have
 /// non-negative dot products; returns a new (n, 4) array.
+///
+/// Examples
+/// --------
+/// >>> from armillary import unflip
+/// >>> unflip([[0, 0, 0, 1], [0, 0, 0, -1], [0, 0.6, 0, -0.8]]) + 0.0
+/// array([[ 0. ,  0. ,  0. ,  1. ],
+///        [ 0. ,  0. ,  0. ,  1. ],
+///        [ 0. , -0.6,  0. ,  0.8]])
 #[pyfunction]
 fn unflip<'py>(py: Python<'py>, quaternions: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let mut q = quats(quaternions, "quaternions")?;
@@ -233,6 +269,12 @@ fn unflip<'py>(py: Python<'py>, quaternions: &Bound<'py, PyAny>) -> PyResult<Bou
 }
 
 /// Component-wise blend `a + (b − a) t` of two Euler triples.
+///
+/// Examples
+/// --------
+/// >>> from armillary import lerp_euler
+/// >>> lerp_euler((0, 350, 0), (0, 10, 0), 0.5)
+/// Vector3(0.0, 180.0, 0.0)
 #[pyfunction]
 fn lerp_euler(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>, t: f64) -> PyResult<PyVector3> {
     Ok(PyVector3::wrap(ie::lerp_euler(
@@ -244,6 +286,14 @@ fn lerp_euler(a: &Bound<'_, PyAny>, b: &Bound<'_, PyAny>, t: f64) -> PyResult<Py
 
 /// Unwraps a sequence of Euler triples (shape (n, 3)) so no component jumps by more than half
 /// a turn; returns a new (n, 3) array.
+///
+/// Examples
+/// --------
+/// >>> from armillary import unwrap_euler
+/// >>> unwrap_euler([[0, 350, 0], [0, 10, 0], [0, 30, 0]])
+/// array([[  0., 350.,   0.],
+///        [  0., 370.,   0.],
+///        [  0., 390.,   0.]])
 #[pyfunction]
 #[pyo3(signature = (angles, degrees = true))]
 fn unwrap_euler<'py>(
@@ -264,6 +314,16 @@ fn unwrap_euler<'py>(
 }
 
 /// A C¹ squad spline through timed key orientations.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion, SquadSpline
+/// >>> keys = [Quaternion.identity, Quaternion.euler(0, 90, 0), Quaternion.euler(0, 180, 0)]
+/// >>> spline = SquadSpline([0, 1, 2], keys)
+/// >>> spline(1.0) == keys[1], spline(0.5) == Quaternion.euler(0, 45, 0)
+/// (True, True)
+/// >>> spline([0.0, 2.0]).shape
+/// (2, 4)
 #[pyclass(module = "armillary", name = "SquadSpline", frozen)]
 pub struct PySquadSpline {
     inner: iq::SquadSpline<f64>,
@@ -297,10 +357,24 @@ impl PySquadSpline {
             |ts, out| self.inner.sample_many(ts, out),
         )
     }
+    /// The key times, shape (n,).
+    ///
+    /// Examples
+    /// --------
+    /// >>> SquadSpline([0, 1, 2], [Quaternion.identity] * 3).times
+    /// array([0., 1., 2.])
     #[getter]
     fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, self.inner.times())
     }
+    /// The key orientations (x, y, z, w), shape (n, 4).
+    ///
+    /// Examples
+    /// --------
+    /// >>> spline = SquadSpline([0, 1], [Quaternion.identity, Quaternion.euler(0, 90, 0)])
+    /// >>> np.round(spline.keys, 4)
+    /// array([[0.    , 0.    , 0.    , 1.    ],
+    ///        [0.    , 0.7071, 0.    , 0.7071]])
     #[getter]
     fn keys<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         rows_array(py, self.inner.keys().iter().map(|q| q.to_array()))
@@ -331,6 +405,16 @@ fn converge_arg(obj: &Bound<'_, PyAny>) -> PyResult<bool> {
 /// `armillary.RotationSpline` is the scipy drop-in built on it, which takes and returns
 /// `armillary.Rotation` objects. By default the angular rates are iterated to convergence
 /// (`max_iter=100`, `converge=True`); the drop-in passes scipy's limits.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion, QuatRotationSpline
+/// >>> keys = [Quaternion.identity, Quaternion.euler(0, 90, 0), Quaternion.euler(0, 180, 0)]
+/// >>> spline = QuatRotationSpline([0, 1, 2], keys)
+/// >>> spline(1.0) == keys[1], spline(0.5) == Quaternion.euler(0, 45, 0)
+/// (True, True)
+/// >>> np.round(spline(0.5, order=1), 4)
+/// array([0.    , 1.5708, 0.    ])
 #[pyclass(module = "armillary", name = "QuatRotationSpline", frozen)]
 pub struct PyRotationSpline {
     inner: RotationSpline<f64>,
@@ -406,12 +490,24 @@ impl PyRotationSpline {
             ))),
         }
     }
+    /// The key times, shape (n,).
+    ///
+    /// Examples
+    /// --------
+    /// >>> QuatRotationSpline([0, 1, 2], [Quaternion.identity] * 3).times
+    /// array([0., 1., 2.])
     #[getter]
     fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         PyArray1::from_slice(py, self.inner.times())
     }
     /// The cubic coefficients of each segment's rotation vector, shape (segments, 3, 3):
     /// `[i, 0]` of τ³, `[i, 1]` of τ², `[i, 2]` of τ (τ from the segment's first key).
+    ///
+    /// Examples
+    /// --------
+    /// >>> spline = QuatRotationSpline([0, 1, 2], [Quaternion.identity] * 3)
+    /// >>> spline.coefficients.shape
+    /// (2, 3, 3)
     #[getter]
     fn coefficients<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let flat: Vec<f64> = self
@@ -440,6 +536,15 @@ fn alpha_of(p: &Bound<'_, PyAny>) -> PyResult<f64> {
 }
 
 /// A Catmull–Rom curve through control points.
+///
+/// Examples
+/// --------
+/// >>> from armillary import CatmullRom
+/// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)], closed=True)
+/// >>> curve.segments, round(curve.length, 4)
+/// (4, 4.2038)
+/// >>> curve(0.0), curve.point(1.0)
+/// (Vector3(0.0, 0.0, 0.0), Vector3(1.0, 0.0, 0.0))
 #[pyclass(module = "armillary", name = "CatmullRom", frozen)]
 pub struct PyCatmullRom {
     inner: CatmullRom<f64>,
@@ -485,10 +590,23 @@ impl PyCatmullRom {
         self.point(py, s)
     }
     /// The point at curve parameter(s) `s` in [0, segments] (clamped): a Vector3, or an array of shape `s.shape + (3,)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)])
+    /// >>> curve.point(1.5), curve.point([0.0, 3.0])
+    /// (Vector3(1.5, 0.0, 0.0), array([[0., 0., 0.],
+    ///        [3., 0., 0.]]))
     fn point<'py>(&self, py: Python<'py>, s: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         dispatch(py, s, "s", |x| self.inner.point(x).to_array(), wrap_v3)
     }
     /// The tangent `dP/ds` at `s` (not normalised; for the uniform curve `(P_{i+1} − P_{i−1})/2` at point i).
+    ///
+    /// Examples
+    /// --------
+    /// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)])
+    /// >>> curve.derivative(1.0)
+    /// Vector3(1.0, 0.0, 0.0)
     fn derivative<'py>(
         &self,
         py: Python<'py>,
@@ -497,6 +615,12 @@ impl PyCatmullRom {
         dispatch(py, s, "s", |x| self.inner.derivative(x).to_array(), wrap_v3)
     }
     /// The second derivative `d²P/ds²` at `s`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)])
+    /// >>> curve.second_derivative(1.5)
+    /// Vector3(0.0, 0.0, 0.0)
     fn second_derivative<'py>(
         &self,
         py: Python<'py>,
@@ -511,6 +635,12 @@ impl PyCatmullRom {
         )
     }
     /// The point at arc length(s) `d` from the start (constant-speed motion: `d = speed · t`).
+    ///
+    /// Examples
+    /// --------
+    /// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)])
+    /// >>> format(curve.point_at_distance(2.5), ".4f")
+    /// 'Vector3(2.5000, 0.0000, 0.0000)'
     fn point_at_distance<'py>(
         &self,
         py: Python<'py>,
@@ -525,33 +655,80 @@ impl PyCatmullRom {
         )
     }
     /// The curve parameter `s` at arc length `d` (Gauss–Legendre table and Newton's method).
+    ///
+    /// Examples
+    /// --------
+    /// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)])
+    /// >>> round(curve.param_at_distance(1.5), 6)
+    /// 1.5
     fn param_at_distance(&self, d: f64) -> PyResult<f64> {
         require_finite("d", &[d])?;
         Ok(self.inner.param_at_distance(d))
     }
     /// The arc length from the start to parameter `s`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)])
+    /// >>> round(curve.distance_at(2.0), 6)
+    /// 2.0
     fn distance_at(&self, s: f64) -> PyResult<f64> {
         require_finite("s", &[s])?;
         Ok(self.inner.distance_at(s))
     }
+    /// The total arc length.
+    ///
+    /// Examples
+    /// --------
+    /// >>> round(CatmullRom([(0, 0, 0), (3, 0, 0), (3, 4, 0)]).length, 4)
+    /// 7.1593
     #[getter]
     fn length(&self) -> f64 {
         self.inner.length()
     }
+    /// The number of segments (one fewer than the points, as many for a closed curve).
+    ///
+    /// Examples
+    /// --------
+    /// >>> points = [(0, 0, 0), (1, 0, 0), (1, 1, 0)]
+    /// >>> CatmullRom(points).segments, CatmullRom(points, closed=True).segments
+    /// (2, 3)
     #[getter]
     fn segments(&self) -> usize {
         self.inner.segments()
     }
+    /// Whether the curve returns to its first point.
+    ///
+    /// Examples
+    /// --------
+    /// >>> CatmullRom([(0, 0, 0), (1, 0, 0), (1, 1, 0)], closed=True).closed
+    /// True
     #[getter]
     fn closed(&self) -> bool {
         self.inner.is_closed()
     }
+    /// The control points, shape (n, 3).
+    ///
+    /// Examples
+    /// --------
+    /// >>> CatmullRom([(0, 0, 0), (1, 0, 0), (1, 1, 0)]).points
+    /// array([[0., 0., 0.],
+    ///        [1., 0., 0.],
+    ///        [1., 1., 0.]])
     #[getter]
     fn points<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         rows_array(py, self.inner.points().iter().map(|v| v.to_array()))
     }
     /// Parallel-transport frames at non-decreasing parameters, as an (n, 4) array of
     /// quaternions (+Z along the tangent, +Y transported from `up`).
+    ///
+    /// Examples
+    /// --------
+    /// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0)])
+    /// >>> np.round(curve.transport_frames([0.0, 1.0, 2.0]), 4) + 0.0
+    /// array([[0.    , 0.7071, 0.    , 0.7071],
+    ///        [0.    , 0.7071, 0.    , 0.7071],
+    ///        [0.    , 0.7071, 0.    , 0.7071]])
     #[pyo3(signature = (params, up = None))]
     fn transport_frames<'py>(
         &self,
@@ -615,6 +792,16 @@ fn tangent_pairs<T>(
 }
 
 /// A keyframe track of 3-vectors (positions or scales).
+///
+/// Examples
+/// --------
+/// >>> from armillary import Vec3Track
+/// >>> track = Vec3Track([0, 1, 2], [(0, 0, 0), (10, 0, 0), (10, 10, 0)])
+/// >>> track(0.5), track(1.5)
+/// (Vector3(5.0, 0.0, 0.0), Vector3(10.0, 5.0, 0.0))
+/// >>> track([0.0, 5.0])
+/// array([[ 0.,  0.,  0.],
+///        [10., 10.,  0.]])
 #[pyclass(module = "armillary", name = "Vec3Track", frozen)]
 pub struct PyVec3Track {
     inner: Vec3Track<f64>,
@@ -667,6 +854,15 @@ impl PyVec3Track {
     }
     /// `(in_tangents, out_tangents)`, each (n, 3): the per-key derivatives the cubic mode
     /// uses (the Catmull–Rom ones unless given).
+    ///
+    /// Examples
+    /// --------
+    /// >>> track = Vec3Track([0, 1, 2], [(0, 0, 0), (10, 0, 0), (20, 0, 0)], interpolation="cubic")
+    /// >>> tin, tout = track.tangents
+    /// >>> tout
+    /// array([[10.,  0.,  0.],
+    ///        [10.,  0.,  0.],
+    ///        [10.,  0.,  0.]])
     #[getter]
     fn tangents<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let tan = self.inner.tangents();
@@ -677,6 +873,13 @@ impl PyVec3Track {
 }
 
 /// A keyframe track of rotations.
+///
+/// Examples
+/// --------
+/// >>> from armillary import QuatTrack, Quaternion
+/// >>> track = QuatTrack([0, 1], [Quaternion.identity, Quaternion.euler(0, 90, 0)])
+/// >>> track(0.5) == Quaternion.euler(0, 45, 0), track(2.0) == Quaternion.euler(0, 90, 0)
+/// (True, True)
 #[pyclass(module = "armillary", name = "QuatTrack", frozen)]
 pub struct PyQuatTrack {
     inner: QuatTrack<f64>,
@@ -743,6 +946,15 @@ impl PyQuatTrack {
 
 /// An object moved along a Catmull–Rom path at constant speed, oriented along the path
 /// ("tangent", "transport") or by squad through key orientations ("keys").
+///
+/// Examples
+/// --------
+/// >>> from armillary import CatmullRom, PathMotion, Vector3
+/// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)])
+/// >>> motion = PathMotion(curve, speed=2.0)
+/// >>> position, rotation = motion(1.0)
+/// >>> format(position, ".4f"), rotation * Vector3.forward == Vector3.right
+/// ('Vector3(2.0000, 0.0000, 0.0000)', True)
 #[pyclass(module = "armillary", name = "PathMotion", frozen)]
 pub struct PyPathMotion {
     inner: PathMotion<f64>,
@@ -803,6 +1015,14 @@ impl PyPathMotion {
         (self.newargs.0.clone_ref(py), self.newargs.1.clone_ref(py))
     }
     /// Distance travelled at time `t`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> curve = CatmullRom([(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)])
+    /// >>> PathMotion(curve, speed=2.0).distance(1.0)
+    /// 2.0
+    /// >>> PathMotion(curve, speed=2.0, looped=True).distance(2.0)
+    /// 1.0
     fn distance(&self, t: f64) -> f64 {
         self.inner.distance(t)
     }

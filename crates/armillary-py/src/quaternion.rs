@@ -18,6 +18,17 @@ use crate::vector3::PyVector3;
 /// rotations. Immutable (`q.with_w(…)` for Unity's `q.w = …`); unhashable, as its `==` is
 /// Unity's tolerant equality. Methods called on the class take the quaternion first, as
 /// Unity's statics do: ``Quaternion.inverse(q) == q.inverse()``. See docs/conventions.md.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion, Vector3
+/// >>> q = Quaternion.euler(0, 90, 0)
+/// >>> q * Vector3.forward == Vector3.right
+/// True
+/// >>> format(q, ".4f")
+/// 'Quaternion(0.0000, 0.7071, 0.0000, 0.7071)'
+/// >>> format(q * q, ".4f")
+/// 'Quaternion(0.0000, 1.0000, 0.0000, 0.0000)'
 #[pyclass(module = "armillary", name = "Quaternion", frozen)]
 #[derive(Clone, Copy)]
 pub struct PyQuaternion {
@@ -57,9 +68,17 @@ fn euler_args(x: &Bound<'_, PyAny>, y: Option<f64>, z: Option<f64>) -> PyResult<
 
 crate::value::value_methods! {
 PyQuaternion { q: Quat, name: "Quaternion", var: "q",
+    sample: "Quaternion.identity",
     components: [x: 0 => with_x, y: 1 => with_y, z: 2 => with_z, w: 3 => with_w] }
 
     /// A quaternion from its components (x, y, z, w), stored as given (not normalised). NaN raises ValueError.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Quaternion(0, 0, 0, 1)
+    /// Quaternion(0.0, 0.0, 0.0, 1.0)
+    /// >>> Quaternion(0, 0, 0, 2).normalized
+    /// Quaternion(0.0, 0.0, 0.0, 1.0)
     #[new]
     fn new(x: f64, y: f64, z: f64, w: f64) -> PyResult<Self> {
         reject_nan("Quaternion", &["x", "y", "z", "w"], &[x, y, z, w])?;
@@ -79,6 +98,14 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
 
     /// `Quaternion.Euler(x, y, z)` in degrees: z about Z, then x about X, then y about Y
     /// (world axes). Also accepts one Vector3.
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.euler(0, 90, 0)
+    /// >>> q * Vector3.forward == Vector3.right
+    /// True
+    /// >>> Quaternion.euler(Vector3(0, 90, 0)) == q
+    /// True
     #[staticmethod]
     #[pyo3(signature = (x, y = None, z = None))]
     fn euler(x: &Bound<'_, PyAny>, y: Option<f64>, z: Option<f64>) -> PyResult<Self> {
@@ -86,6 +113,12 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
     }
     /// `Quaternion.AngleAxis(angle, axis)`: `angle` degrees about `axis` (normalised);
     /// a zero axis gives the identity.
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.angle_axis(90, Vector3.up)
+    /// >>> q == Quaternion.euler(0, 90, 0), format(q * Vector3.right, ".4f")
+    /// (True, 'Vector3(0.0000, 0.0000, -1.0000)')
     #[staticmethod]
     fn angle_axis(angle: f64, axis: &Bound<'_, PyAny>) -> PyResult<Self> {
         let a = vec3(axis, "axis")?;
@@ -97,6 +130,12 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
     /// A (near) zero forward, `|forward| < 1e-5`, gives the identity; forward parallel to
     /// upwards (the sine of their angle below 1e-5) or a zero upwards gives
     /// `from_to_rotation((0, 0, 1), forward)` (docs/unity-semantics.md §2.11 model).
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.look_rotation(Vector3.right)
+    /// >>> q * Vector3.forward == Vector3.right, q * Vector3.up == Vector3.up
+    /// (True, True)
     #[staticmethod]
     #[pyo3(signature = (forward, upwards = None))]
     fn look_rotation(
@@ -115,6 +154,12 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
     /// `Quaternion.FromToRotation(from, to)`: the shortest arc from one direction to another.
     /// A (near) zero vector, `|v| ≤ 1e-15`, gives the identity; opposite directions give
     /// 180° about an axis perpendicular to `from_direction` (docs/unity-semantics.md §2.12 model).
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.from_to_rotation(Vector3.up, Vector3.forward)
+    /// >>> q * Vector3.up == Vector3.forward, round(q.angle(Quaternion.identity), 4)
+    /// (True, 90.0)
     #[staticmethod]
     fn from_to_rotation(
         from_direction: &Bound<'_, PyAny>,
@@ -130,54 +175,118 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
     }
 
     /// The i component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> round(Quaternion.angle_axis(180, Vector3.right).x, 6)
+    /// 1.0
     #[getter]
     fn x(&self) -> f64 {
         self.q.x
     }
     /// The j component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> round(Quaternion.angle_axis(180, Vector3.up).y, 6)
+    /// 1.0
     #[getter]
     fn y(&self) -> f64 {
         self.q.y
     }
     /// The k component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> round(Quaternion.angle_axis(180, Vector3.forward).z, 6)
+    /// 1.0
     #[getter]
     fn z(&self) -> f64 {
         self.q.z
     }
     /// The real (scalar) component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Quaternion.identity.w, round(Quaternion.euler(0, 90, 0).w, 6)
+    /// (1.0, 0.707107)
     #[getter]
     fn w(&self) -> f64 {
         self.q.w
     }
     /// `eulerAngles`: the (x, y, z) degrees of `Euler` that give this rotation, each in
     /// [-0.0057, 359.9943].
+    ///
+    /// Examples
+    /// --------
+    /// >>> format(Quaternion.euler(10, 20, 30).euler_angles, ".4f")
+    /// 'Vector3(10.0000, 20.0000, 30.0000)'
+    /// >>> format(Quaternion.euler(0, -90, 0).euler_angles, ".4f")
+    /// 'Vector3(0.0000, 270.0000, 0.0000)'
     #[getter]
     fn euler_angles(&self) -> PyVector3 {
         PyVector3::wrap(uq::euler_angles(self.q))
     }
     /// This quaternion divided by its norm, or the identity when the norm is (near) zero (docs/unity-semantics.md §2.17).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Quaternion(0, 0, 0, 2).normalized
+    /// Quaternion(0.0, 0.0, 0.0, 1.0)
+    /// >>> Quaternion(0, 0, 0, 0).normalized
+    /// Quaternion(0.0, 0.0, 0.0, 1.0)
     #[getter]
     fn normalized(&self) -> Self {
         w(uq::normalize(self.q))
     }
 
     /// `Quaternion.Normalize(q)`: `q/|q|`, or the identity for a (near) zero norm (docs/unity-semantics.md §2.17). Returns a new quaternion.
+    ///
+    /// Examples
+    /// --------
+    /// >>> format(Quaternion(0, 3, 0, 4).normalize(), ".2f")
+    /// 'Quaternion(0.00, 0.60, 0.00, 0.80)'
     fn normalize(&self) -> Self {
         w(uq::normalize(self.q))
     }
     /// Four-component dot product `x x' + y y' + z z' + w w'` (docs/unity-semantics.md §2.5).
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.euler(0, 90, 0)
+    /// >>> round(q.dot(q), 6), round(q.dot(Quaternion.identity), 6)
+    /// (1.0, 0.707107)
     fn dot(&self, other: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(self.q.dot(quat(other, "other")?))
     }
     /// `Quaternion.Angle(a, b)` in degrees, sign-invariant, snapped to 0 below ~0.163°.
+    ///
+    /// Examples
+    /// --------
+    /// >>> round(Quaternion.euler(0, 30, 0).angle(Quaternion.euler(0, 90, 0)), 6)
+    /// 60.0
     fn angle(&self, other: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(uq::angle(self.q, quat(other, "other")?))
     }
     /// `Quaternion.Inverse(q)`: the conjugate (the inverse of a unit quaternion).
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.euler(0, 90, 0)
+    /// >>> q.inverse() * q == Quaternion.identity
+    /// True
+    /// >>> q.inverse() * Vector3.right == Vector3.forward
+    /// True
     fn inverse(&self) -> Self {
         w(uq::inverse(self.q))
     }
     /// The multiplicative inverse `q* / |q|²` of any non-zero quaternion.
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.euler(0, 90, 0) * 2
+    /// >>> q.reciprocal() * q == Quaternion.identity, round(abs(q.reciprocal()), 6)
+    /// (True, 0.5)
     fn reciprocal(&self) -> PyResult<Self> {
         self.q
             .try_inverse()
@@ -185,18 +294,40 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
             .ok_or_else(|| PyValueError::new_err("the zero quaternion has no inverse"))
     }
     /// The conjugate `(−x, −y, −z, w)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Quaternion(1, 2, 3, 4).conjugate()
+    /// Quaternion(-1.0, -2.0, -3.0, 4.0)
     fn conjugate(&self) -> Self {
         w(self.q.conjugate())
     }
     /// The norm `sqrt(x² + y² + z² + w²)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Quaternion(1, 1, 1, 1).norm(), abs(Quaternion(0, 0, 3, 4))
+    /// (2.0, 5.0)
     fn norm(&self) -> f64 {
         self.q.norm()
     }
     /// Quaternion exponential `e^w (v̂ sin|v| + cos|v|)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import math
+    /// >>> q = Quaternion(0, math.pi / 4, 0, 0).exp()
+    /// >>> q == Quaternion.euler(0, 90, 0)
+    /// True
     fn exp(&self) -> Self {
         w(self.q.exp())
     }
     /// Principal logarithm `(v̂ atan2(|v|, w), ln|q|)`. Raises ValueError for zero.
+    ///
+    /// Examples
+    /// --------
+    /// >>> format(Quaternion.euler(0, 90, 0).log(), ".4f")
+    /// 'Quaternion(0.0000, 0.7854, 0.0000, 0.0000)'
     fn log(&self) -> PyResult<Self> {
         if self.q.norm_squared() == 0.0 {
             return Err(PyValueError::new_err(
@@ -206,6 +337,11 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
         Ok(w(self.q.log()))
     }
     /// Real power `q^t = exp(t log q)`. Raises ValueError for zero.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Quaternion.euler(0, 90, 0).pow(0.5) == Quaternion.euler(0, 45, 0)
+    /// True
     fn pow(&self, t: Number) -> PyResult<Self> {
         if self.q.norm_squared() == 0.0 {
             return Err(PyValueError::new_err(
@@ -215,22 +351,56 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
         Ok(w(self.q.powf(t.0)))
     }
     /// Unity's `Quaternion.Slerp`: great-arc interpolation the short way, `t` clamped to [0, 1] (docs/unity-semantics.md §2.13).
+    ///
+    /// Examples
+    /// --------
+    /// >>> a, b = Quaternion.identity, Quaternion.euler(0, 90, 0)
+    /// >>> a.slerp(b, 0.5) == Quaternion.euler(0, 45, 0)
+    /// True
+    /// >>> a.slerp(b, 2) == b
+    /// True
     fn slerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uq::slerp(self.q, quat(b, "b")?, t.0)))
     }
     /// As `slerp`, extrapolating along the arc outside [0, 1].
+    ///
+    /// Examples
+    /// --------
+    /// >>> a, b = Quaternion.identity, Quaternion.euler(0, 90, 0)
+    /// >>> a.slerp_unclamped(b, 1.5) == Quaternion.euler(0, 135, 0)
+    /// True
     fn slerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uq::slerp_unclamped(self.q, quat(b, "b")?, t.0)))
     }
     /// Unity's `Quaternion.Lerp`: normalised linear blend the short way, `t` clamped (docs/unity-semantics.md §2.14); faster than slerp, not constant-speed.
+    ///
+    /// Examples
+    /// --------
+    /// >>> a, b = Quaternion.identity, Quaternion.euler(0, 90, 0)
+    /// >>> a.lerp(b, 0.5) == Quaternion.euler(0, 45, 0)
+    /// True
+    /// >>> round(a.lerp(b, 0.25).angle(a), 3), round(a.slerp(b, 0.25).angle(a), 3)
+    /// (21.598, 22.5)
     fn lerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uq::lerp(self.q, quat(b, "b")?, t.0)))
     }
     /// As `lerp`, without clamping `t`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> a, b = Quaternion.identity, Quaternion.euler(0, 90, 0)
+    /// >>> round(a.lerp_unclamped(b, 2).angle(a), 3)
+    /// 147.35
     fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uq::lerp_unclamped(self.q, quat(b, "b")?, t.0)))
     }
     /// `Quaternion.RotateTowards`: turn toward `to` by at most `max_degrees_delta`; a negative delta turns away (docs/unity-semantics.md §2.15).
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.identity.rotate_towards(Quaternion.euler(0, 90, 0), 30)
+    /// >>> q == Quaternion.euler(0, 30, 0)
+    /// True
     fn rotate_towards(&self, to: &Bound<'_, PyAny>, max_degrees_delta: Number) -> PyResult<Self> {
         Ok(w(uq::rotate_towards(
             self.q,
@@ -239,16 +409,35 @@ PyQuaternion { q: Quat, name: "Quaternion", var: "q",
         )))
     }
     /// `ToAngleAxis`: (angle in degrees in [0, 360], unit axis); identity gives (0, right).
+    ///
+    /// Examples
+    /// --------
+    /// >>> angle, axis = Quaternion.angle_axis(90, Vector3.up).to_angle_axis()
+    /// >>> round(angle, 6), axis == Vector3.up
+    /// (90.0, True)
     fn to_angle_axis<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let (a, axis) = uq::to_angle_axis(self.q);
         (a, PyVector3::wrap(axis)).into_pyobject(py)
     }
     /// Exact component equality (Unity's `Equals`), unlike the tolerant `==`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.euler(0, 90, 0)
+    /// >>> p = Quaternion.euler(0, 90, 1e-4)
+    /// >>> q == p, q.equals(p), q.equals(q)
+    /// (True, False, True)
     fn equals(&self, other: &Bound<'_, PyAny>) -> PyResult<bool> {
         Ok(self.q == quat(other, "other")?)
     }
     /// Component-wise closeness within `atol`; with `rotation=True`, `q` and `-q` count as
     /// equal (they are the same rotation).
+    ///
+    /// Examples
+    /// --------
+    /// >>> q = Quaternion.euler(0, 90, 0)
+    /// >>> q.approx_equal(-q), q.approx_equal(-q, rotation=True)
+    /// (False, True)
     #[pyo3(signature = (other, atol = 1e-9, rotation = false))]
     fn approx_equal(&self, other: &Bound<'_, PyAny>, atol: f64, rotation: bool) -> PyResult<bool> {
         let o = quat(other, "other")?;

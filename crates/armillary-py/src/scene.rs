@@ -20,7 +20,19 @@ pyo3::create_exception!(
     armillary,
     DestroyedError,
     PyValueError,
-    "A Transform or GameObject was used after it (or an ancestor) was destroyed."
+    "A Transform or GameObject was used after it (or an ancestor) was destroyed.
+
+Examples
+--------
+>>> from armillary import DestroyedError, Scene
+>>> s = Scene()
+>>> t = s.create(\"Cube\").transform
+>>> s.destroy(t)
+>>> try:
+...     t.position
+... except DestroyedError as e:
+...     print(\"destroyed:\", t.is_alive)
+destroyed: False"
 );
 
 const DESTROYED: &str = "the object has been destroyed";
@@ -37,6 +49,15 @@ fn scene_err(e: Error) -> PyErr {
 }
 
 /// Unity's `Space`: `Space.SELF` (the object's own axes, the default) or `Space.WORLD`.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Quaternion, Scene, Space, Vector3
+/// >>> t = Scene().create("A", local_rotation=Quaternion.euler(0, 90, 0)).transform
+/// >>> t.translate(0, 0, 1, Space.SELF)
+/// >>> t.translate(0, 0, 1, Space.WORLD)
+/// >>> t.position == Vector3(1, 0, 1)
+/// True
 #[pyclass(module = "armillary", name = "Space", eq, eq_int, frozen)]
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub enum PySpace {
@@ -87,6 +108,15 @@ pub struct PySceneCore {
 /// A handle to one node of a scene (Unity's `Transform`): the scene, the slot index and
 /// the slot's generation. Every call checks that the node still exists and raises
 /// `DestroyedError` otherwise. Values returned are `Vector3`, `Quaternion`, `Matrix4x4`.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Scene, Quaternion, Vector3
+/// >>> s = Scene()
+/// >>> arm = s.create("Arm", local_position=(0, 1, 0), local_rotation=Quaternion.euler(0, 90, 0))
+/// >>> hand = s.create("Hand", parent=arm, local_position=(0, 0, 2)).transform
+/// >>> hand.position == Vector3(2, 1, 0), hand.parent.name
+/// (True, 'Arm')
 #[pyclass(module = "armillary", name = "Transform", frozen)]
 pub struct PyTransform {
     scene: Py<PySceneCore>,
@@ -187,21 +217,47 @@ impl PyTransform {
 
     // ------------------------------------------------------------ identity
     /// Slot index of the node (the row in `Scene.world_matrices()`).
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> s.create("A").transform.index, s.create("B").transform.index
+    /// (0, 1)
     #[getter]
     fn index(&self) -> u32 {
         self.id.index
     }
     /// Generation of the slot when this node was created.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A").transform
+    /// >>> t.generation
+    /// 0
     #[getter]
     fn generation(&self) -> u32 {
         self.id.generation
     }
     /// False once the node (or an ancestor) was destroyed.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> t = s.create("A").transform
+    /// >>> s.destroy(t)
+    /// >>> t.is_alive
+    /// False
     #[getter]
     fn is_alive(&self, py: Python<'_>) -> bool {
         self.scene.bind(py).borrow().h.is_alive(self.id)
     }
     /// The `GameObject` that owns this transform (None if created without one).
+    ///
+    /// Examples
+    /// --------
+    /// >>> go = Scene().create("Cube")
+    /// >>> go.transform.game_object is go
+    /// True
     #[getter]
     fn game_object(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         self.with(py, |_, _| Ok(()))?;
@@ -213,6 +269,13 @@ impl PyTransform {
             .unwrap_or_else(|| py.None()))
     }
     /// The node's name.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("Cube").transform
+    /// >>> t.name = "Box"
+    /// >>> t.name, t.game_object.name
+    /// ('Box', 'Box')
     #[getter]
     fn name(&self, py: Python<'_>) -> PyResult<String> {
         self.with(py, |h, id| h.name(id).map(str::to_owned))
@@ -224,6 +287,14 @@ impl PyTransform {
 
     // ------------------------------------------------------------ local values
     /// `localPosition`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_position=(10, 0, 0))
+    /// >>> child = s.create("Child", parent=parent, local_position=(1, 2, 3)).transform
+    /// >>> child.local_position, child.position
+    /// (Vector3(1.0, 2.0, 3.0), Vector3(11.0, 2.0, 3.0))
     #[getter]
     fn local_position(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.local_position(id))
@@ -234,6 +305,13 @@ impl PyTransform {
         self.with(py, |h, id| h.set_local_position(id, v))
     }
     /// `localRotation` (the setter normalises).
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A").transform
+    /// >>> t.local_rotation = Quaternion(0, 0, 0, 2)
+    /// >>> t.local_rotation
+    /// Quaternion(0.0, 0.0, 0.0, 1.0)
     #[getter]
     fn local_rotation(&self, py: Python<'_>) -> PyResult<PyQuaternion> {
         self.with(py, |h, id| h.local_rotation(id))
@@ -245,6 +323,13 @@ impl PyTransform {
         self.with(py, |h, id| h.set_local_rotation(id, q))
     }
     /// `localEulerAngles`: `local_rotation.euler_angles`; the setter assigns `Euler(v)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A").transform
+    /// >>> t.local_euler_angles = (0, 90, 0)
+    /// >>> t.forward == Vector3.right, t.local_euler_angles == Vector3(0, 90, 0)
+    /// (True, True)
     #[getter]
     fn local_euler_angles(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.local_rotation(id).map(uq::euler_angles))
@@ -257,6 +342,14 @@ impl PyTransform {
         })
     }
     /// `localScale` (zero and negative allowed).
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_scale=(2, 2, 2))
+    /// >>> child = s.create("Child", parent=parent, local_position=(1, 0, 0)).transform
+    /// >>> child.local_scale, child.position
+    /// (Vector3(1.0, 1.0, 1.0), Vector3(2.0, 0.0, 0.0))
     #[getter]
     fn local_scale(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.local_scale(id))
@@ -269,6 +362,15 @@ impl PyTransform {
 
     // ------------------------------------------------------------ world values
     /// World `position`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_position=(10, 0, 0))
+    /// >>> child = s.create("Child", parent=parent).transform
+    /// >>> child.position = (10, 5, 0)
+    /// >>> child.local_position
+    /// Vector3(0.0, 5.0, 0.0)
     #[getter]
     fn position(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.position(id))
@@ -279,6 +381,14 @@ impl PyTransform {
         self.with(py, |h, id| h.set_position(id, v))
     }
     /// World `rotation` (`parent.rotation * local_rotation`).
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_rotation=Quaternion.euler(0, 90, 0))
+    /// >>> child = s.create("Child", parent=parent, local_rotation=Quaternion.euler(0, 90, 0)).transform
+    /// >>> child.rotation == Quaternion.euler(0, 180, 0)
+    /// True
     #[getter]
     fn rotation(&self, py: Python<'_>) -> PyResult<PyQuaternion> {
         self.with(py, |h, id| h.rotation(id))
@@ -290,6 +400,14 @@ impl PyTransform {
         self.with(py, |h, id| h.set_rotation(id, q))
     }
     /// `eulerAngles`: `rotation.euler_angles`; the setter assigns `Euler(v)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_rotation=Quaternion.euler(0, 30, 0))
+    /// >>> child = s.create("Child", parent=parent, local_rotation=Quaternion.euler(0, 60, 0)).transform
+    /// >>> child.euler_angles == Vector3(0, 90, 0)
+    /// True
     #[getter]
     fn euler_angles(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.rotation(id).map(uq::euler_angles))
@@ -303,22 +421,49 @@ impl PyTransform {
     }
     /// `lossyScale` (docs/unity-semantics.md §5.3 model `diag(R(rotation)ᵀ·M)`; approximate under
     /// shear).
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_scale=(2, 2, 2))
+    /// >>> s.create("Child", parent=parent, local_scale=(1, 3, 1)).transform.lossy_scale
+    /// Vector3(2.0, 6.0, 2.0)
     #[getter]
     fn lossy_scale(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.lossy_scale(id))
     }
     /// True when the world matrix has shear (non-orthogonal columns).
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_scale=(2, 1, 1))
+    /// >>> child = s.create("Child", parent=parent, local_rotation=Quaternion.euler(0, 0, 45)).transform
+    /// >>> parent.transform.has_shear, child.has_shear
+    /// (False, True)
     #[getter]
     fn has_shear(&self, py: Python<'_>) -> PyResult<bool> {
         self.with(py, |h, id| h.has_shear(id))
     }
     /// `localToWorldMatrix`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_position=(1, 2, 3), local_scale=(2, 2, 2)).transform
+    /// >>> t.local_to_world_matrix.multiply_point((1, 0, 0))
+    /// Vector3(3.0, 2.0, 3.0)
     #[getter]
     fn local_to_world_matrix(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let m = self.with(py, |h, id| h.local_to_world(id))?;
         matrix_obj(py, &m)
     }
     /// `worldToLocalMatrix` (guarded per level: a zero scale gives 0, not ∞).
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_position=(1, 2, 3), local_scale=(2, 2, 2)).transform
+    /// >>> t.world_to_local_matrix.multiply_point((3, 2, 3))
+    /// Vector3(1.0, 0.0, 0.0)
     #[getter]
     fn world_to_local_matrix(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let m = self.with(py, |h, id| h.world_to_local(id))?;
@@ -327,11 +472,29 @@ impl PyTransform {
     /// The exact decomposition of the world matrix (`local_to_world_matrix.decompose()`),
     /// which keeps shear that `position`/`rotation`/`lossy_scale` cannot. Raises ValueError
     /// for a singular world matrix (a zero scale somewhere up the chain).
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_scale=(2, 1, 1))
+    /// >>> child = s.create("Child", parent=parent, local_rotation=Quaternion.euler(0, 0, 45)).transform
+    /// >>> d = child.world_decomposition()
+    /// >>> round(d.shear.x, 6), child.local_to_world_matrix == Matrix4x4.compose(*d)
+    /// (-0.6, True)
     fn world_decomposition(&self, py: Python<'_>) -> PyResult<Py<PyAny>> {
         let m = self.local_to_world_matrix(py)?;
         Ok(m.bind(py).call_method0("decompose")?.unbind())
     }
     /// `forward` = `rotation * Vector3.forward`; the setter is `LookRotation(v)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_rotation=Quaternion.euler(0, 90, 0)).transform
+    /// >>> t.forward == Vector3.right
+    /// True
+    /// >>> t.forward = (0, 0, -1)
+    /// >>> t.rotation == Quaternion.euler(0, 180, 0)
+    /// True
     #[getter]
     fn forward(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.axis(id, Vec3::unit_z()))
@@ -342,6 +505,12 @@ impl PyTransform {
         self.with(py, |h, id| h.set_forward(id, v))
     }
     /// `right` = `rotation * Vector3.right`; the setter is `FromToRotation(right, v)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_rotation=Quaternion.euler(0, 90, 0)).transform
+    /// >>> t.right == Vector3.back
+    /// True
     #[getter]
     fn right(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.axis(id, Vec3::unit_x()))
@@ -352,6 +521,12 @@ impl PyTransform {
         self.with(py, |h, id| h.set_right(id, v))
     }
     /// `up` = `rotation * Vector3.up`; the setter is `FromToRotation(up, v)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_rotation=Quaternion.euler(90, 0, 0)).transform
+    /// >>> t.up == Vector3.forward
+    /// True
     #[getter]
     fn up(&self, py: Python<'_>) -> PyResult<PyVector3> {
         self.v3(py, |h, id| h.axis(id, Vec3::unit_y()))
@@ -362,6 +537,13 @@ impl PyTransform {
         self.with(py, |h, id| h.set_up(id, v))
     }
     /// `SetPositionAndRotation(position, rotation)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A").transform
+    /// >>> t.set_position_and_rotation((1, 2, 3), Quaternion.euler(0, 90, 0))
+    /// >>> t.position, t.forward == Vector3.right
+    /// (Vector3(1.0, 2.0, 3.0), True)
     fn set_position_and_rotation(
         &self,
         py: Python<'_>,
@@ -376,6 +558,14 @@ impl PyTransform {
         })
     }
     /// `SetLocalPositionAndRotation(local_position, local_rotation)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> child = s.create("Child", parent=s.create("Parent", local_position=(10, 0, 0))).transform
+    /// >>> child.set_local_position_and_rotation((1, 0, 0), Quaternion.identity)
+    /// >>> child.position
+    /// Vector3(11.0, 0.0, 0.0)
     fn set_local_position_and_rotation(
         &self,
         py: Python<'_>,
@@ -392,6 +582,14 @@ impl PyTransform {
 
     // ------------------------------------------------------------ hierarchy
     /// The parent Transform, None for a root. Assigning means `set_parent(p, True)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> a, b = s.create("A").transform, s.create("B").transform
+    /// >>> b.parent = a
+    /// >>> b.parent.name, a.parent is None
+    /// ('A', True)
     #[getter]
     fn parent(&self, py: Python<'_>) -> PyResult<Option<PyTransform>> {
         let p = self.with(py, |h, id| h.parent(id))?;
@@ -406,6 +604,16 @@ impl PyTransform {
     /// could not be (shear or a zero-scale parent: the approximate model was used), or, with
     /// `world_position_stays=False`, when the world pose changed. Parenting to itself or a
     /// descendant raises ValueError.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> parent = s.create("Parent", local_position=(10, 0, 0)).transform
+    /// >>> child = s.create("Child", local_position=(1, 0, 0)).transform
+    /// >>> child.set_parent(parent), child.position, child.local_position
+    /// (True, Vector3(1.0, 0.0, 0.0), Vector3(-9.0, 0.0, 0.0))
+    /// >>> child.set_parent(None, world_position_stays=False), child.position
+    /// (False, Vector3(-9.0, 0.0, 0.0))
     #[pyo3(signature = (parent, world_position_stays = true))]
     fn set_parent(
         &self,
@@ -421,17 +629,41 @@ impl PyTransform {
         self.with(py, |h, id| h.set_parent(id, p, world_position_stays))
     }
     /// The children in sibling order.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> root = s.create("Root")
+    /// >>> for n in ("A", "B"): _ = s.create(n, parent=root)
+    /// >>> [c.name for c in root.transform.children]
+    /// ['A', 'B']
     #[getter]
     fn children(&self, py: Python<'_>) -> PyResult<Vec<PyTransform>> {
         let c = self.with(py, |h, id| h.children(id))?;
         Ok(c.into_iter().map(|c| handle(py, &self.scene, c)).collect())
     }
     /// Number of children.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> root = s.create("Root")
+    /// >>> _ = s.create("A", parent=root)
+    /// >>> root.transform.child_count
+    /// 1
     #[getter]
     fn child_count(&self, py: Python<'_>) -> PyResult<usize> {
         self.with(py, |h, id| h.children(id).map(|c| c.len()))
     }
     /// `GetChild(i)`; negative indices count from the end.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> root = s.create("Root")
+    /// >>> for n in ("A", "B", "C"): _ = s.create(n, parent=root)
+    /// >>> root.transform.get_child(0).name, root.transform.get_child(-1).name
+    /// ('A', 'C')
     fn get_child(&self, py: Python<'_>, i: isize) -> PyResult<PyTransform> {
         let c = self.with(py, |h, id| h.children(id))?;
         let n = c.len() as isize;
@@ -444,6 +676,13 @@ impl PyTransform {
         Ok(handle(py, &self.scene, c[k as usize]))
     }
     /// The topmost ancestor (itself for a root).
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> hand = s.create("Hand", parent=s.create("Arm", parent=s.create("Body"))).transform
+    /// >>> hand.root.name
+    /// 'Body'
     #[getter]
     fn root(&self, py: Python<'_>) -> PyResult<PyTransform> {
         let r = self.with(py, |h, mut id| {
@@ -455,6 +694,14 @@ impl PyTransform {
         Ok(handle(py, &self.scene, r))
     }
     /// `IsChildOf(parent)`: True when `parent` is this transform or one of its ancestors.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> body = s.create("Body").transform
+    /// >>> hand = s.create("Hand", parent=s.create("Arm", parent=body)).transform
+    /// >>> hand.is_child_of(body), body.is_child_of(hand), hand.is_child_of(hand)
+    /// (True, False, True)
     fn is_child_of(&self, py: Python<'_>, parent: &Bound<'_, PyAny>) -> PyResult<bool> {
         let p = self.other_id(parent, "parent")?;
         self.with(py, |h, mut id| loop {
@@ -468,22 +715,65 @@ impl PyTransform {
         })
     }
     /// `GetSiblingIndex()`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> root = s.create("Root")
+    /// >>> a, b = s.create("A", parent=root).transform, s.create("B", parent=root).transform
+    /// >>> a.get_sibling_index(), b.get_sibling_index()
+    /// (0, 1)
     fn get_sibling_index(&self, py: Python<'_>) -> PyResult<usize> {
         self.with(py, |h, id| h.sibling_index(id))
     }
     /// `SetSiblingIndex(i)` (clamped to the last position).
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> root = s.create("Root")
+    /// >>> for n in ("A", "B", "C"): _ = s.create(n, parent=root)
+    /// >>> root.transform.get_child(0).set_sibling_index(99)
+    /// >>> [c.name for c in root.transform.children]
+    /// ['B', 'C', 'A']
     fn set_sibling_index(&self, py: Python<'_>, index: usize) -> PyResult<()> {
         self.with(py, |h, id| h.set_sibling_index(id, index))
     }
     /// `SetAsFirstSibling()`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> root = s.create("Root")
+    /// >>> for n in ("A", "B", "C"): _ = s.create(n, parent=root)
+    /// >>> root.transform.get_child(2).set_as_first_sibling()
+    /// >>> [c.name for c in root.transform.children]
+    /// ['C', 'A', 'B']
     fn set_as_first_sibling(&self, py: Python<'_>) -> PyResult<()> {
         self.with(py, |h, id| h.set_sibling_index(id, 0))
     }
     /// `SetAsLastSibling()`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> root = s.create("Root")
+    /// >>> for n in ("A", "B", "C"): _ = s.create(n, parent=root)
+    /// >>> root.transform.get_child(0).set_as_last_sibling()
+    /// >>> [c.name for c in root.transform.children]
+    /// ['B', 'C', 'A']
     fn set_as_last_sibling(&self, py: Python<'_>) -> PyResult<()> {
         self.with(py, |h, id| h.set_sibling_index(id, usize::MAX))
     }
     /// `Find(path)`: a child by name or by relative path ("Arm/Hand"); None if absent.
+    ///
+    /// Examples
+    /// --------
+    /// >>> s = Scene()
+    /// >>> body = s.create("Body").transform
+    /// >>> hand = s.create("Hand", parent=s.create("Arm", parent=body))
+    /// >>> body.find("Arm/Hand").name, body.find("Leg") is None
+    /// ('Hand', True)
     fn find(&self, py: Python<'_>, path: &str) -> PyResult<Option<PyTransform>> {
         let f = self.with(py, |h, id| h.find_child(id, path))?;
         Ok(f.map(|f| handle(py, &self.scene, f)))
@@ -491,24 +781,48 @@ impl PyTransform {
 
     // ------------------------------------------------------------ point transforms
     /// `TransformPoint(p)`: position, rotation and scale.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_position=(0, 0, 5), local_rotation=Quaternion.euler(0, 90, 0), local_scale=(2, 2, 2)).transform
+    /// >>> t.transform_point((0, 0, 1)) == Vector3(2, 0, 5)
+    /// True
     fn transform_point(&self, py: Python<'_>, p: &Bound<'_, PyAny>) -> PyResult<PyVector3> {
         let p = vec3(p, "point")?;
         self.with(py, |h, id| h.transform_point(id, p))
             .map(PyVector3::wrap)
     }
     /// `InverseTransformPoint(p)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_position=(0, 0, 5), local_rotation=Quaternion.euler(0, 90, 0), local_scale=(2, 2, 2)).transform
+    /// >>> t.inverse_transform_point((2, 0, 5)) == Vector3(0, 0, 1)
+    /// True
     fn inverse_transform_point(&self, py: Python<'_>, p: &Bound<'_, PyAny>) -> PyResult<PyVector3> {
         let p = vec3(p, "point")?;
         self.with(py, |h, id| h.inverse_transform_point(id, p))
             .map(PyVector3::wrap)
     }
     /// `TransformDirection(d)`: rotation only.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_position=(0, 0, 5), local_rotation=Quaternion.euler(0, 90, 0), local_scale=(2, 2, 2)).transform
+    /// >>> t.transform_direction((0, 0, 1)) == Vector3.right
+    /// True
     fn transform_direction(&self, py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<PyVector3> {
         let d = vec3(d, "direction")?;
         self.with(py, |h, id| h.transform_direction(id, d))
             .map(PyVector3::wrap)
     }
     /// `InverseTransformDirection(d)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_rotation=Quaternion.euler(0, 90, 0), local_scale=(2, 2, 2)).transform
+    /// >>> t.inverse_transform_direction(Vector3.right) == Vector3.forward
+    /// True
     fn inverse_transform_direction(
         &self,
         py: Python<'_>,
@@ -519,12 +833,24 @@ impl PyTransform {
             .map(PyVector3::wrap)
     }
     /// `TransformVector(v)`: rotation and scale.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_position=(0, 0, 5), local_rotation=Quaternion.euler(0, 90, 0), local_scale=(2, 2, 2)).transform
+    /// >>> t.transform_vector((0, 0, 1)) == Vector3(2, 0, 0)
+    /// True
     fn transform_vector(&self, py: Python<'_>, v: &Bound<'_, PyAny>) -> PyResult<PyVector3> {
         let v = vec3(v, "vector")?;
         self.with(py, |h, id| h.transform_vector(id, v))
             .map(PyVector3::wrap)
     }
     /// `InverseTransformVector(v)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_rotation=Quaternion.euler(0, 90, 0), local_scale=(2, 2, 2)).transform
+    /// >>> t.inverse_transform_vector((2, 0, 0)) == Vector3.forward
+    /// True
     fn inverse_transform_vector(
         &self,
         py: Python<'_>,
@@ -538,6 +864,17 @@ impl PyTransform {
     // ------------------------------------------------------------ motions
     /// `Rotate`: `rotate(eulers[, space])`, `rotate(x, y, z[, space])` or
     /// `rotate(axis, angle[, space])`, degrees; `space` defaults to `Space.SELF`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary import Space
+    /// >>> t = Scene().create("A").transform
+    /// >>> t.rotate(0, 90, 0)
+    /// >>> t.forward == Vector3.right
+    /// True
+    /// >>> t.rotate(Vector3.up, -90, Space.WORLD)
+    /// >>> t.forward == Vector3.forward
+    /// True
     #[pyo3(signature = (*args, space = None))]
     fn rotate(
         &self,
@@ -561,6 +898,13 @@ impl PyTransform {
     }
     /// `RotateAround(point, axis, angle)`: orbit `point` about the world `axis` by `angle`
     /// degrees, turning the rotation by the same amount.
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A", local_position=(1, 0, 0)).transform
+    /// >>> t.rotate_around(Vector3.zero, Vector3.up, 90)
+    /// >>> t.position == Vector3(0, 0, -1), t.forward == Vector3.right
+    /// (True, True)
     fn rotate_around(
         &self,
         py: Python<'_>,
@@ -575,6 +919,17 @@ impl PyTransform {
     /// `Translate`: `translate(v[, space | relative_to])` or `translate(x, y, z[, ...])`.
     /// `Space.SELF` (default) moves along the object's own axes ignoring its scale;
     /// `Space.WORLD` along the world axes; a Transform along that transform's axes.
+    ///
+    /// Examples
+    /// --------
+    /// >>> from armillary import Space
+    /// >>> t = Scene().create("A", local_rotation=Quaternion.euler(0, 90, 0)).transform
+    /// >>> t.translate(0, 0, 1)
+    /// >>> t.position == Vector3(1, 0, 0)
+    /// True
+    /// >>> t.translate(0, 0, 1, Space.WORLD)
+    /// >>> t.position == Vector3(1, 0, 1)
+    /// True
     #[pyo3(signature = (*args, space = None))]
     fn translate(
         &self,
@@ -594,6 +949,13 @@ impl PyTransform {
     }
     /// `LookAt(target, world_up=Vector3.up)`: `target` is a Transform or a world point.
     /// A target at the object's own position leaves the rotation unchanged (model).
+    ///
+    /// Examples
+    /// --------
+    /// >>> t = Scene().create("A").transform
+    /// >>> t.look_at((10, 0, 0))
+    /// >>> t.forward == Vector3.right, t.up == Vector3.up
+    /// (True, True)
     #[pyo3(signature = (target, world_up = None))]
     fn look_at(
         &self,

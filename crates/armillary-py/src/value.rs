@@ -144,12 +144,13 @@ pub fn repr(type_name: &str, data: &[f64]) -> String {
 /// `with_<c>` copy per component }`.
 ///
 /// `field: Core` names the field and its core type (with `to_array`/`from_array`), `name`
-/// the Python class, `var` a variable name for messages (`"v"`, `"q"`), `components` each
+/// the Python class, `var` a variable name for messages (`"v"`, `"q"`), `sample` a value
+/// for the `with_` methods' examples (`"Vector3(1, 2, 3)"`), `components` each
 /// component with its index and the name of its `with_` method.
 macro_rules! value_methods {
     (
         $ty:ident { $field:ident: $core:ident, name: $name:literal, var: $var:literal,
-            components: [$($c:ident: $i:literal => $with:ident),+] }
+            sample: $sample:literal, components: [$($c:ident: $i:literal => $with:ident),+] }
         $($own:tt)*
     ) => {
         #[pymethods]
@@ -206,6 +207,13 @@ macro_rules! value_methods {
                     " = 5` is `p = p.", stringify!($with), "(5)` (a quaternion is not ",
                     "normalised). NaN raises ValueError."
                 )]
+                #[doc = ""]
+                #[doc = "Examples"]
+                #[doc = "--------"]
+                #[doc = concat!(">>> ", $var, " = ", $sample)]
+                #[doc = concat!(">>> ", $var, " = ", $var, ".", stringify!($with), "(5)")]
+                #[doc = concat!(">>> ", $var, ".", stringify!($c))]
+                #[doc = "5.0"]
                 fn $with(&self, $c: f64) -> PyResult<Self> {
                     crate::args::reject_nan($name, &[stringify!($c)], &[$c])?;
                     let mut a = self.$field.to_array();

@@ -14,6 +14,15 @@ use crate::args::{reject_nan, scalar_operand, seq_operand, vec3, Number};
 /// equality, so equal vectors could not have equal hashes. Methods called on the class
 /// take the vector as first argument, as Unity's statics do:
 /// ``Vector3.dot(a, b) == a.dot(b)``. See docs/conventions.md.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Vector3, Quaternion
+/// >>> v = Vector3(1, 2, 3)
+/// >>> v + (1, 0, 0), 2 * v
+/// (Vector3(2.0, 2.0, 3.0), Vector3(2.0, 4.0, 6.0))
+/// >>> Quaternion.euler(0, 90, 0) * Vector3.forward == Vector3.right
+/// True
 #[pyclass(module = "armillary", name = "Vector3", frozen)]
 #[derive(Clone, Copy)]
 pub struct PyVector3 {
@@ -32,9 +41,17 @@ fn w(v: Vec3<f64>) -> PyVector3 {
 
 crate::value::value_methods! {
 PyVector3 { v: Vec3, name: "Vector3", var: "v",
+    sample: "Vector3(1, 2, 3)",
     components: [x: 0 => with_x, y: 1 => with_y, z: 2 => with_z] }
 
     /// A vector (x, y, z); `Vector3(x, y)` sets z = 0, as Unity. NaN raises ValueError.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 2, 3)
+    /// Vector3(1.0, 2.0, 3.0)
+    /// >>> Vector3(1, 2)
+    /// Vector3(1.0, 2.0, 0.0)
     #[new]
     #[pyo3(signature = (x = 0.0, y = 0.0, z = 0.0))]
     fn new(x: f64, y: f64, z: f64) -> PyResult<Self> {
@@ -89,54 +106,119 @@ PyVector3 { v: Vec3, name: "Vector3", var: "v",
     }
 
     /// The x component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 2, 3).x
+    /// 1.0
     #[getter]
     fn x(&self) -> f64 {
         self.v.x
     }
     /// The y component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 2, 3).y
+    /// 2.0
     #[getter]
     fn y(&self) -> f64 {
         self.v.y
     }
     /// The z component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 2, 3).z
+    /// 3.0
     #[getter]
     fn z(&self) -> f64 {
         self.v.z
     }
     /// Length `sqrt(x² + y² + z²)`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(3, 0, 4).magnitude
+    /// 5.0
     #[getter]
     fn magnitude(&self) -> f64 {
         self.v.length()
     }
     /// Squared length `x² + y² + z²`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(3, 0, 4).sqr_magnitude
+    /// 25.0
     #[getter]
     fn sqr_magnitude(&self) -> f64 {
         self.v.length_squared()
     }
     /// This vector with length 1, or (0, 0, 0) when the length is at most 1e-5 (Unity,
     /// docs/unity-semantics.md §4.4).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(3, 0, 4).normalized
+    /// Vector3(0.6, 0.0, 0.8)
+    /// >>> Vector3(1e-6, 0, 0).normalized
+    /// Vector3(0.0, 0.0, 0.0)
     #[getter]
     fn normalized(&self) -> Self {
         w(uv::normalize(self.v))
     }
 
     /// `Vector3.Normalize(v)`: `v/|v|`, or (0, 0, 0) when `|v| ≤ 1e-5` (docs/unity-semantics.md §4.4). Returns a new vector.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(0, 5, 0).normalize()
+    /// Vector3(0.0, 1.0, 0.0)
+    /// >>> Vector3.normalize(Vector3(0, 0, -2))
+    /// Vector3(0.0, 0.0, -1.0)
     fn normalize(&self) -> Self {
         w(uv::normalize(self.v))
     }
     /// Dot product `x x' + y y' + z z'`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3.right.dot(Vector3.up)
+    /// 0.0
+    /// >>> Vector3.dot(Vector3(1, 2, 3), (4, 5, 6))
+    /// 32.0
     fn dot(&self, other: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(self.v.dot(vec3(other, "other")?))
     }
     /// Cross product, the component formula in every frame (`right × up = forward`; docs/conventions.md).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3.right.cross(Vector3.up)
+    /// Vector3(0.0, 0.0, 1.0)
     fn cross(&self, other: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(self.v.cross(vec3(other, "other")?)))
     }
     /// `Vector3.Angle(from, to)` in degrees, in [0, 180]; 0 when either vector is (near) zero (docs/unity-semantics.md §4.5).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3.right.angle(Vector3.up)
+    /// 90.0
+    /// >>> round(Vector3.angle(Vector3.right, (1, 1, 0)), 6)
+    /// 45.0
     fn angle(&self, to: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(uv::angle(self.v, vec3(to, "to")?))
     }
     /// `Vector3.SignedAngle(from, to, axis)`: `angle(from, to)` with the sign of `axis · (from × to)`; the sign of 0 is + (docs/unity-semantics.md §4.6).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3.forward.signed_angle(Vector3.right, Vector3.up)
+    /// 90.0
+    /// >>> Vector3.right.signed_angle(Vector3.forward, Vector3.up)
+    /// -90.0
     fn signed_angle(&self, to: &Bound<'_, PyAny>, axis: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(uv::signed_angle(
             self.v,
@@ -145,26 +227,61 @@ PyVector3 { v: Vec3, name: "Vector3", var: "v",
         ))
     }
     /// Euclidean distance `|a − b|`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 2, 3).distance((4, 6, 3))
+    /// 5.0
     fn distance(&self, other: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok((self.v - vec3(other, "other")?).length())
     }
     /// `a + (b − a) t` with `t` clamped to [0, 1] (docs/unity-semantics.md §4.7).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3.zero.lerp((10, 0, 0), 0.25)
+    /// Vector3(2.5, 0.0, 0.0)
+    /// >>> Vector3.zero.lerp((10, 0, 0), 2)
+    /// Vector3(10.0, 0.0, 0.0)
     fn lerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uv::lerp(self.v, vec3(b, "b")?, t.0)))
     }
     /// `a + (b − a) t`, extrapolating outside [0, 1].
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3.zero.lerp_unclamped((10, 0, 0), 2)
+    /// Vector3(20.0, 0.0, 0.0)
     fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(self.v.lerp(vec3(b, "b")?, t.0)))
     }
     /// Unity's `Vector3.Slerp`: direction turned by `t · angle(a, b)`, magnitude interpolated linearly, `t` clamped; zero or parallel inputs fall back to `lerp` (docs/unity-semantics.md §4.9, model).
+    ///
+    /// Examples
+    /// --------
+    /// >>> v = Vector3.right.slerp(Vector3.forward * 3, 0.5)
+    /// >>> format(v, ".4f"), round(v.magnitude, 6)
+    /// ('Vector3(1.4142, 0.0000, 1.4142)', 2.0)
     fn slerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uv::slerp(self.v, vec3(b, "b")?, t.0)))
     }
     /// As `slerp`, without clamping `t`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> format(Vector3.right.slerp_unclamped(Vector3.forward, 2), ".4f")
+    /// 'Vector3(-1.0000, 0.0000, 0.0000)'
     fn slerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(uv::slerp_unclamped(self.v, vec3(b, "b")?, t.0)))
     }
     /// `Vector3.MoveTowards`: at most `max_distance_delta` toward `target`, never past it; a negative delta moves away (docs/unity-semantics.md §4.8).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3.zero.move_towards((10, 0, 0), 3)
+    /// Vector3(3.0, 0.0, 0.0)
+    /// >>> Vector3.zero.move_towards((1, 0, 0), 3)
+    /// Vector3(1.0, 0.0, 0.0)
     fn move_towards(
         &self,
         target: &Bound<'_, PyAny>,
@@ -177,6 +294,13 @@ PyVector3 { v: Vec3, name: "Vector3", var: "v",
         )))
     }
     /// `Vector3.RotateTowards`: turn toward `target` by at most `max_radians_delta` (radians, as Unity) and move the length by at most `max_magnitude_delta` (docs/unity-semantics.md §4.10, model).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import math
+    /// >>> v = Vector3.right.rotate_towards(Vector3.forward * 2, math.radians(45), 0.5)
+    /// >>> format(v, ".4f"), round(v.magnitude, 6)
+    /// ('Vector3(1.0607, 0.0000, 1.0607)', 1.5)
     fn rotate_towards(
         &self,
         target: &Bound<'_, PyAny>,
@@ -192,10 +316,20 @@ PyVector3 { v: Vec3, name: "Vector3", var: "v",
     }
     /// Projection onto `on_normal` (need not be unit); zero for a zero normal
     /// (docs/unity-semantics.md §4.11).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(2, 3, 4).project(Vector3.up * 10)
+    /// Vector3(0.0, 3.0, 0.0)
     fn project(&self, on_normal: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(uv::project(self.v, vec3(on_normal, "on_normal")?)))
     }
     /// Projection onto the plane through the origin with normal `plane_normal`; unchanged for a zero normal (docs/unity-semantics.md §4.12).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(2, 3, 4).project_on_plane(Vector3.up)
+    /// Vector3(2.0, 0.0, 4.0)
     fn project_on_plane(&self, plane_normal: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(uv::project_on_plane(
             self.v,
@@ -203,26 +337,59 @@ PyVector3 { v: Vec3, name: "Vector3", var: "v",
         )))
     }
     /// `Vector3.Reflect(direction, normal)`: `d − 2 (n·d) n`; `in_normal` should be unit (not normalised, as Unity).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, -1, 0).reflect(Vector3.up)
+    /// Vector3(1.0, 1.0, 0.0)
     fn reflect(&self, in_normal: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(uv::reflect(self.v, vec3(in_normal, "in_normal")?)))
     }
     /// Component-wise product (Unity's `Vector3.Scale`).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 2, 3).scale((2, 0, -1))
+    /// Vector3(2.0, 0.0, -3.0)
     fn scale(&self, other: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(self.v.mul_elem(vec3(other, "other")?)))
     }
     /// Component-wise minimum.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 5, 3).min((4, 2, 3))
+    /// Vector3(1.0, 2.0, 3.0)
     fn min(&self, other: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(self.v.min(vec3(other, "other")?)))
     }
     /// Component-wise maximum.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 5, 3).max((4, 2, 3))
+    /// Vector3(4.0, 5.0, 3.0)
     fn max(&self, other: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(self.v.max(vec3(other, "other")?)))
     }
     /// This vector shortened to `max_length` if longer.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(3, 0, 4).clamp_magnitude(2.5)
+    /// Vector3(1.5, 0.0, 2.0)
+    /// >>> Vector3(3, 0, 4).clamp_magnitude(10)
+    /// Vector3(3.0, 0.0, 4.0)
     fn clamp_magnitude(&self, max_length: Number) -> Self {
         w(uv::clamp_magnitude(self.v, max_length.0))
     }
     /// `Vector3.OrthoNormalize`: Gram–Schmidt keeping each input's sign; returns (normal, tangent[, binormal]) as new vectors (docs/unity-semantics.md §4.14, model for degenerate input).
+    ///
+    /// Examples
+    /// --------
+    /// >>> n, t = Vector3.ortho_normalize((0, 2, 0), (1, 1, 0))
+    /// >>> n, t
+    /// (Vector3(0.0, 1.0, 0.0), Vector3(1.0, 0.0, 0.0))
     #[staticmethod]
     #[pyo3(signature = (normal, tangent, binormal = None))]
     fn ortho_normalize<'py>(
@@ -244,10 +411,23 @@ PyVector3 { v: Vec3, name: "Vector3", var: "v",
         }
     }
     /// Exact component equality (Unity's `Equals`), unlike the tolerant `==`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> v = Vector3(1, 2, 3)
+    /// >>> v == v + (1e-7, 0, 0), v.equals(v + (1e-7, 0, 0))
+    /// (True, False)
     fn equals(&self, other: &Bound<'_, PyAny>) -> PyResult<bool> {
         Ok(self.v == vec3(other, "other")?)
     }
     /// True when every component differs by at most `atol`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector3(1, 2, 3).approx_equal((1, 2, 3.001), atol=1e-2)
+    /// True
+    /// >>> Vector3(1, 2, 3).approx_equal((1, 2, 3.001))
+    /// False
     #[pyo3(signature = (other, atol = 1e-9))]
     fn approx_equal(&self, other: &Bound<'_, PyAny>, atol: f64) -> PyResult<bool> {
         Ok(self.v.max_abs_diff(vec3(other, "other")?) <= atol)

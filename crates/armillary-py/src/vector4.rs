@@ -11,6 +11,13 @@ use crate::vector3::PyVector3;
 /// A 4D vector (x, y, z, w), Unity's `Vector4`, used for homogeneous coordinates: a point
 /// is (x, y, z, 1), a direction (x, y, z, 0). Immutable (`v.with_w(1)` for Unity's
 /// `v.w = 1`); unhashable, as its `==` is Unity's tolerant equality. See docs/conventions.md.
+///
+/// Examples
+/// --------
+/// >>> from armillary import Matrix4x4, Vector4
+/// >>> m = Matrix4x4.translate((1, 2, 3))
+/// >>> m * Vector4(0, 0, 0, 1), m * Vector4(1, 0, 0, 0)
+/// (Vector4(1.0, 2.0, 3.0, 1.0), Vector4(1.0, 0.0, 0.0, 0.0))
 #[pyclass(module = "armillary", name = "Vector4", frozen)]
 #[derive(Clone, Copy)]
 pub struct PyVector4 {
@@ -26,9 +33,15 @@ const K_EPSILON: f64 = 1e-5;
 
 crate::value::value_methods! {
 PyVector4 { v: Vec4, name: "Vector4", var: "v",
+    sample: "Vector4(1, 2, 3, 1)",
     components: [x: 0 => with_x, y: 1 => with_y, z: 2 => with_z, w: 3 => with_w] }
 
     /// A 4-vector (x, y, z, w). NaN raises ValueError.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 1)
+    /// Vector4(1.0, 2.0, 3.0, 1.0)
     #[new]
     #[pyo3(signature = (x = 0.0, y = 0.0, z = 0.0, w = 0.0))]
     fn new(x: f64, y: f64, z: f64, w: f64) -> PyResult<Self> {
@@ -38,11 +51,21 @@ PyVector4 { v: Vec4, name: "Vector4", var: "v",
         })
     }
     /// The homogeneous point (p.x, p.y, p.z, 1).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4.point((1, 2, 3))
+    /// Vector4(1.0, 2.0, 3.0, 1.0)
     #[staticmethod]
     fn point(p: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(Vec4::point(vec3(p, "p")?)))
     }
     /// The homogeneous direction (v.x, v.y, v.z, 0).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4.direction((1, 2, 3))
+    /// Vector4(1.0, 2.0, 3.0, 0.0)
     #[staticmethod]
     fn direction(v: &Bound<'_, PyAny>) -> PyResult<Self> {
         Ok(w(Vec4::direction(vec3(v, "v")?)))
@@ -56,46 +79,93 @@ PyVector4 { v: Vec4, name: "Vector4", var: "v",
         w(Vec4::new(1.0, 1.0, 1.0, 1.0))
     }
     /// The x component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 4).x
+    /// 1.0
     #[getter]
     fn x(&self) -> f64 {
         self.v.x
     }
     /// The y component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 4).y
+    /// 2.0
     #[getter]
     fn y(&self) -> f64 {
         self.v.y
     }
     /// The z component.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 4).z
+    /// 3.0
     #[getter]
     fn z(&self) -> f64 {
         self.v.z
     }
     /// The w component (1 for points, 0 for directions).
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4.point((1, 2, 3)).w, Vector4.direction((1, 2, 3)).w
+    /// (1.0, 0.0)
     #[getter]
     fn w(&self) -> f64 {
         self.v.w
     }
     /// (x, y, z) as a Vector3, dropping w.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 1).xyz
+    /// Vector3(1.0, 2.0, 3.0)
     #[getter]
     fn xyz(&self) -> PyVector3 {
         PyVector3::wrap(self.v.xyz())
     }
     /// Length of all four components.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 1, 1, 1).magnitude
+    /// 2.0
     #[getter]
     fn magnitude(&self) -> f64 {
         self.v.length()
     }
     /// Squared length of all four components.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 4).sqr_magnitude
+    /// 30.0
     #[getter]
     fn sqr_magnitude(&self) -> f64 {
         self.v.dot(self.v)
     }
     /// This vector with length 1, or zero when the length is at most 1e-5.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 1, 1, 1).normalized
+    /// Vector4(0.5, 0.5, 0.5, 0.5)
     #[getter]
     fn normalized(&self) -> Self {
         self.normalize()
     }
     /// Unity's `Vector4.Normalize`: `v/|v|` when `|v| > 1e-5`, else zero.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 1, 1, 1).normalize()
+    /// Vector4(0.5, 0.5, 0.5, 0.5)
+    /// >>> Vector4(1e-6, 0, 0, 0).normalize()
+    /// Vector4(0.0, 0.0, 0.0, 0.0)
     fn normalize(&self) -> Self {
         let n = self.v.length();
         if n > K_EPSILON {
@@ -106,28 +176,62 @@ PyVector4 { v: Vec4, name: "Vector4", var: "v",
     }
     /// The Cartesian point `(x/w, y/w, z/w)` (the lecture's homogeneous → 3D conversion).
     /// Raises ValueError when `w == 0`: a direction has no point.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(2, 4, 6, 2).perspective_divide()
+    /// Vector3(1.0, 2.0, 3.0)
+    /// >>> Vector4.direction((1, 0, 0)).perspective_divide()
+    /// Traceback (most recent call last):
+    ///     ...
+    /// ValueError: w is 0: a direction (vector) has no Cartesian point
     fn perspective_divide(&self) -> PyResult<PyVector3> {
         self.v.project().map(PyVector3::wrap).ok_or_else(|| {
             PyValueError::new_err("w is 0: a direction (vector) has no Cartesian point")
         })
     }
     /// Four-component dot product.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 4).dot((1, 1, 1, 1))
+    /// 10.0
     fn dot(&self, other: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok(self.v.dot(vec4(other, "other")?))
     }
     /// Euclidean distance of all four components.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 1, 1, 1).distance(Vector4.zero)
+    /// 2.0
     fn distance(&self, other: &Bound<'_, PyAny>) -> PyResult<f64> {
         Ok((self.v - vec4(other, "other")?).length())
     }
     /// `a + (b − a) t` with `t` clamped to [0, 1].
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4.zero.lerp((4, 0, 0, 2), 0.5)
+    /// Vector4(2.0, 0.0, 0.0, 1.0)
     fn lerp(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(self.v.lerp(vec4(b, "b")?, t.0.clamp(0.0, 1.0))))
     }
     /// `a + (b − a) t`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4.zero.lerp_unclamped((4, 0, 0, 2), 1.5)
+    /// Vector4(6.0, 0.0, 0.0, 3.0)
     fn lerp_unclamped(&self, b: &Bound<'_, PyAny>, t: Number) -> PyResult<Self> {
         Ok(w(self.v.lerp(vec4(b, "b")?, t.0)))
     }
     /// Component-wise product.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 4).scale((2, 2, 2, 1))
+    /// Vector4(2.0, 4.0, 6.0, 4.0)
     fn scale(&self, other: &Bound<'_, PyAny>) -> PyResult<Self> {
         let o = vec4(other, "other")?;
         Ok(w(Vec4::new(
@@ -138,6 +242,11 @@ PyVector4 { v: Vec4, name: "Vector4", var: "v",
         )))
     }
     /// Projection onto `on_normal` (Unity's `Vector4.Project`); zero for a zero normal.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 4).project((0, 0, 0, 2))
+    /// Vector4(0.0, 0.0, 0.0, 4.0)
     fn project(&self, on_normal: &Bound<'_, PyAny>) -> PyResult<Self> {
         let n = vec4(on_normal, "on_normal")?;
         let s = n.dot(n);
@@ -147,10 +256,21 @@ PyVector4 { v: Vec4, name: "Vector4", var: "v",
         Ok(w(n * (self.v.dot(n) / s)))
     }
     /// Exact component equality (Unity's `Equals`), unlike the tolerant `==`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> v = Vector4(1, 2, 3, 4)
+    /// >>> v == v + (1e-7, 0, 0, 0), v.equals(v + (1e-7, 0, 0, 0))
+    /// (True, False)
     fn equals(&self, other: &Bound<'_, PyAny>) -> PyResult<bool> {
         Ok(self.v == vec4(other, "other")?)
     }
     /// True when every component differs by at most `atol`.
+    ///
+    /// Examples
+    /// --------
+    /// >>> Vector4(1, 2, 3, 4).approx_equal((1, 2, 3, 4.001), atol=1e-2)
+    /// True
     #[pyo3(signature = (other, atol = 1e-9))]
     fn approx_equal(&self, other: &Bound<'_, PyAny>, atol: f64) -> PyResult<bool> {
         let d = self.v - vec4(other, "other")?;
