@@ -58,6 +58,14 @@ class Mover(Behaviour):
         Largest distance from ``start`` (units).
     period : float, default 2.0
         Seconds for one full back-and-forth cycle; must be > 0.
+
+    Examples
+    --------
+    >>> from armillary import Scene
+    >>> s = Scene()
+    >>> _ = s.create("Cube").add_component(Mover, axis=(1, 0, 0), amplitude=2.0, period=4.0)
+    >>> s.run(seconds=1.0, fps=10).positions[-1, 0].round(6) + 0.0
+    array([2., 0., 0.])
     """
 
     def __init__(
@@ -98,6 +106,14 @@ class Orbit(Behaviour):
         World axis of the orbit.
     target : Transform, optional
         What to orbit instead of the parent.
+
+    Examples
+    --------
+    >>> from armillary import Scene
+    >>> s = Scene()
+    >>> _ = s.create("Moon", local_position=(1, 0, 0)).add_component(Orbit, degrees_per_second=90)
+    >>> s.run(seconds=1.0, fps=10).positions[-1, 0].round(6) + 0.0
+    array([ 0.,  0., -1.])
     """
 
     def __init__(
@@ -136,6 +152,16 @@ class Spin(Behaviour):
     space : Space, default Space.SELF
         ``Space.SELF`` spins about the object's own axis, ``Space.WORLD`` about the world
         axis (docs/unity-semantics.md §5.6).
+
+    Examples
+    --------
+    >>> from armillary import Scene, Vector3
+    >>> s = Scene()
+    >>> cube = s.create("Cube")
+    >>> _ = cube.add_component(Spin, degrees_per_second=90)
+    >>> _ = s.run(seconds=1.0, fps=10)
+    >>> cube.transform.forward == Vector3.right
+    True
     """
 
     def __init__(
@@ -176,6 +202,15 @@ class PathFollower(Behaviour):
         Whether the path is closed.
     curve : {"linear", "catmull_rom"}, default "linear"
         Straight segments, or the Catmull-Rom spline through the points.
+
+    Examples
+    --------
+    >>> from armillary import Scene
+    >>> s = Scene()
+    >>> path = [(0, 0, 0), (2, 0, 0), (2, 0, 2)]
+    >>> _ = s.create("Cube").add_component(PathFollower, points=path, speed=1.0)
+    >>> s.run(seconds=3.0, fps=10).positions[-1, 0].round(6) + 0.0
+    array([2., 0., 1.])
     """
 
     def __init__(

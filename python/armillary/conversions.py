@@ -176,6 +176,13 @@ def euler_to_matrix(angles: Vec3Like, seq: str, degrees: bool = False) -> Matrix
     -------
     numpy.ndarray, shape (3, 3), float64
         The rotation matrix, acting on column vectors.
+
+    Examples
+    --------
+    >>> np.round(euler_to_matrix((0, 90, 0), "xyz", degrees=True), 6) + 0.0
+    array([[ 0.,  0.,  1.],
+           [ 0.,  1.,  0.],
+           [-1.,  0.,  0.]])
     """
     return _core.euler_to_matrix(angles, seq, degrees)
 
@@ -210,6 +217,12 @@ def matrix_to_euler(
     ValueError
         ``m`` is not a rotation (the message says which test failed; see
         :func:`orthonormalize`), unknown ``seq``, or wrong shape.
+
+    Examples
+    --------
+    >>> m = euler_to_matrix((10, 20, 30), "ZXY", degrees=True)
+    >>> [round(a, 6) for a in matrix_to_euler(m, "ZXY", degrees=True)]
+    [10.0, 20.0, 30.0]
     """
     return _core.matrix_to_euler(m, seq, degrees, tol)
 
@@ -265,6 +278,13 @@ def symmetric(a: Vec3Like) -> Matrix3:
     Returns
     -------
     numpy.ndarray, shape (3, 3), float64
+
+    Examples
+    --------
+    >>> symmetric((1, 2, 3))
+    array([[1., 2., 3.],
+           [2., 4., 6.],
+           [3., 6., 9.]])
     """
     return _core.symmetric(a)
 
@@ -282,6 +302,15 @@ def skew(a: Vec3Like) -> Matrix3:
     Returns
     -------
     numpy.ndarray, shape (3, 3), float64
+
+    Examples
+    --------
+    >>> skew((1, 2, 3))
+    array([[ 0., -3.,  2.],
+           [ 3.,  0., -1.],
+           [-2.,  1.,  0.]])
+    >>> skew((1, 0, 0)) @ np.array([0, 1, 0])
+    array([0., 0., 1.])
     """
     return _core.skew(a)
 
@@ -309,6 +338,13 @@ def axis_angle_to_matrix(axis: Vec3Like, angle: float, degrees: bool = False) ->
     ------
     ValueError
         Zero or non-finite ``axis``, non-finite ``angle``.
+
+    Examples
+    --------
+    >>> np.round(axis_angle_to_matrix((0, 0, 1), 90, degrees=True), 6) + 0.0
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
     """
     return _core.axis_angle_to_matrix(axis, angle, degrees)
 
@@ -359,6 +395,12 @@ def axis_angle_to_quat(axis: Vec3Like, angle: float, degrees: bool = False) -> Q
     Returns
     -------
     Quaternion
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> axis_angle_to_quat((0, 1, 0), 90, degrees=True) == Quaternion.euler(0, 90, 0)
+    True
     """
     return _core.axis_angle_to_quat(axis, angle, degrees)
 
@@ -391,6 +433,13 @@ def quat_to_axis_angle(q: QuatLike, degrees: bool = False) -> tuple[Vector3, flo
     ------
     ValueError
         Zero or non-finite ``q``.
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> axis, angle = quat_to_axis_angle(Quaternion.euler(0, 90, 0), degrees=True)
+    >>> axis, round(angle, 6)
+    (Vector3(0.0, 1.0, 0.0), 90.0)
     """
     return _core.quat_to_axis_angle(q, degrees)
 
@@ -415,6 +464,12 @@ def matrix_to_axis_angle(
     -------
     axis : Vector3
     angle : float
+
+    Examples
+    --------
+    >>> axis, angle = matrix_to_axis_angle(axis_angle_to_matrix((0, 0, 1), 1.5))
+    >>> axis, round(angle, 6)
+    (Vector3(0.0, 0.0, 1.0), 1.5)
     """
     return _core.matrix_to_axis_angle(m, degrees, tol)
 
@@ -433,6 +488,13 @@ def rotvec_to_quat(rotvec: Vec3Like) -> Quaternion:
     Returns
     -------
     Quaternion
+
+    Examples
+    --------
+    >>> import math
+    >>> from armillary import Quaternion
+    >>> rotvec_to_quat((0, math.pi / 2, 0)) == Quaternion.euler(0, 90, 0)
+    True
     """
     return _core.rotvec_to_quat(rotvec)
 
@@ -450,6 +512,12 @@ def quat_to_rotvec(q: QuatLike) -> Vector3:
     Returns
     -------
     Vector3
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> format(quat_to_rotvec(Quaternion.euler(0, 90, 0)), ".4f")
+    'Vector3(0.0000, 1.5708, 0.0000)'
     """
     return _core.quat_to_rotvec(q)
 
@@ -465,6 +533,14 @@ def rotvec_to_matrix(rotvec: Vec3Like) -> Matrix3:
     Returns
     -------
     numpy.ndarray, shape (3, 3), float64
+
+    Examples
+    --------
+    >>> import math
+    >>> np.round(rotvec_to_matrix((0, 0, math.pi / 2)), 6) + 0.0
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
     """
     return _core.rotvec_to_matrix(rotvec)
 
@@ -482,6 +558,11 @@ def matrix_to_rotvec(m: Mat3Like, tol: float = 1e-6) -> Vector3:
     Returns
     -------
     Vector3
+
+    Examples
+    --------
+    >>> format(matrix_to_rotvec([[1, 0, 0], [0, 0, -1], [0, 1, 0]]), ".4f")
+    'Vector3(1.5708, 0.0000, 0.0000)'
     """
     return _core.matrix_to_rotvec(m, tol)
 
@@ -504,6 +585,17 @@ def quat_to_matrix(q: QuatLike) -> Matrix3:
     Returns
     -------
     numpy.ndarray, shape (3, 3), float64
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> m = quat_to_matrix(Quaternion.euler(0, 90, 0))
+    >>> np.round(m, 6) + 0.0
+    array([[ 0.,  0.,  1.],
+           [ 0.,  1.,  0.],
+           [-1.,  0.,  0.]])
+    >>> np.round(m @ [0, 0, 1], 6) + 0.0
+    array([1., 0., 0.])
     """
     return _core.quat_to_matrix(q)
 
@@ -528,6 +620,12 @@ def matrix_to_quat(m: Mat3Like, tol: float = 1e-6) -> Quaternion:
     ValueError
         ``m`` is not orthonormal within ``tol`` (use :func:`orthonormalize`) or has a
         negative determinant (a reflection); the message says which.
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> matrix_to_quat([[0, 0, 1], [0, 1, 0], [-1, 0, 0]]) == Quaternion.euler(0, 90, 0)
+    True
     """
     return _core.matrix_to_quat(m, tol)
 
@@ -544,6 +642,11 @@ def is_rotation_matrix(m: Mat3Like, tol: float = 1e-9) -> bool:
     -------
     bool
         False also for non-finite matrices.
+
+    Examples
+    --------
+    >>> is_rotation_matrix(np.eye(3)), is_rotation_matrix(np.diag([1, 1, -1]))
+    (True, False)
     """
     return _core.is_rotation_matrix(m, tol)
 
@@ -563,6 +666,11 @@ def is_orthonormal(m: Mat3Like, tol: float = 1e-9) -> bool:
     -------
     bool
         False also for non-finite matrices.
+
+    Examples
+    --------
+    >>> is_orthonormal(np.diag([1, 1, -1])), is_orthonormal(np.diag([2, 1, 1]))
+    (True, False)
     """
     return _core.is_orthonormal(m, tol)
 
@@ -586,6 +694,12 @@ def orthonormalize(m: Mat3Like) -> Matrix3:
     ValueError
         ``m`` is singular or has a negative determinant (its nearest orthogonal matrix is
         a reflection).
+
+    Examples
+    --------
+    >>> m = orthonormalize([[1, 0.01, 0], [0, 1, 0], [0, 0, 1]])
+    >>> is_rotation_matrix(m)
+    True
     """
     return _core.orthonormalize(m)
 
@@ -607,6 +721,13 @@ def mirror_point(p: Vec3Like, axis: str = "z") -> Vector3:
     Returns
     -------
     Vector3
+
+    Examples
+    --------
+    >>> mirror_point((1, 2, 3))
+    Vector3(1.0, 2.0, -3.0)
+    >>> mirror_point((1, 2, 3), axis="x")
+    Vector3(-1.0, 2.0, 3.0)
     """
     return _core.mirror_point(p, axis)
 
@@ -622,6 +743,11 @@ def mirror_direction(d: Vec3Like, axis: str = "z") -> Vector3:
     Returns
     -------
     Vector3
+
+    Examples
+    --------
+    >>> mirror_direction((0, 0, 1))
+    Vector3(0.0, 0.0, -1.0)
     """
     return _core.mirror_direction(d, axis)
 
@@ -640,6 +766,13 @@ def mirror_quat(q: QuatLike, axis: str = "z") -> Quaternion:
     Returns
     -------
     Quaternion
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> q = mirror_quat(Quaternion.euler(0, 90, 0))
+    >>> q == Quaternion.euler(0, -90, 0)
+    True
     """
     return _core.mirror_quat(q, axis)
 
@@ -656,6 +789,15 @@ def mirror_matrix(m: Any, axis: str = "z") -> Any:
     Returns
     -------
     numpy.ndarray of the input's shape (float64), or Matrix4x4 for Matrix4x4 input.
+
+    Examples
+    --------
+    >>> m = np.diag([1.0, 2.0, 3.0])
+    >>> m[0, 2] = 5
+    >>> mirror_matrix(m) + 0.0
+    array([[ 1.,  0., -5.],
+           [ 0.,  2.,  0.],
+           [ 0.,  0.,  3.]])
     """
     matrix4x4 = getattr(_core, "Matrix4x4", None)
     if matrix4x4 is not None and isinstance(m, matrix4x4):
@@ -686,5 +828,10 @@ def mirror_euler(
     Returns
     -------
     tuple of 3 float
+
+    Examples
+    --------
+    >>> [round(a, 6) for a in mirror_euler((10, 20, 30), "ZXY", degrees=True)]
+    [10.0, -20.0, -30.0]
     """
     return _core.mirror_euler(angles, seq, axis, degrees)

@@ -54,7 +54,14 @@ __all__ = [
 
 
 class EulerPitfall(NamedTuple):
-    """The result of :func:`euler_interpolation_pitfall` (angles in degrees)."""
+    """The result of :func:`euler_interpolation_pitfall` (angles in degrees).
+
+    Examples
+    --------
+    >>> r = euler_interpolation_pitfall()
+    >>> round(r.key_difference, 6), round(r.disagreement, 3)
+    (0.0, 180.0)
+    """
 
     key_difference: float
     """Angle between the two start keys: 0, they are the same orientation."""

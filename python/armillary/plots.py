@@ -91,6 +91,14 @@ def slerp_vs_lerp_figure(a: Any = (0, 0, 0), b: Any = (0, 170, 0)) -> Any:
     -------
     matplotlib.figure.Figure
         Two panels: the angle from ``a`` against t, and the angular speed against t.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig = slerp_vs_lerp_figure(b=(0, 120, 0))
+    >>> len(fig.axes) > 0
+    True
+    >>> plt.close(fig)
     """
     plt = _plt()
     qa, qb = Quaternion.euler(*a), Quaternion.euler(*b)
@@ -130,6 +138,13 @@ def slerp_vs_lerp(path: str | Path, a: Any = (0, 0, 0), b: Any = (0, 170, 0)) ->
     -------
     Path
         ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> path = slerp_vs_lerp(os.path.join(tempfile.mkdtemp(), "slerp.png"))
+    >>> path.name, path.stat().st_size > 0
+    ('slerp.png', True)
     """
     return _save(slerp_vs_lerp_figure(a, b), path)
 
@@ -152,6 +167,14 @@ def path_frames_figure(points: Any = None, frames: int = 13, frame_size: float =
     -------
     matplotlib.figure.Figure
         One 3D axes.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig = path_frames_figure(frames=5)
+    >>> len(fig.axes) > 0
+    True
+    >>> plt.close(fig)
     """
     plt = _plt()
     from matplotlib.lines import Line2D
@@ -245,6 +268,13 @@ def path_frames(path: str | Path, points: Any = None) -> Path:
     -------
     Path
         ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> path = path_frames(os.path.join(tempfile.mkdtemp(), "frames.png"))
+    >>> path.name, path.stat().st_size > 0
+    ('frames.png', True)
     """
     return _save(path_frames_figure(points), path)
 
@@ -256,7 +286,16 @@ _RING_NAMES = ("outer", "middle", "inner")
 
 
 class GimbalRing(NamedTuple):
-    """One ring drawn by :func:`draw_gimbal`, outer ring first."""
+    """One ring drawn by :func:`draw_gimbal`, outer ring first.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> rings = draw_gimbal(plt.figure().add_subplot(projection="3d"), "ZXY", (30, 90, 20))
+    >>> [(r.axis, r.angle) for r in rings]
+    [(2, 30.0), (0, 90.0), (1, 20.0)]
+    >>> plt.close("all")
+    """
 
     axis: int
     """The coordinate axis (0, 1, 2 for x, y, z) the ring turns about."""
@@ -307,6 +346,15 @@ def draw_gimbal(
     -------
     list of GimbalRing
         The three rings, outer first.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> ax = plt.figure().add_subplot(projection="3d")
+    >>> rings = draw_gimbal(ax, "ZXY", (30, 90, 20))
+    >>> len(rings), rings[0].matrix.shape
+    (3, (3, 3))
+    >>> plt.close("all")
     """
     from armillary.viewer.orientation_lab import gimbal_axes
 
@@ -348,6 +396,14 @@ def gimbal_lock_figure(angles: Sequence[float] = (90.0, 30.0, 20.0)) -> Any:
     -------
     matplotlib.figure.Figure
         One 3D axes and a legend beside it naming every ring.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig = gimbal_lock_figure(angles=(90, 30, 20))
+    >>> len(fig.axes) > 0
+    True
+    >>> plt.close(fig)
     """
     plt = _plt()
     from matplotlib.lines import Line2D
@@ -404,6 +460,13 @@ def gimbal_lock(path: str | Path, angles: Sequence[float] = (90.0, 30.0, 20.0)) 
     -------
     Path
         ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, os
+    >>> path = gimbal_lock(os.path.join(tempfile.mkdtemp(), "gimbal.png"))
+    >>> path.name, path.stat().st_size > 0
+    ('gimbal.png', True)
     """
     return _save(gimbal_lock_figure(angles), path)
 
@@ -440,6 +503,12 @@ def write_all(out: str | Path, names: Sequence[str] | None = None) -> list[Path]
     -------
     list of Path
         The files written.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> [p.name for p in write_all(tempfile.mkdtemp(), names=["slerp_vs_lerp"])]
+    ['slerp_vs_lerp.png']
     """
     names = list(FIGURES) if names is None else list(names)
     unknown = [n for n in names if n not in FIGURES]

@@ -51,6 +51,12 @@ class Mesh:
         Vertex indices, Unity winding (clockwise seen from outside; see the module docs).
     name : str
         The primitive's name.
+
+    Examples
+    --------
+    >>> m = cube()
+    >>> m.name, m.vertices.shape, m.normals.shape, m.triangles.shape
+    ('Cube', (24, 3), (24, 3), (12, 3))
     """
 
     vertices: npt.NDArray[np.float64]
@@ -85,6 +91,12 @@ def plane(size: float = 10.0, subdivisions: int = 10) -> Mesh:
     Returns
     -------
     Mesh
+
+    Examples
+    --------
+    >>> m = plane(size=10.0, subdivisions=10)
+    >>> m.vertices.shape, float(m.vertices[:, 0].min()), float(m.vertices[:, 0].max())
+    ((121, 3), -5.0, 5.0)
     """
     if subdivisions < 1:
         raise ValueError(f"subdivisions must be >= 1, got {subdivisions}")
@@ -103,6 +115,12 @@ def cube(size: float = 1.0) -> Mesh:
     Returns
     -------
     Mesh
+
+    Examples
+    --------
+    >>> m = cube(size=2.0)
+    >>> float(m.vertices.min()), float(m.vertices.max()), len(m.triangles)
+    (-1.0, 1.0, 12)
     """
     verts: list[npt.NDArray[np.float64]] = []
     norms: list[npt.NDArray[np.float64]] = []
@@ -162,6 +180,12 @@ def sphere(segments: int = 24, rings: int = 16) -> Mesh:
     Returns
     -------
     Mesh
+
+    Examples
+    --------
+    >>> m = sphere()
+    >>> bool(np.allclose(np.linalg.norm(m.vertices, axis=1), 0.5))
+    True
     """
     if segments < 3 or rings < 2:
         raise ValueError("sphere needs segments >= 3 and rings >= 2")
@@ -178,6 +202,12 @@ def capsule(segments: int = 24, cap_rings: int = 8) -> Mesh:
     Returns
     -------
     Mesh
+
+    Examples
+    --------
+    >>> m = capsule()
+    >>> float(m.vertices[:, 1].min()), float(m.vertices[:, 1].max())
+    (-1.0, 1.0)
     """
     if segments < 3 or cap_rings < 1:
         raise ValueError("capsule needs segments >= 3 and cap_rings >= 1")
@@ -192,7 +222,13 @@ def capsule(segments: int = 24, cap_rings: int = 8) -> Mesh:
 
 
 def mesh(kind: str) -> Mesh:
-    """The default mesh of a primitive kind ("plane", "cube", "sphere", "capsule")."""
+    """The default mesh of a primitive kind ("plane", "cube", "sphere", "capsule").
+
+    Examples
+    --------
+    >>> mesh("Cube").name, mesh("sphere").name
+    ('Cube', 'Sphere')
+    """
     makers: dict[str, Callable[[], Mesh]] = {
         "plane": plane,
         "cube": cube,

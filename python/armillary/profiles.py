@@ -89,6 +89,12 @@ class Profile:
         ``seq_angle[i] = euler_signs[i] * api_angle[euler_order[i]]``.
     euler_signs : tuple of 3 float
         See ``euler_order`` (Unreal's pitch and roll are negated textbook angles).
+
+    Examples
+    --------
+    >>> p = profile("blender")
+    >>> p.right, p.up, p.forward, p.metres_per_unit
+    ('-x', '+z', '-y', 1.0)
     """
 
     name: str
@@ -151,7 +157,13 @@ PROFILES: dict[str, Profile] = {
 
 
 def profile(p: str | Profile) -> Profile:
-    """The profile named ``p`` (case-insensitive; "three.js" = "threejs"), or ``p`` itself."""
+    """The profile named ``p`` (case-insensitive; "three.js" = "threejs"), or ``p`` itself.
+
+    Examples
+    --------
+    >>> profile("unreal").metres_per_unit, profile("unreal").up
+    (0.01, '+z')
+    """
     if isinstance(p, Profile):
         return p
     key = str(p).lower().replace(".", "")
@@ -165,6 +177,12 @@ def frame_change(src: str | Profile, dst: str | Profile) -> FrameChange:
 
     ``B = M_dstᵀ M_src`` (each ``M`` maps the engine's coordinates to (right, up,
     forward)), ``s = metres_per_unit(src) / metres_per_unit(dst)``.
+
+    Examples
+    --------
+    >>> to_blender = frame_change("unity", "blender")
+    >>> to_blender.points([1, 2, 3]), to_blender.determinant
+    (array([-1., -3.,  2.]), -1.0)
     """
     a, b = profile(src), profile(dst)
     basis = b.semantic_matrix.T @ a.semantic_matrix
@@ -172,18 +190,41 @@ def frame_change(src: str | Profile, dst: str | Profile) -> FrameChange:
 
 
 def convert_points(p: npt.ArrayLike, src: str | Profile, dst: str | Profile) -> Any:
-    """Points (or displacements), shape (..., 3), from ``src`` to ``dst`` (scaled)."""
+    """Points (or displacements), shape (..., 3), from ``src`` to ``dst`` (scaled).
+
+    Examples
+    --------
+    >>> convert_points([[1, 2, 3], [0, 0, 1]], "unity", "unreal")
+    array([[300., 100., 200.],
+           [100.,   0.,   0.]])
+    """
     return frame_change(src, dst).points(p)
 
 
 def convert_quats(q: npt.ArrayLike, src: str | Profile, dst: str | Profile) -> Any:
-    """Quaternions (x, y, z, w), shape (..., 4), from ``src`` to ``dst``."""
+    """Quaternions (x, y, z, w), shape (..., 4), from ``src`` to ``dst``.
+
+    Examples
+    --------
+    >>> import math
+    >>> yaw90 = [0, math.sin(math.pi / 4), 0, math.cos(math.pi / 4)]
+    >>> np.round(convert_quats(yaw90, "unity", "blender"), 4) + 0.0
+    array([ 0.    ,  0.    , -0.7071,  0.7071])
+    """
     return frame_change(src, dst).quats(q)
 
 
 def convert_matrices(m: npt.ArrayLike, src: str | Profile, dst: str | Profile) -> Any:
     """3x3 linear maps (..., 3, 3) or affine 4x4 matrices (..., 4, 4), from ``src`` to
-    ``dst`` (``B M Bᵀ``; 4x4 translations scaled)."""
+    ``dst`` (``B M Bᵀ``; 4x4 translations scaled).
+
+    Examples
+    --------
+    >>> m = np.eye(4)
+    >>> m[:3, 3] = (1, 2, 3)
+    >>> convert_matrices(m, "unity", "blender")[:3, 3]
+    array([-1., -3.,  2.])
+    """
     a = np.asarray(m, dtype=float)
     f = frame_change(src, dst)
     if a.shape[-2:] == (3, 3):
@@ -329,6 +370,15 @@ def convert_scene(scene: Any, src: str | Profile, dst: str | Profile) -> Any:
 
     Scales are per-axis magnitudes: they are permuted by ``B`` (signs dropped). The
     hierarchy, names and primitive kinds are copied; behaviours are not (they are code).
+
+    Examples
+    --------
+    >>> from armillary import Scene
+    >>> s = Scene()
+    >>> _ = s.create("Cube", local_position=(1, 2, 3))
+    >>> blender = convert_scene(s, "unity", "blender")
+    >>> blender.find("Cube").transform.local_position
+    Vector3(-1.0, -3.0, 2.0)
     """
     from armillary.scene import Scene
 

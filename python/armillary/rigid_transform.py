@@ -96,6 +96,17 @@ class RigidTransform:
     Build one with the ``from_*`` constructors; ``RigidTransform(matrix, normalize=True,
     copy=True)`` takes 4x4 matrices as scipy's (``normalize`` checks the last row and
     orthogonalises the rotation block).
+
+    Examples
+    --------
+    >>> from armillary.scipy_transform import Rotation
+    >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_euler("y", 90, degrees=True))
+    >>> np.round(tf.apply([0, 0, 1]), 6) + 0.0
+    array([2., 2., 3.])
+    >>> np.round(tf.as_matrix()[:3, 3], 6) + 0.0
+    array([1., 2., 3.])
+    >>> np.round(tf.inv().apply(tf.apply([5, 6, 7])), 6) + 0.0
+    array([5., 6., 7.])
     """
 
     __slots__ = ("_matrix", "_single", "__weakref__")

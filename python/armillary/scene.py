@@ -69,6 +69,17 @@ class Behaviour:
     :meth:`update` (called every :meth:`Scene.step` with the frame time ``dt`` in seconds).
     ``self.game_object`` and ``self.transform`` are set when the behaviour is attached
     with :meth:`GameObject.add_component`. Set ``enabled = False`` to skip updates.
+
+    Examples
+    --------
+    >>> class Counter(Behaviour):
+    ...     def update(self, dt):
+    ...         self.transform.translate(0, 0, dt)
+    >>> s = Scene()
+    >>> s.create("Cube").add_component(Counter).transform.name
+    'Cube'
+    >>> s.run(seconds=1.0, fps=10).positions[-1, 0]
+    array([0., 0., 1.])
     """
 
     enabled: bool = True
@@ -111,6 +122,14 @@ class GameObject:
     primitive : {"plane", "cube", "sphere", "capsule"}, optional
         The primitive shape viewers and exporters draw for this object
         (:mod:`armillary.primitives`); ``None`` for an empty object.
+
+    Examples
+    --------
+    >>> s = Scene()
+    >>> arm = s.create("Arm", local_position=(0, 1, 0))
+    >>> hand = s.create("Hand", parent=arm, local_position=(0, 0, 2))
+    >>> hand.transform.position, hand.transform.parent.game_object is arm
+    (Vector3(0.0, 1.0, 2.0), True)
     """
 
     def __init__(
@@ -256,6 +275,15 @@ class RunResult:
         Lossy (world) scales, docs/unity-semantics.md §5.3 model.
 
     Rows of nodes destroyed during the run are NaN from then on.
+
+    Examples
+    --------
+    >>> from armillary.behaviours import Spin
+    >>> s = Scene()
+    >>> _ = s.create("Cube", local_position=(1, 0, 0)).add_component(Spin, degrees_per_second=90)
+    >>> r = s.run(seconds=1.0, fps=4)
+    >>> r.times, r.positions.shape, r.node("Cube")
+    (array([0.  , 0.25, 0.5 , 0.75, 1.  ]), (5, 1, 3), 0)
     """
 
     times: npt.NDArray[np.float64]
@@ -287,6 +315,14 @@ class Scene:
         Simulated seconds accumulated by :meth:`step`.
     frame_count : int
         Number of :meth:`step` calls so far.
+
+    Examples
+    --------
+    >>> s = Scene()
+    >>> arm = s.create("Arm", local_rotation=Quaternion.euler(0, 90, 0))
+    >>> hand = s.create("Hand", parent=arm, local_position=(0, 0, 2))
+    >>> hand.transform.position == Vector3(2, 0, 0), len(s), s.find("Arm/Hand") is hand
+    (True, 2, True)
     """
 
     def __init__(self, name: str = "Scene") -> None:
@@ -512,6 +548,12 @@ def lecture() -> Scene:
     -------
     Scene
         A fresh scene at time 0; drive it with ``scene.step(dt)`` or ``scene.run(s, fps)``.
+
+    Examples
+    --------
+    >>> s = lecture()
+    >>> [go.name for go in s.root_game_objects()]
+    ['Plane', 'Capsule', 'Cube']
     """
     from armillary.behaviours import Mover, Orbit  # behaviours imports this module
 

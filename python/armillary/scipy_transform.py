@@ -326,6 +326,16 @@ class Rotation:
     (which takes ``(quat, normalize=True, copy=True, scalar_first=False)`` as scipy).
     Quaternions are ``(x, y, z, w)`` unless ``scalar_first=True``; rotations are active;
     ``p * q`` applies ``q`` first (docs/conventions.md).
+
+    Examples
+    --------
+    >>> r = Rotation.from_euler("y", 90, degrees=True)
+    >>> np.round(r.apply([0, 0, 1]), 6) + 0.0
+    array([1., 0., 0.])
+    >>> np.round(r.as_quat(), 4) + 0.0
+    array([0.    , 0.7071, 0.    , 0.7071])
+    >>> round(float(r.magnitude()), 6)
+    1.570796
     """
 
     __slots__ = ("_quat", "_single", "__weakref__")  # weak references, as scipy's
@@ -1049,6 +1059,13 @@ class Slerp:
         Strictly increasing, finite key times, N ≥ 2.
     rotations : Rotation
         N key rotations (a 1-dimensional stack).
+
+    Examples
+    --------
+    >>> keys = Rotation.from_euler("y", [[0], [90]], degrees=True)
+    >>> slerp = Slerp([0, 1], keys)
+    >>> np.round(slerp([0.5]).as_euler("yxz", degrees=True), 6) + 0.0
+    array([[45.,  0.,  0.]])
     """
 
     def __init__(self, times: npt.ArrayLike, rotations: Rotation) -> None:
@@ -1129,6 +1146,15 @@ class RotationSpline:
         Strictly increasing key times, N ≥ 2.
     rotations : Rotation
         N key rotations (a 1-dimensional stack).
+
+    Examples
+    --------
+    >>> keys = Rotation.from_euler("y", [[0], [90], [180]], degrees=True)
+    >>> spline = RotationSpline([0, 1, 2], keys)
+    >>> np.round(spline([1.0]).as_euler("yxz", degrees=True), 6) + 0.0
+    array([[90.,  0.,  0.]])
+    >>> spline([0.0, 0.5, 2.0]).as_quat().shape
+    (3, 4)
     """
 
     MAX_ITER = 10

@@ -61,7 +61,15 @@ _S = np.column_stack([np.asarray(conversions.mirror_point(e, MIRROR)) for e in n
 
 
 class Pose(NamedTuple):
-    """A node pose in viser's terms."""
+    """A node pose in viser's terms.
+
+    Examples
+    --------
+    >>> from armillary import Matrix4x4
+    >>> p = pose(Matrix4x4.translate((1, 2, 3)))
+    >>> p.position, p.wxyz + 0.0, p.scale
+    (array([-1.,  2.,  3.]), array([1., 0., 0., 0.]), (1.0, 1.0, 1.0))
+    """
 
     position: npt.NDArray[np.float64]
     """shape (3,), viewer coordinates."""
@@ -77,7 +85,13 @@ def _check(handed: str) -> None:
 
 
 def point(p: Any, handed: str = "left") -> npt.NDArray[np.float64]:
-    """A Unity point or direction in viewer coordinates, shape (3,)."""
+    """A Unity point or direction in viewer coordinates, shape (3,).
+
+    Examples
+    --------
+    >>> point((1, 2, 3)), point((1, 2, 3), handed="right")
+    (array([-1.,  2.,  3.]), array([1., 2., 3.]))
+    """
     _check(handed)
     if handed == "right":
         return np.asarray(p, dtype=float).reshape(3).copy()
@@ -85,19 +99,39 @@ def point(p: Any, handed: str = "left") -> npt.NDArray[np.float64]:
 
 
 def point_to_unity(p: Any) -> npt.NDArray[np.float64]:
-    """A viewer point back in Unity coordinates, shape (3,) (the mirror is an involution)."""
+    """A viewer point back in Unity coordinates, shape (3,) (the mirror is an involution).
+
+    Examples
+    --------
+    >>> point_to_unity(point((1, 2, 3)))
+    array([1., 2., 3.])
+    """
     return np.asarray(conversions.mirror_point(np.asarray(p, dtype=float), MIRROR), dtype=float)
 
 
 def points(ps: npt.ArrayLike, handed: str = "left") -> npt.NDArray[np.float64]:
-    """Many Unity points in viewer coordinates: shape (..., 3) -> (..., 3)."""
+    """Many Unity points in viewer coordinates: shape (..., 3) -> (..., 3).
+
+    Examples
+    --------
+    >>> points([[1, 2, 3], [4, 5, 6]])
+    array([[-1.,  2.,  3.],
+           [-4.,  5.,  6.]])
+    """
     _check(handed)
     a = np.asarray(ps, dtype=float)
     return a.copy() if handed == "right" else a @ _S.T
 
 
 def wxyz(q: Any, handed: str = "left") -> npt.NDArray[np.float64]:
-    """A Unity rotation as the viewer's scalar-first quaternion ``(w, x, y, z)``, shape (4,)."""
+    """A Unity rotation as the viewer's scalar-first quaternion ``(w, x, y, z)``, shape (4,).
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> np.round(wxyz(Quaternion.euler(0, 90, 0)), 4) + 0.0
+    array([ 0.7071,  0.    , -0.7071,  0.    ])
+    """
     _check(handed)
     u = Quaternion(*np.asarray(q, dtype=float)) if handed == "right" else None
     x, y, z, w = (u if u is not None else conversions.mirror_quat(q, MIRROR)).normalized
@@ -105,13 +139,31 @@ def wxyz(q: Any, handed: str = "left") -> npt.NDArray[np.float64]:
 
 
 def wxyz_to_unity(wxyz_: Any) -> Quaternion:
-    """A viewer quaternion ``(w, x, y, z)`` back as a Unity rotation ``(x, y, z, w)``."""
+    """A viewer quaternion ``(w, x, y, z)`` back as a Unity rotation ``(x, y, z, w)``.
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> q = Quaternion.euler(0, 90, 0)
+    >>> wxyz_to_unity(wxyz(q)) == q
+    True
+    """
     w, x, y, z = (float(c) for c in wxyz_)
     return conversions.mirror_quat((x, y, z, w), MIRROR)
 
 
 def matrix(m: Matrix4x4 | npt.ArrayLike) -> npt.NDArray[np.float64]:
-    """A Unity 3x3 or 4x4 matrix as the viewer's matrix ``S M S`` (rows), float64 array."""
+    """A Unity 3x3 or 4x4 matrix as the viewer's matrix ``S M S`` (rows), float64 array.
+
+    Examples
+    --------
+    >>> from armillary import Matrix4x4
+    >>> matrix(Matrix4x4.translate((1, 2, 3))) + 0.0
+    array([[ 1.,  0.,  0., -1.],
+           [ 0.,  1.,  0.,  2.],
+           [ 0.,  0.,  1.,  3.],
+           [ 0.,  0.,  0.,  1.]])
+    """
     if isinstance(m, Matrix4x4):
         return np.asarray(conversions.mirror_matrix(m, MIRROR), dtype=float)
     return np.asarray(conversions.mirror_matrix(np.asarray(m, dtype=float), MIRROR), dtype=float)
@@ -123,6 +175,13 @@ def pose(world: Matrix4x4, handed: str = "left") -> Pose:
     The matrix is converted first (``S M S``) and then decomposed by the core
     (:meth:`armillary.Matrix4x4.decompose`); a shear, which a viser node cannot hold, is
     dropped (the lecture's scene has none).
+
+    Examples
+    --------
+    >>> from armillary import Matrix4x4, Quaternion
+    >>> p = pose(Matrix4x4.trs((1, 2, 3), Quaternion.identity, (2, 2, 2)))
+    >>> p.position, p.scale
+    (array([-1.,  2.,  3.]), (2.0, 2.0, 2.0))
     """
     _check(handed)
     mv = Matrix4x4.from_rows(matrix(world)) if handed == "left" else world
@@ -141,6 +200,13 @@ def mesh(m: Mesh, handed: str = "left") -> tuple[npt.NDArray[np.float32], npt.ND
     Mirroring reverses orientation, so the triangle winding is reversed as well: Unity's
     front faces (clockwise seen from outside, in its left-handed frame) become three.js
     front faces (counter-clockwise seen from outside, right-handed).
+
+    Examples
+    --------
+    >>> from armillary.primitives import cube
+    >>> vertices, triangles = mesh(cube())
+    >>> vertices.shape, vertices.dtype, triangles.shape, triangles.dtype
+    ((24, 3), dtype('float32'), (12, 3), dtype('uint32'))
     """
     _check(handed)
     v = points(m.vertices, handed).astype(np.float32)
