@@ -69,6 +69,59 @@ def test_every_example_is_a_gallery_script():
         assert len(m.group(2)) == len(m.group(1)), f"{path.name}: underline the whole title"
 
 
+# The modules whose API entries all show an example (a numpydoc ``Examples`` section): every
+# name of the module's ``__all__`` documented on its page and, for a compiled class, every
+# public method and property (its members are listed on the class's page). Constants are
+# left out: they have no docstring of their own. A module joins the list once it is done.
+EXAMPLES_MODULES = [
+    "armillary",
+    "armillary.conversions",
+    "armillary.interpolation",
+    "armillary.scene",
+    "armillary.behaviours",
+    "armillary.primitives",
+    "armillary.scipy_transform",
+    "armillary.rigid_transform",
+    "armillary.profiles",
+    "armillary.plots",
+    "armillary.viewer.frames",
+]
+_EXAMPLES = re.compile(r"^Examples\n-{8}", re.M)
+
+
+def entries_without_examples(module: str) -> list[str]:
+    """The API entries of ``module`` (as ``docs/_api.py`` places them) without Examples."""
+    import inspect
+
+    from armillary._snake_case import _SnakeCaseHint
+
+    home = _api.homes()
+    mod = importlib.import_module(module)
+    missing = []
+    for name in _api.public_names(module):
+        obj = getattr(mod, name)
+        if inspect.ismodule(obj) or _api._kind(obj) == "data" or home.get(id(obj)) != module:
+            continue  # a submodule, a constant, or documented on another page
+        if not _EXAMPLES.search(inspect.getdoc(obj) or ""):
+            missing.append(f"{module}.{name}")
+        if not (inspect.isclass(obj) and obj in vars(armillary._core).values()):
+            continue
+        for attr, value in vars(obj).items():
+            if attr.startswith("_") or isinstance(value, (_SnakeCaseHint, obj, float)):
+                continue  # Unity's spellings (not members), constants (Vector3.up)
+            if isinstance(value, staticmethod):
+                value = value.__func__  # (the staticmethod's own docstring is generic)
+            if not _EXAMPLES.search(inspect.getdoc(value) or ""):
+                missing.append(f"{module}.{name}.{attr}")
+    return missing
+
+
+@pytest.mark.parametrize("module", EXAMPLES_MODULES)
+def test_every_entry_has_an_example(module):
+    missing = entries_without_examples(module)
+    assert not missing, f"API entries without an Examples section: {missing}"
+
+
 def inventory() -> set[str]:
     """The names of every object of the built reference (Sphinx's ``objects.inv``)."""
     data = (BUILD / "objects.inv").read_bytes()
