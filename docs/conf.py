@@ -161,13 +161,6 @@ html_theme_options = {
 html_sidebars = {page: [] for page in ("index", "install", "demo", "tour", "unity-names", "scipy")}
 
 
-# -- Docstrings that docutils cannot parse -------------------------------------------------
-# These docstrings hold a simple table whose text runs into a column's margin (docutils:
-# "Malformed table"). Until they are fixed, the table is shown as the plain text it is
-# (a literal block), so the build stays free of warnings. Remove a name once its table is.
-LITERAL_TABLES = {"armillary.viewer.frames", "armillary.scene.lecture"}
-
-
 # Docstrings name the reference pages by their paths in the repository
 # ("docs/conventions.md", as help() shows them); in the site each becomes a link to the page.
 _PAGE_PATH = re.compile(r"(`{0,2})docs/([a-z-]+)\.md\1")
@@ -194,30 +187,6 @@ def _link_pages(app, what, name, obj, options, lines):
             ),
             line,
         )
-
-
-def _is_border(line: str) -> bool:
-    parts = line.split()
-    return len(parts) > 1 and all(set(p) == {"="} for p in parts)
-
-
-def _tables_as_literal(app, what, name, obj, options, lines):
-    if name not in LITERAL_TABLES:
-        return
-    out, i = [], 0
-    while i < len(lines):
-        if _is_border(lines[i]):
-            indent = len(lines[i]) - len(lines[i].lstrip())
-            block, borders = [], 0
-            while i < len(lines) and borders < 3:
-                borders += _is_border(lines[i])
-                block.append(lines[i][indent:])
-                i += 1
-            out += ["::", ""] + ["    " + b for b in block] + [""]
-        else:
-            out.append(lines[i])
-            i += 1
-    lines[:] = out
 
 
 def _skip_unity_spellings(app, what, name, obj, skip, options):
@@ -341,7 +310,6 @@ def _resolve_alias(app, env, node, contnode):
 
 def setup(app):
     app.connect("missing-reference", _resolve_alias)
-    app.connect("autodoc-process-docstring", _tables_as_literal, priority=400)
     app.connect("autodoc-process-docstring", _link_pages, priority=450)
     app.connect("autodoc-skip-member", _skip_unity_spellings)
     app.connect("include-read", _root_links)

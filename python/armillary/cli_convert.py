@@ -123,7 +123,7 @@ def _matrix(vals: Sequence[float]) -> npt.NDArray[np.float64]:
 def decompose_matrices(rows: npt.ArrayLike) -> dict[str, npt.NDArray[np.float64]]:
     """The decompositions ``M = T·R·S·H`` of 4x4 affine matrices (the core's
     :meth:`armillary.Matrix4x4.decompose`, one matrix at a time): the one function behind a
-    pasted 4x4 matrix (:func:`matrix_parts`) and the 16-column rows of ``--file``
+    pasted 4x4 matrix (``matrix_parts``) and the 16-column rows of ``--file``
     (:func:`convert_rows`).
 
     Parameters

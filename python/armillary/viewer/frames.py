@@ -7,15 +7,15 @@ use), so the viewer shows a scene exactly as any glTF viewer shows its export, a
 front (+Z) still +Z. Every Unity quantity is shown through the core's handedness functions
 with ``axis=MIRROR``:
 
-=================  ====================================  ===============================
-Unity quantity      viewer quantity                       core function
-=================  ====================================  ===============================
-point / position    ``S p``                               :func:`armillary.mirror_point`
-rotation ``q``      ``S R S`` as a quaternion            :func:`armillary.mirror_quat`
-matrix ``M``        ``S M S``                             :func:`armillary.mirror_matrix`
-scale               unchanged (``S diag(s) S = diag(s)``)  —
-mesh vertices       ``S v``, triangle winding reversed    :func:`armillary.mirror_point`
-=================  ====================================  ===============================
+================  =====================================  ===============================
+Unity quantity    viewer quantity                        core function
+================  =====================================  ===============================
+point / position  ``S p``                                :func:`armillary.mirror_point`
+rotation ``q``    ``S R S`` as a quaternion              :func:`armillary.mirror_quat`
+matrix ``M``      ``S M S``                              :func:`armillary.mirror_matrix`
+scale             unchanged (``S diag(s) S = diag(s)``)  —
+mesh vertices     ``S v``, triangle winding reversed     :func:`armillary.mirror_point`
+================  =====================================  ===============================
 
 with ``S = diag(-1, 1, 1)``. Since ``S`` is its own inverse the same functions take viewer
 coordinates back to Unity's (:func:`point_to_unity`, used for the path lab's gizmos, and
