@@ -10,7 +10,8 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import Any
 
 from armillary import cli_convert as cv
 
@@ -270,20 +271,20 @@ def _add_demo(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_run_demo)
 
 
-def _run_demo(args: argparse.Namespace) -> int:
+def _serve(command: str, make_app: Callable[[], Any]) -> int:
+    """Run the browser viewer's server of ``armillary <command>`` until Ctrl-C; 2 without
+    viser (the ``demo`` extra)."""
     try:
         import viser  # noqa: F401
     except ImportError:
         print(
-            "armillary demo: the viewer needs viser; install it with "
+            f"armillary {command}: the viewer needs viser; install it with "
             "pip install 'armillary[demo]' (or pip install viser)",
             file=sys.stderr,
         )
         return 2
-    from armillary.viewer.app import DemoApp
-
-    app = DemoApp(host=args.host, port=args.port)
-    print(f"armillary demo: open {app.url} in a browser (Ctrl-C to stop)", flush=True)
+    app = make_app()
+    print(f"armillary {command}: open {app.url} in a browser (Ctrl-C to stop)", flush=True)
     try:
         app.serve_forever()
     except KeyboardInterrupt:
@@ -291,6 +292,15 @@ def _run_demo(args: argparse.Namespace) -> int:
     finally:
         app.stop()
     return 0
+
+
+def _run_demo(args: argparse.Namespace) -> int:
+    def make() -> Any:
+        from armillary.viewer.app import DemoApp
+
+        return DemoApp(host=args.host, port=args.port)
+
+    return _serve("demo", make)
 
 
 def _add_view(sub: argparse._SubParsersAction) -> None:
@@ -308,26 +318,12 @@ def _add_view(sub: argparse._SubParsersAction) -> None:
 
 
 def _run_view(args: argparse.Namespace) -> int:
-    try:
-        import viser  # noqa: F401
-    except ImportError:
-        print(
-            "armillary view: the viewer needs viser; install it with "
-            "pip install 'armillary[demo]' (or pip install viser)",
-            file=sys.stderr,
-        )
-        return 2
-    from armillary.viewer.file_view import serve
+    def make() -> Any:
+        from armillary.viewer.file_view import serve
 
-    app = serve(args.file, host=args.host, port=args.port)
-    print(f"armillary view: open {app.url} in a browser (Ctrl-C to stop)", flush=True)
-    try:
-        app.serve_forever()
-    except KeyboardInterrupt:
-        pass
-    finally:
-        app.stop()
-    return 0
+        return serve(args.file, host=args.host, port=args.port)
+
+    return _serve("view", make)
 
 
 def _add_plot(sub: argparse._SubParsersAction) -> None:

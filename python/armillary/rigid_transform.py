@@ -36,7 +36,7 @@ import numpy as np
 import numpy.typing as npt
 
 from armillary import _array_api_boundary, batch
-from armillary.scipy_transform import Rotation
+from armillary.scipy_transform import Rotation, _mean_axes
 
 __all__ = ["RigidTransform"]
 
@@ -99,7 +99,7 @@ class RigidTransform:
 
     Examples
     --------
-    >>> from armillary.scipy_transform import Rotation
+    >>> from armillary.scipy_transform import Rotation, _mean_axes
     >>> tf = RigidTransform.from_components([1, 2, 3], Rotation.from_euler("y", 90, degrees=True))
     >>> np.round(tf.apply([0, 0, 1]), 6) + 0.0
     array([2., 2., 3.])
@@ -344,19 +344,7 @@ class RigidTransform:
         m = self._stack()
         if m.shape[0] == 0:
             raise ValueError("Mean of an empty rotation set is undefined.")
-        nd = m.ndim - 2
-        all_axes = tuple(range(nd))
-        if axis is None:
-            axis = all_axes
-        elif isinstance(axis, int):
-            axis = (axis,)
-        if not isinstance(axis, tuple):
-            raise ValueError("`axis` must be None, int, or tuple of ints.")
-        if axis != () and (min(axis) < -nd or max(axis) > nd - 1):
-            raise ValueError(
-                f"axis {axis} is out of bounds for transform with shape {m.shape[:-2]}."
-            )
-        axis = tuple(sorted({x % nd for x in axis}))
+        axis = _mean_axes(axis, m.shape[:-2], "transform")
         t = m[..., :3, 3]
         r = Rotation.from_matrix(m[..., :3, :3])
         if weights is None:

@@ -113,6 +113,23 @@ def _stack_shape(num: Any, shape: Any) -> tuple[Any, ...]:
     return shape
 
 
+def _mean_axes(axis: Any, shape: tuple[int, ...], what: str) -> tuple[int, ...]:
+    """scipy's ``axis`` of ``mean`` over a stack of ``shape``: None (all axes), an int or a
+    tuple of ints, negative ones counted from the end; sorted, without repeats. Raises
+    scipy's ``ValueError``s ("`axis` must be …", "axis … is out of bounds for <what> with
+    shape …")."""
+    nd = len(shape)
+    if axis is None:
+        axis = tuple(range(nd))
+    elif isinstance(axis, int):
+        axis = (axis,)
+    if not isinstance(axis, tuple):
+        raise ValueError("`axis` must be None, int, or tuple of ints.")
+    if axis != () and (min(axis) < -nd or max(axis) > nd - 1):
+        raise ValueError(f"axis {axis} is out of bounds for {what} with shape {shape}.")
+    return tuple(sorted({x % nd for x in axis}))
+
+
 _LEVI_CIVITA = np.zeros((3, 3, 3))
 _LEVI_CIVITA[0, 1, 2] = _LEVI_CIVITA[1, 2, 0] = _LEVI_CIVITA[2, 0, 1] = 1
 _LEVI_CIVITA[0, 2, 1] = _LEVI_CIVITA[2, 1, 0] = _LEVI_CIVITA[1, 0, 2] = -1
@@ -912,19 +929,8 @@ class Rotation:
         q = np.atleast_2d(self._q)
         if q.shape[0] == 0:
             raise ValueError("Mean of an empty rotation set is undefined.")
-        nd = q.ndim - 1
-        all_axes = tuple(range(nd))
-        if axis is None:
-            axis = all_axes
-        elif isinstance(axis, int):
-            axis = (axis,)
-        if not isinstance(axis, tuple):
-            raise ValueError("`axis` must be None, int, or tuple of ints.")
-        if axis != () and (min(axis) < -nd or max(axis) > nd - 1):
-            raise ValueError(
-                f"axis {axis} is out of bounds for rotation with shape {q.shape[:-1]}."
-            )
-        axis = tuple(sorted({x % nd for x in axis}))
+        all_axes = tuple(range(q.ndim - 1))
+        axis = _mean_axes(axis, q.shape[:-1], "rotation")
         if weights is None:
             w = np.ones(q.shape[:-1])
         else:
