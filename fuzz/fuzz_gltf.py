@@ -26,9 +26,15 @@ def one_input(data: bytes) -> None:
     for m in asset.meshes[:4]:
         if len(m.vertices) <= 10_000:
             try:
+                m.morphed_vertices()  # morph targets at their default weights
                 m.skinned_vertices()
             except ValueError:
                 pass
+    for clip in asset.clips[:2]:  # weights channels sample like the others
+        try:
+            clip.sample_weights(0.5)
+        except ValueError:
+            pass
 
 
 if __name__ == "__main__":

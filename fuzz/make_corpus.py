@@ -8,7 +8,11 @@ written once; this script does not rewrite it.
 from pathlib import Path
 
 import armillary as am
+import numpy as np
+
+from armillary import primitives
 from armillary.interop import Channel, Clip, bvh, gltf
+from armillary.interop.morph import MorphTargets
 
 here = Path(__file__).parent / "corpus"
 scene = am.Scene("S")
@@ -29,6 +33,26 @@ clips = [
 (here / "gltf" / "matrix.gltf").write_text(
     '{"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"children":[1],'
     '"matrix":[1,0,0,0,0,1,0,0,0,0,1,0,1,2,3,1]},{"name":"c"}]}'
+)
+# morph targets: a small mesh with two targets and an animation of their weights (glTF 2.0
+# §3.7.2.2, §3.11 path "weights")
+morph_scene = am.Scene("M")
+blob = morph_scene.create("Blob")
+quad = primitives.Mesh(
+    np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0]]),
+    np.array([[0.0, 0, -1]] * 3),
+    np.array([[0, 1, 2]], dtype=np.int32),
+    "Triangle",
+)
+deltas = np.array([[[0.0, 0, 0.5], [0, 0, 0], [0, 0, 0]], [[0, 0, 0], [0.25, 0, 0], [0, 0, 0]]])
+(here / "gltf" / "morph.gltf").write_bytes(
+    gltf.to_bytes(
+        morph_scene,
+        [Clip("w", [Channel(blob, "weights", [0.0, 1.0], [[0, 0], [1, 0.5]], "linear")])],
+        binary=False,
+        meshes={blob: quad},
+        morphs={blob: MorphTargets(deltas, weights=[0.5, 0.0], names=["a", "b"])},
+    )
 )
 text = (
     "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
