@@ -85,6 +85,13 @@ EXAMPLES_MODULES = [
     "armillary.profiles",
     "armillary.plots",
     "armillary.viewer.frames",
+    "armillary.interop",
+    "armillary.interop.gltf",
+    "armillary.interop.bvh",
+    "armillary.interop.animation",
+    "armillary.interop.bvh2gltf",
+    "armillary.interop.skin",
+    "armillary.interop.morph",
 ]
 _EXAMPLES = re.compile(r"^Examples\n-{8}", re.M)
 

@@ -34,6 +34,15 @@ class FormatError(ValueError):
 
     The message names the file and the JSON path (``nodes[3].children[0]``) or the BVH
     line number.
+
+    Examples
+    --------
+    >>> from armillary.interop import FormatError, bvh
+    >>> try:
+    ...     bvh.parse("ROOT Hips", name="broken.bvh")
+    ... except FormatError as e:
+    ...     print(e)
+    broken.bvh: line 1: expected HIERARCHY
     """
 
 
@@ -136,6 +145,16 @@ class Channel:
         glTF STEP, LINEAR (slerp for rotations), CUBICSPLINE (with tangents).
     in_tangents, out_tangents : ndarray, shape like ``values``, optional
         Per-key derivatives (value per second) for "cubic".
+
+    Examples
+    --------
+    >>> import armillary as am
+    >>> from armillary.interop import Channel
+    >>> cube = am.Scene().create("Cube")
+    >>> ch = Channel(cube, "translation", [0.0, 2.0], [[0, 0, 0], [4, 0, 0]])
+    >>> ch.name, ch.sample([0.5, 3.0])
+    ('Cube.translation', array([[1., 0., 0.],
+           [4., 0., 0.]]))
     """
 
     target: GameObject
@@ -200,7 +219,19 @@ class Channel:
 
 @dataclass
 class Clip:
-    """A named list of channels (a glTF animation, a BVH take)."""
+    """A named list of channels (a glTF animation, a BVH take).
+
+    Examples
+    --------
+    >>> import armillary as am
+    >>> from armillary.interop import Channel, Clip
+    >>> cube = am.Scene().create("Cube")
+    >>> clip = Clip("Slide", [Channel(cube, "translation", [0, 2], [[0, 0, 0], [4, 0, 0]])])
+    >>> clip.apply(1.5); clip.end
+    2.0
+    >>> cube.transform.local_position
+    Vector3(3.0, 0.0, 0.0)
+    """
 
     name: str = "Clip"
     channels: list[Channel] = field(default_factory=list)
@@ -246,6 +277,14 @@ def bake(scene: Scene, seconds: float, fps: float = 60.0, name: str = "Run") -> 
     -------
     Clip
         One channel per changing property; the scene is left at the final frame.
+
+    Examples
+    --------
+    >>> import armillary as am
+    >>> from armillary.interop import bake
+    >>> clip = bake(am.scene.lecture(), seconds=1.0, fps=10)
+    >>> [c.name for c in clip.channels], len(clip.channels[0].times), clip.end
+    (['Cube.translation', 'Sphere.translation', 'Sphere.rotation'], 11, 1.0)
     """
     seconds, fps = float(seconds), float(fps)
     if not (math.isfinite(seconds) and seconds >= 0 and math.isfinite(fps) and fps > 0):

@@ -74,6 +74,14 @@ class Joint:
         Channel names in file order (``"Xposition"``, ``"Zrotation"``, …).
     end_sites : list of ndarray, shape (3,)
         Offsets of the joint's ``End Site`` s.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from armillary.interop.bvh import Joint
+    >>> hips = Joint("Hips", -1, np.zeros(3), ["Zrotation", "Xrotation", "Yrotation"])
+    >>> hips.rotation_sequence, Joint("Knee", 0, np.zeros(3), ["Xrotation"]).rotation_sequence
+    ('ZXY', 'XYZ')
     """
 
     name: str
@@ -93,7 +101,7 @@ class Joint:
 
 @dataclass
 class Bvh:
-    """A parsed BVH file (numbers in the file's own frame and units).
+    r"""A parsed BVH file (numbers in the file's own frame and units).
 
     Attributes
     ----------
@@ -109,6 +117,17 @@ class Bvh:
         How the position channels of ``motion`` combine with the OFFSETs (module
         docstring): "replace" (the default, Blender's and bvhio's reading) or "add"
         (three.js's BVHLoader).
+
+    Examples
+    --------
+    >>> from armillary.interop import bvh
+    >>> b = bvh.parse("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
+    ...               "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 2\nFrame Time: 0.5\n0\n90\n")
+    >>> [j.name for j in b.joints], b.n_frames, b.times
+    (['Hips', 'Knee'], 2, array([0. , 0.5]))
+    >>> b.world_positions()[1].round(6) + 0.0   # frame 1: Hips turned 90 degrees about z
+    array([[0., 0., 0.],
+           [1., 0., 0.]])
     """
 
     joints: list[Joint]
@@ -307,7 +326,7 @@ def _number(tok: str, where: str) -> float:
 
 
 def parse(text: str, name: str = "<string>", positions: str = "replace") -> Bvh:
-    """Parse BVH text. Raises :class:`FormatError` naming ``name`` and the line.
+    r"""Parse BVH text. Raises :class:`FormatError` naming ``name`` and the line.
 
     Parameters
     ----------
@@ -318,6 +337,17 @@ def parse(text: str, name: str = "<string>", positions: str = "replace") -> Bvh:
     positions : {"replace", "add"}
         How position channels combine with the OFFSET (module docstring): "replace"
         (Blender, bvhio; the default) or "add" (three.js's BVHLoader).
+
+    Examples
+    --------
+    >>> from armillary.interop import bvh
+    >>> text = ("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
+    ...         "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 1\nFrame Time: 0.1\n90\n")
+    >>> b = bvh.parse(text)
+    >>> b.joints[1].parent, b.joints[1].offset, b.motion
+    (0, array([ 0., -1.,  0.]), array([[90.]]))
+    >>> bvh.parse(b.to_text()).motion == b.motion   # to_text writes what parse reads
+    array([[ True]])
     """
     _check_positions(positions)
     lines = text.splitlines()
@@ -462,7 +492,20 @@ def parse(text: str, name: str = "<string>", positions: str = "replace") -> Bvh:
 
 
 def read(path: str | os.PathLike[str], positions: str = "replace") -> Bvh:
-    """Read a BVH file (ASCII/UTF-8); ``positions`` as for :func:`parse`."""
+    r"""Read a BVH file (ASCII/UTF-8); ``positions`` as for :func:`parse`.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from armillary.interop import bvh
+    >>> tmp = tempfile.TemporaryDirectory()
+    >>> path = os.path.join(tmp.name, "take.bvh")
+    >>> bvh.parse("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Yrotation }\n"
+    ...           "MOTION\nFrames: 2\nFrame Time: 0.04\n0\n45\n").write(path)
+    >>> b = bvh.read(path); tmp.cleanup()
+    >>> b.joints[0].channels, b.frame_time, b.motion[:, 0]
+    (['Yrotation'], 0.04, array([ 0., 45.]))
+    """
     _check_positions(positions)
     path = os.fspath(path)
     try:

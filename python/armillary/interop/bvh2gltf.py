@@ -48,6 +48,15 @@ def bone_mesh(segments: npt.ArrayLike, name: str = "Bones") -> Mesh | None:
     Mesh or None
         8 flat-shaded triangles (24 vertices) per bone, Unity's winding (``cross(b − a,
         c − a)`` outward, :mod:`armillary.primitives`); None when there is no bone.
+
+    Examples
+    --------
+    >>> from armillary.interop.bvh2gltf import bone_mesh
+    >>> m = bone_mesh([(0, 1, 0), (0.5, 0, 0)], "Hips_Bones")
+    >>> m.name, m.vertices.shape, m.triangles.shape
+    ('Hips_Bones', (48, 3), (16, 3))
+    >>> bone_mesh([(0, 0, 0)]) is None
+    True
     """
     ends = np.asarray(segments, dtype=float).reshape(-1, 3)
     if not np.isfinite(ends).all():
@@ -90,7 +99,7 @@ def bone_mesh(segments: npt.ArrayLike, name: str = "Bones") -> Mesh | None:
 def bone_meshes(
     b: bvh.Bvh, objs: Sequence[GameObject], frame: str = "gltf"
 ) -> dict[GameObject, Mesh]:
-    """The bones of every joint of ``b``, for :func:`armillary.interop.gltf.write`.
+    r"""The bones of every joint of ``b``, for :func:`armillary.interop.gltf.write`.
 
     Parameters
     ----------
@@ -107,6 +116,16 @@ def bone_meshes(
         ``{joint object: Mesh}`` for the joints with children or end sites: a bone to
         each child's local position at the first frame (its OFFSET without frames) and
         to each end site.
+
+    Examples
+    --------
+    >>> from armillary.interop import bvh
+    >>> from armillary.interop.bvh2gltf import bone_meshes
+    >>> b = bvh.parse("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
+    ...               "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 1\nFrame Time: 0.1\n0\n")
+    >>> scene, clip, objs = b.to_scene()
+    >>> {go.name: m.name for go, m in bone_meshes(b, objs).items()}   # Knee has no child
+    {'Hips': 'Hips_Bones'}
     """
     if len(objs) != len(b.joints):
         raise ValueError(f"objs must hold one object per joint ({len(b.joints)}), got {len(objs)}")
@@ -131,7 +150,7 @@ def bone_meshes(
 
 
 def bvh_to_gltf(src: str, dst: str, *, bones: bool = True, positions: str = "replace") -> None:
-    """Read the BVH file ``src`` and write ``dst`` (``.glb`` or ``.gltf``).
+    r"""Read the BVH file ``src`` and write ``dst`` (``.glb`` or ``.gltf``).
 
     Formerly ``convert`` (still works, deprecated).
 
@@ -145,6 +164,20 @@ def bvh_to_gltf(src: str, dst: str, *, bones: bool = True, positions: str = "rep
         Draw the skeleton (:func:`bone_meshes`); False writes the bare nodes.
     positions : {"replace", "add"}
         How the file's position channels are read (:func:`armillary.interop.bvh.parse`).
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from armillary.interop import bvh, gltf
+    >>> from armillary.interop.bvh2gltf import bvh_to_gltf
+    >>> tmp = tempfile.TemporaryDirectory(); src = os.path.join(tmp.name, "take.bvh")
+    >>> bvh.parse("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
+    ...           "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 2\nFrame Time: 0.5\n0\n90\n"
+    ...           ).write(src)
+    >>> bvh_to_gltf(src, os.path.join(tmp.name, "take.glb"))
+    >>> a = gltf.read(os.path.join(tmp.name, "take.glb")); tmp.cleanup()
+    >>> [n.name for n in a.nodes], [m.name for m in a.meshes], a.clips[0].end
+    (['Hips', 'Knee'], ['Hips_Bones'], 0.5)
     """
     b = bvh.read(src, positions=positions)
     scene, clip, objs = b.to_scene()
@@ -152,7 +185,21 @@ def bvh_to_gltf(src: str, dst: str, *, bones: bool = True, positions: str = "rep
 
 
 def main(argv: list[str] | None = None) -> int:
-    """The command line: ``python -m armillary.interop.bvh2gltf in.bvh out.glb``; 0 on success."""
+    r"""The command line: ``python -m armillary.interop.bvh2gltf in.bvh out.glb``; 0 on success.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from armillary.interop import bvh2gltf
+    >>> tmp = tempfile.TemporaryDirectory(); src = os.path.join(tmp.name, "take.bvh")
+    >>> with open(src, "w") as f:
+    ...     _ = f.write("HIERARCHY\nROOT Hips { OFFSET 0 0 0 }\nMOTION\nFrames: 0\n"
+    ...                 "Frame Time: 0.1\n")
+    >>> bvh2gltf.main([src, os.path.join(tmp.name, "take.gltf"), "--no-bones"])
+    0
+    >>> sorted(os.listdir(tmp.name)); tmp.cleanup()
+    ['take.bvh', 'take.gltf']
+    """
     ap = argparse.ArgumentParser(prog="python -m armillary.interop.bvh2gltf", description=__doc__)
     ap.add_argument("src", help="input .bvh")
     ap.add_argument("dst", help="output .glb or .gltf")

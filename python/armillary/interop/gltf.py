@@ -508,6 +508,19 @@ class GltfSkin:
         identities when the file gives none.
     skeleton : GameObject or None
         The ``skeleton`` root node, when given.
+
+    Examples
+    --------
+    >>> import numpy as np, armillary as am
+    >>> from armillary.interop.gltf import GltfSkin
+    >>> scene = am.Scene(); hips = scene.create("Hips")
+    >>> knee = scene.create("Knee", parent=hips, local_position=(0, -1, 0))
+    >>> bind = np.stack([np.eye(4), np.eye(4)]); bind[1, :3, 3] = (0, 1, 0)  # bound at y=-1
+    >>> GltfSkin("Legs", [hips, knee], bind).joint_matrices()[1]   # at rest: the identity
+    array([[1., 0., 0., 0.],
+           [0., 1., 0., 0.],
+           [0., 0., 1., 0.],
+           [0., 0., 0., 1.]])
     """
 
     name: str
@@ -674,6 +687,16 @@ class GltfAsset:
         ``skins[i]`` is glTF skin ``i`` (None when none of its joints was imported).
     warnings : list of str
         What the reader corrected (weights that did not sum to one, normalised).
+
+    Examples
+    --------
+    >>> import armillary as am
+    >>> from armillary.interop import gltf
+    >>> asset = gltf.read_bytes(gltf.to_bytes(am.scene.lecture()))
+    >>> [go.name for go in asset.nodes], asset.json["asset"]["version"]
+    (['Plane', 'Capsule', 'Cube', 'Sphere'], '2.0')
+    >>> [m.name for m in asset.meshes], asset.clips, asset.skipped
+    (['Plane', 'Capsule', 'Cube', 'Sphere'], [], [])
     """
 
     scene: Scene
@@ -1155,7 +1178,18 @@ def read_bytes(
 ) -> GltfAsset:
     """Import glTF from bytes (GLB or JSON). External buffers are read from ``folder``
     (and only from inside it); ``None`` allows data URIs and the GLB chunk only.
-    ``frame`` is the profile of the file's numbers (:func:`read`)."""
+    ``frame`` is the profile of the file's numbers (:func:`read`).
+
+    Examples
+    --------
+    >>> import armillary as am
+    >>> from armillary.interop import gltf
+    >>> scene = am.Scene("Demo"); scene.create("Box", local_position=(1, 2, 3))
+    GameObject(...)
+    >>> asset = gltf.read_bytes(gltf.to_bytes(scene, binary=False), name="demo.gltf")
+    >>> asset.scene.name, asset.nodes[0].transform.local_position
+    ('Demo', Vector3(1.0, 2.0, 3.0))
+    """
     f = _to_gltf(frame).inverse()
     if data[:4] == b"glTF":
         doc, glb_bin = _parse_glb(name, data)
@@ -1384,6 +1418,16 @@ def read(path: str | os.PathLike[str], *, frame: str = "gltf") -> GltfAsset:
     Returns
     -------
     GltfAsset
+
+    Examples
+    --------
+    >>> import os, tempfile, armillary as am
+    >>> from armillary.interop import gltf
+    >>> tmp = tempfile.TemporaryDirectory(); path = os.path.join(tmp.name, "lecture.gltf")
+    >>> gltf.write(path, am.scene.lecture())   # lecture.gltf and its lecture.bin
+    >>> asset = gltf.read(path); tmp.cleanup()
+    >>> [go.name for go in asset.scene.root_game_objects()], len(asset.meshes)
+    (['Plane', 'Capsule', 'Cube'], 4)
     """
     path = os.fspath(path)
     try:

@@ -53,6 +53,15 @@ def joint_matrices(world: npt.ArrayLike, inverse_bind: npt.ArrayLike) -> npt.NDA
     Returns
     -------
     ndarray, shape (J, 4, 4), float64
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from armillary.interop import skin
+    >>> world = np.stack([np.eye(4), np.eye(4)]); world[1, :3, 3] = (0, 3, 0)
+    >>> inverse_bind = np.stack([np.eye(4), np.eye(4)]); inverse_bind[1, :3, 3] = (0, -1, 0)
+    >>> skin.joint_matrices(world, inverse_bind)[1, :3, 3]   # bound at y=1, now at y=3
+    array([0., 2., 0.])
     """
     w = _floats(world, "world", np.float64)
     b = _floats(inverse_bind, "inverse_bind", np.float64)
@@ -84,6 +93,14 @@ def normalise_weights(
     ------
     ValueError
         Negative weights, or a vertex whose weights are all zero.
+
+    Examples
+    --------
+    >>> from armillary.interop import skin
+    >>> weights, fixed = skin.normalise_weights([[0.5, 0.5], [2.0, 2.0]])
+    >>> weights, fixed
+    (array([[0.5, 0.5],
+           [0.5, 0.5]]), array([1]))
     """
     w = _floats(weights, "weights", np.float64)
     if w.ndim != 2:
@@ -133,6 +150,16 @@ def linear_blend_skinning(
     ------
     ValueError
         Wrong shapes, non-finite numbers, joint indices out of range (naming the vertex).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from armillary.interop import skin
+    >>> m = np.stack([np.eye(4), np.eye(4)]); m[1, :3, 3] = (0, 2, 0)   # joint 1 moved 2 up
+    >>> v = np.array([[1.0, 0, 0], [0, 1.0, 0]], dtype=np.float32)
+    >>> skin.linear_blend_skinning(m, v, [[0, 1], [1, 0]], [[1.0, 0], [0.5, 0.5]])
+    array([[1., 0., 0.],
+           [0., 2., 0.]], dtype=float32)
     """
     if dtype is None:
         dtype = np.float32 if getattr(positions, "dtype", None) == np.float32 else np.float64
