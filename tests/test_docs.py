@@ -92,6 +92,9 @@ EXAMPLES_MODULES = [
     "armillary.interop.bvh2gltf",
     "armillary.interop.skin",
     "armillary.interop.morph",
+    "armillary.cli",
+    "armillary.cli_convert",
+    "armillary.cli_stream",
 ]
 _EXAMPLES = re.compile(r"^Examples\n-{8}", re.M)
 

@@ -373,7 +373,15 @@ def _run_tour(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of the ``armillary`` command."""
+    """The argument parser of the ``armillary`` command.
+
+    Examples
+    --------
+    >>> from armillary.cli import build_parser
+    >>> args = build_parser().parse_args(["convert", "euler", "0", "90", "0", "--seq", "ZYX"])
+    >>> args.command, args.kind, args.values, args.seq
+    ('convert', 'euler', ['0', '90', '0'], 'ZYX')
+    """
     parser = argparse.ArgumentParser(
         prog="armillary",
         description="3D transformations and orientations: a viewer, a converter, plots.",
@@ -389,7 +397,19 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the console script; returns the exit status."""
+    """Entry point of the console script; returns the exit status.
+
+    Examples
+    --------
+    >>> from armillary.cli import main
+    >>> main(["convert", "axis-angle", "0", "1", "0", "90", "--to", "quat,euler", "--digits", "3"])
+    quaternion (x, y, z, w): (0.000, 0.707, 0.000, 0.707)
+    quaternion (w, x, y, z): (0.707, 0.000, 0.707, 0.000)
+    Unity Euler (x, y, z) [deg]: (0.000, 90.000, 0.000)
+    0
+    >>> main(["convert", "euler", "1", "2"])   # errors go to standard error
+    1
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

@@ -78,7 +78,17 @@ _COUNTS = {"euler": (3,), "quat": (4,), "axis-angle": (4,), "rotvec": (3,), "mat
 
 
 class ConvertError(ValueError):
-    """Bad input to the converter; the message is one line naming the problem."""
+    """Bad input to the converter; the message is one line naming the problem.
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import ConvertError, to_quat
+    >>> try:
+    ...     to_quat("euler", [30.0, 60.0])
+    ... except ConvertError as e:
+    ...     print(e)
+    euler needs 3 numbers, got 2
+    """
 
 
 #: The file types ``--output`` writes (``.txt`` is CSV text).
@@ -222,13 +232,27 @@ def matrix_parts(values: Sequence[float]) -> dict[str, Any] | None:
 
 
 def fmt(x: float, digits: int = 6) -> str:
-    """A number with ``digits`` decimals, without ``-0``."""
+    """A number with ``digits`` decimals, without ``-0``.
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import fmt
+    >>> fmt(3.14159, 2), fmt(-1e-9), fmt(-0.5, 1)
+    ('3.14', '0.000000', '-0.5')
+    """
     s = f"{float(x):.{digits}f}"
     return s[1:] if s.startswith("-") and float(s) == 0 else s
 
 
 def fmt_vec(v: Iterable[float], digits: int = 6) -> str:
-    """``(a, b, c)`` with :func:`fmt` components."""
+    """``(a, b, c)`` with :func:`fmt` components.
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import fmt_vec
+    >>> fmt_vec([1, -0.0, 0.25], 2)
+    '(1.00, 0.00, 0.25)'
+    """
     return "(" + ", ".join(fmt(c, digits) for c in v) + ")"
 
 
@@ -241,7 +265,15 @@ def _short(x: float, digits: int) -> str:
 
 
 def fmt_matrix(m: npt.ArrayLike, digits: int = 6) -> str:
-    """Rows of a matrix, one per line, columns aligned."""
+    """Rows of a matrix, one per line, columns aligned.
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import fmt_matrix
+    >>> print(fmt_matrix([[1, 0], [0, -12.5]], 1))
+    [  1.0    0.0]
+    [  0.0  -12.5]
+    """
     a = np.asarray(m, dtype=float)
     cells = [[fmt(c, digits) for c in row] for row in a]
     w = max(len(c) for row in cells for c in row)
@@ -258,6 +290,15 @@ def parse_numbers(tokens: Sequence[str], what: str = "input") -> list[float]:
     ------
     ConvertError
         A token is not a number, or is NaN / infinite.
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import parse_numbers
+    >>> parse_numbers(["(1,2", "3)", "4;5"])
+    [1.0, 2.0, 3.0, 4.0, 5.0]
+    >>> parse_numbers(["1", "x"], what="euler")
+    Traceback (most recent call last):
+    armillary.cli_convert.ConvertError: euler: 'x' is not a number
     """
     out: list[float] = []
     for tok in tokens:
@@ -273,6 +314,22 @@ def parse_numbers(tokens: Sequence[str], what: str = "input") -> list[float]:
 
 
 def check_sequence(seq: str) -> str:
+    """``seq`` itself when it is one of :data:`SEQUENCES`.
+
+    Raises
+    ------
+    ConvertError
+        Another string, saying what the sequences are.
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import check_sequence
+    >>> check_sequence("ZYX"), check_sequence("unity")
+    ('ZYX', 'unity')
+    >>> check_sequence("XXY")
+    Traceback (most recent call last):
+    armillary.cli_convert.ConvertError: unknown Euler sequence 'XXY': use 'unity' or ...
+    """
     if seq not in SEQUENCES:
         raise ConvertError(
             f"unknown Euler sequence {seq!r}: use 'unity' or three letters of xyz "
@@ -288,7 +345,14 @@ def _check_kind(kind: str) -> str:
 
 
 def row_columns(kind: str) -> tuple[int, ...]:
-    """The allowed counts of numbers for ``kind``."""
+    """The allowed counts of numbers for ``kind``.
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import row_columns
+    >>> row_columns("euler"), row_columns("matrix")
+    ((3,), (9, 16))
+    """
     return _COUNTS[_check_kind(kind)]
 
 
@@ -319,6 +383,14 @@ def to_quat(
     ConvertError
         Wrong count of numbers, unknown sequence, zero quaternion or axis, a matrix that is
         not a rotation.
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import to_quat
+    >>> to_quat("quat", [2, 0, 0, 0], order="wxyz")   # normalised
+    Quaternion(0.0, 0.0, 0.0, 1.0)
+    >>> to_quat("euler", [0, 90, 0]) == to_quat("axis-angle", [0, 1, 0, 90])
+    True
     """
     _check_kind(kind)
     vals = [float(v) for v in values]
@@ -381,6 +453,16 @@ def representations(
     ``angles``, ``unit``, ``gimbal_lock``, ``margin_degrees``, ``note``), ``axis-angle``
     (``axis``, ``angle``, ``unit``), ``rotvec`` (radians), ``matrix`` (3 rows) and
     ``matrix4`` (4 rows); only those in ``outputs``.
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> from armillary.cli_convert import representations
+    >>> rep = representations(Quaternion.euler(0, 90, 0), outputs=["euler", "axis-angle"])
+    >>> list(rep), rep["euler"]["gimbal_lock"], rep["axis-angle"]["unit"]
+    (['euler', 'axis-angle'], False, 'deg')
+    >>> [round(a, 6) for a in rep["euler"]["angles"]]
+    [0.0, 90.0, 0.0]
     """
     check_sequence(seq)
     unit = "deg" if degrees else "rad"
@@ -418,7 +500,18 @@ def representations(
 def text_report(rep: dict[str, Any], digits: int = 6) -> str:
     """Human-readable lines for :func:`representations` output (and the ``input`` and
     ``decomposition`` entries the command adds: a normalised quaternion's norm, a TRS
-    matrix's position, scale and shear)."""
+    matrix's position, scale and shear).
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> from armillary.cli_convert import representations, text_report
+    >>> rep = representations(Quaternion.identity, outputs=["quat", "rotvec"])
+    >>> print(text_report(rep, digits=2))
+    quaternion (x, y, z, w): (0.00, 0.00, 0.00, 1.00)
+    quaternion (w, x, y, z): (1.00, 0.00, 0.00, 0.00)
+    rotation vector [rad]: (0.00, 0.00, 0.00)
+    """
     lines: list[str] = []
     note = rep.get("input", {}).get("note")
     if note:
@@ -464,7 +557,7 @@ _HEADER = re.compile(r"^([\"']?)[A-Za-z_][A-Za-z0-9_ ]*\1$")
 
 
 def read_rows(path: str | Path, kind: str) -> tuple[npt.NDArray[np.float64], list[int]]:
-    """Rows of numbers from a CSV/text file (``,``, ``;`` or whitespace separated) or an
+    r"""Rows of numbers from a CSV/text file (``,``, ``;`` or whitespace separated) or an
     ``.npy`` file, each with the count ``kind`` needs.
 
     CSV: blank lines and lines starting with ``#`` are skipped, and so is a first line of
@@ -481,6 +574,18 @@ def read_rows(path: str | Path, kind: str) -> tuple[npt.NDArray[np.float64], lis
     ------
     ConvertError
         Naming the file, the line and the problem.
+
+    Examples
+    --------
+    >>> import os, tempfile
+    >>> from armillary.cli_convert import read_rows
+    >>> tmp = tempfile.TemporaryDirectory(); path = os.path.join(tmp.name, "angles.csv")
+    >>> with open(path, "w") as f:
+    ...     _ = f.write("x,y,z\n# a comment\n0,90,0\n\n30;0;0\n")
+    >>> rows, lines = read_rows(path, "euler"); tmp.cleanup()
+    >>> rows, lines
+    (array([[ 0., 90.,  0.],
+           [30.,  0.,  0.]]), [3, 5])
     """
     path = Path(path)
     counts = row_columns(kind)
@@ -542,7 +647,16 @@ TRS_COLUMNS = ("px", "py", "pz", "sx", "sy", "sz", "hxy", "hxz", "hyz")
 def columns(kind: str, width: int, outputs: Sequence[str], seq: str) -> list[str]:
     """The output column names of rows of ``width`` numbers of ``kind``: 4x4 matrices
     (``matrix``, 16) start with :data:`TRS_COLUMNS`, then every kind has its ``outputs``'
-    columns (Euler columns named after ``seq``)."""
+    columns (Euler columns named after ``seq``).
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import columns
+    >>> columns("quat", 4, ["quat", "euler"], "ZYX")
+    ['qx', 'qy', 'qz', 'qw', 'e1_Z', 'e2_Y', 'e3_X']
+    >>> columns("matrix", 16, ["rotvec"], "unity")
+    ['px', 'py', 'pz', 'sx', 'sy', 'sz', 'hxy', 'hxz', 'hyz', 'rx', 'ry', 'rz']
+    """
     lead = list(TRS_COLUMNS) if kind == "matrix" and width == 16 else []
     return lead + _columns(outputs, seq)
 
@@ -688,6 +802,17 @@ def convert_rows(
     ``progress(done, total)`` is called after each chunk. A row that fails raises
     :class:`ConvertError` naming it as ``f"{where} {lines[i]}"`` (``lines`` defaults to the
     1-based row numbers; ``where`` is "line" for text files, "row" for arrays).
+
+    Examples
+    --------
+    >>> from armillary.cli_convert import convert_rows
+    >>> cols, res = convert_rows("axis-angle", [[0, 1, 0, 90], [1, 0, 0, 180]], outputs=["rotvec"])
+    >>> cols, res.round(4) + 0.0
+    (['rx', 'ry', 'rz'], array([[0.    , 1.5708, 0.    ],
+           [3.1416, 0.    , 0.    ]]))
+    >>> convert_rows("quat", [[0, 0, 0, 1], [0, 0, 0, 0]], lines=[7, 8])
+    Traceback (most recent call last):
+    armillary.cli_convert.ConvertError: line 8: quat: the zero quaternion is not a rotation
     """
     _check_kind(kind)
     a = np.asarray(rows, dtype=float)
@@ -750,6 +875,16 @@ def write_rows(
     JSON, ``.npy`` and CSV files hold the exact values (shortest round-trip text), without
     negative zeros; CSV printed to standard output is rounded to ``digits`` decimals when
     given. An extension not in :data:`OUTPUT_SUFFIXES` is a :class:`ConvertError`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from armillary.cli_convert import write_rows
+    >>> write_rows(["rx", "ry", "rz"], np.array([[0.0, -0.0, 1.5]]), None, as_json=False)
+    rx,ry,rz
+    0.0,0.0,1.5
+    >>> write_rows(["rx", "ry", "rz"], np.array([[0.0, -0.0, 1.5]]), None, as_json=True)
+    [{"rx": 0.0, "ry": 0.0, "rz": 1.5}]
     """
     check_output(dest)
     res = clean_zeros(np.asarray(res, dtype=float))

@@ -53,10 +53,22 @@ Chunk = tuple[npt.NDArray[np.float64], Sequence[int]]
 
 
 class NpySource:
-    """The rows of a ``.npy`` file: ``(n, k)``, or ``(n, 3, 3)`` / ``(n, 4, 4)`` for
+    r"""The rows of a ``.npy`` file: ``(n, k)``, or ``(n, 3, 3)`` / ``(n, 4, 4)`` for
     matrices, read a chunk at a time with plain reads (not a memory map, whose pages
     would stay resident as the file is read through); a Fortran-ordered array is
-    memory-mapped instead."""
+    memory-mapped instead.
+
+    Examples
+    --------
+    >>> import numpy as np, tempfile
+    >>> from pathlib import Path
+    >>> from armillary.cli_stream import NpySource
+    >>> tmp = tempfile.TemporaryDirectory(); path = Path(tmp.name, "angles.npy")
+    >>> np.save(path, np.array([[0.0, 90, 0], [30, 0, 0], [0, 0, 45]]))
+    >>> src = NpySource(path, "euler"); src.shape, [(len(r), list(n)) for r, n in src.chunks(2)]
+    ((3, 3), [(2, [1, 2]), (1, [3])])
+    >>> tmp.cleanup()
+    """
 
     def __init__(self, path: Path, kind: str) -> None:
         try:
@@ -111,13 +123,24 @@ _DELIMITERS = (",", ";", "\t")
 
 
 class CsvSource:
-    """The rows of a CSV/text file: numbers separated by ``,``, ``;``, tabs or white space;
+    r"""The rows of a CSV/text file: numbers separated by ``,``, ``;``, tabs or white space;
     an optional first line of column names; ``#`` comments and blank lines.
 
     A file without comments or blank lines, with one delimiter (``,``, ``;`` or a tab), is
     read by pyarrow's streaming CSV reader (fast); any other by the line parser of
     :func:`armillary.cli_convert.read_rows`, one chunk at a time. Either way every row's
     line number is exact.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from armillary.cli_stream import CsvSource
+    >>> tmp = tempfile.TemporaryDirectory(); path = Path(tmp.name, "quats.csv")
+    >>> _ = path.write_text("qx,qy,qz,qw\n0,0,0,1\n0,1,0,0\n")
+    >>> src = CsvSource(path, "quat"); src.header, src.total, [list(n) for _, n in src.chunks(10)]
+    (True, 2, [[2, 3]])
+    >>> tmp.cleanup()
     """
 
     def __init__(self, path: Path, kind: str) -> None:
@@ -283,7 +306,20 @@ def _take(
 
 
 def open_source(path: str | Path, kind: str) -> NpySource | CsvSource:
-    """The rows of ``path`` (``.npy``: :class:`NpySource`; anything else: CSV/text)."""
+    r"""The rows of ``path`` (``.npy``: :class:`NpySource`; anything else: CSV/text).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from armillary.cli_stream import open_source
+    >>> tmp = tempfile.TemporaryDirectory(); path = Path(tmp.name, "rotvecs.txt")
+    >>> _ = path.write_text("0 0 1.5\n0 3.1 0\n")
+    >>> src = open_source(path, "rotvec"); type(src).__name__, next(src.chunks(10))[0]
+    ('CsvSource', array([[0. , 0. , 1.5],
+           [0. , 3.1, 0. ]]))
+    >>> tmp.cleanup()
+    """
     path = Path(path)
     if not path.exists():
         raise cv.ConvertError(f"{path}: no such file")
@@ -414,16 +450,27 @@ def open_sink(
     digits: int | None = None,
     write_to: str | Path | None = None,
 ) -> Any:
-    """A writer of converted rows to ``dest`` (by suffix: ``.npy``, ``.csv``/``.txt``,
+    r"""A writer of converted rows to ``dest`` (by suffix: ``.npy``, ``.csv``/``.txt``,
     ``.parquet``, ``.json``), or, for None, to standard output: CSV with the numbers rounded
     to ``digits`` decimals (exact when None), or JSON with ``as_json``. Files hold the exact
-    values; no sink writes a negative zero. ``write_to``: the file to write, when not
-    ``dest`` itself (a temporary name, renamed to ``dest`` when complete).
+    values written (a sink keeps a negative zero: :func:`convert_file` makes every ``-0.0``
+    a ``0.0`` before writing). ``write_to``: the file to write, when not ``dest`` itself (a
+    temporary name, renamed to ``dest`` when complete).
 
     Raises
     ------
     ConvertError
         For another suffix, listing the supported ones; for ``.parquet`` without pyarrow.
+
+    Examples
+    --------
+    >>> import numpy as np, tempfile
+    >>> from pathlib import Path
+    >>> from armillary.cli_stream import open_sink
+    >>> tmp = tempfile.TemporaryDirectory(); path = Path(tmp.name, "out.json")
+    >>> sink = open_sink(path, ["rx", "ry", "rz"]); sink.write(np.array([[0.0, 0.5, 1.5]]))
+    >>> sink.close(); path.read_text(); tmp.cleanup()
+    '[{"rx": 0.0, "ry": 0.5, "rz": 1.5}]\n'
     """
     try:
         import pyarrow  # noqa: F401
@@ -502,7 +549,16 @@ class _Background:
 
 class Progress:
     """``convert: 1.2M/10.0M rows (12%), 3.4M rows/s, 0:00:03 left`` on standard error,
-    rewritten in place; nothing unless ``stream`` is a terminal (or ``force``)."""
+    rewritten in place; nothing unless ``stream`` is a terminal (or ``force``).
+
+    Examples
+    --------
+    >>> import io
+    >>> from armillary.cli_stream import Progress
+    >>> p = Progress(total=4_000_000, stream=io.StringIO()); p(1_000_000)
+    >>> p.on, p.text()          # a StringIO is not a terminal: nothing is written
+    (False, 'convert: 1.0M/4.0M rows (25%), ... rows/s, ... left')
+    """
 
     def __init__(self, total: int | None, stream: IO[str] | None = None, force: bool = False):
         self.stream = stream if stream is not None else sys.stderr
@@ -566,7 +622,7 @@ def convert_file(
     in_flight: int | None = None,
     digits: int | None = None,
 ) -> int:
-    """Convert every row of ``src`` into ``dest``, a chunk at a time; the number of rows.
+    r"""Convert every row of ``src`` into ``dest``, a chunk at a time; the number of rows.
 
     Parameters
     ----------
@@ -585,6 +641,20 @@ def convert_file(
     ------
     ConvertError
         Naming the file and the line (or row) of the first row that fails.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from armillary.cli_stream import convert_file
+    >>> tmp = tempfile.TemporaryDirectory(); src = Path(tmp.name, "angles.csv")
+    >>> _ = src.write_text("0,0,90\n0,0,180\n")
+    >>> convert_file(src, None, {"kind": "euler", "outputs": ["quat"]}, digits=4)   # to stdout
+    qx,qy,qz,qw
+    0,0,0.7071,0.7071
+    0,0,1,0
+    2
+    >>> tmp.cleanup()
     """
     cv.check_output(dest)  # before any work
     source = open_source(src, options["kind"])
