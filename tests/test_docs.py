@@ -95,6 +95,18 @@ EXAMPLES_MODULES = [
     "armillary.cli",
     "armillary.cli_convert",
     "armillary.cli_stream",
+    "armillary.viewer",
+    "armillary.viewer.app",
+    "armillary.viewer.client_view",
+    "armillary.viewer.file_view",
+    "armillary.viewer.headless_tab",
+    "armillary.viewer.framing",
+    "armillary.viewer.scene_view",
+    "armillary.viewer.transform_lab",
+    "armillary.viewer.orientation_lab",
+    "armillary.viewer.interpolation_lab",
+    "armillary.viewer.path_lab",
+    "armillary.viewer.screenshots",
 ]
 _EXAMPLES = re.compile(r"^Examples\n-{8}", re.M)
 

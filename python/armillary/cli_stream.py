@@ -60,14 +60,13 @@ class NpySource:
 
     Examples
     --------
-    >>> import numpy as np, tempfile
-    >>> from pathlib import Path
+    >>> import numpy as np, pathlib, tempfile
     >>> from armillary.cli_stream import NpySource
-    >>> tmp = tempfile.TemporaryDirectory(); path = Path(tmp.name, "angles.npy")
+    >>> tmp = tempfile.TemporaryDirectory(); path = pathlib.Path(tmp.name, "angles.npy")
     >>> np.save(path, np.array([[0.0, 90, 0], [30, 0, 0], [0, 0, 45]]))
-    >>> src = NpySource(path, "euler"); src.shape, [(len(r), list(n)) for r, n in src.chunks(2)]
+    >>> src = NpySource(path, "euler")
+    >>> src.shape, [(len(r), list(n)) for r, n in src.chunks(2)]; tmp.cleanup()
     ((3, 3), [(2, [1, 2]), (1, [3])])
-    >>> tmp.cleanup()
     """
 
     def __init__(self, path: Path, kind: str) -> None:
@@ -133,14 +132,13 @@ class CsvSource:
 
     Examples
     --------
-    >>> import tempfile
-    >>> from pathlib import Path
+    >>> import pathlib, tempfile
     >>> from armillary.cli_stream import CsvSource
-    >>> tmp = tempfile.TemporaryDirectory(); path = Path(tmp.name, "quats.csv")
+    >>> tmp = tempfile.TemporaryDirectory(); path = pathlib.Path(tmp.name, "quats.csv")
     >>> _ = path.write_text("qx,qy,qz,qw\n0,0,0,1\n0,1,0,0\n")
-    >>> src = CsvSource(path, "quat"); src.header, src.total, [list(n) for _, n in src.chunks(10)]
+    >>> src = CsvSource(path, "quat")
+    >>> src.header, src.total, [list(n) for _, n in src.chunks(10)]; tmp.cleanup()
     (True, 2, [[2, 3]])
-    >>> tmp.cleanup()
     """
 
     def __init__(self, path: Path, kind: str) -> None:
@@ -310,15 +308,14 @@ def open_source(path: str | Path, kind: str) -> NpySource | CsvSource:
 
     Examples
     --------
-    >>> import tempfile
-    >>> from pathlib import Path
+    >>> import pathlib, tempfile
     >>> from armillary.cli_stream import open_source
-    >>> tmp = tempfile.TemporaryDirectory(); path = Path(tmp.name, "rotvecs.txt")
+    >>> tmp = tempfile.TemporaryDirectory(); path = pathlib.Path(tmp.name, "rotvecs.txt")
     >>> _ = path.write_text("0 0 1.5\n0 3.1 0\n")
-    >>> src = open_source(path, "rotvec"); type(src).__name__, next(src.chunks(10))[0]
+    >>> src = open_source(path, "rotvec")
+    >>> type(src).__name__, next(src.chunks(10))[0]; tmp.cleanup()
     ('CsvSource', array([[0. , 0. , 1.5],
            [0. , 3.1, 0. ]]))
-    >>> tmp.cleanup()
     """
     path = Path(path)
     if not path.exists():
@@ -644,17 +641,15 @@ def convert_file(
 
     Examples
     --------
-    >>> import tempfile
-    >>> from pathlib import Path
+    >>> import pathlib, tempfile
     >>> from armillary.cli_stream import convert_file
-    >>> tmp = tempfile.TemporaryDirectory(); src = Path(tmp.name, "angles.csv")
+    >>> tmp = tempfile.TemporaryDirectory(); src = pathlib.Path(tmp.name, "angles.csv")
     >>> _ = src.write_text("0,0,90\n0,0,180\n")
-    >>> convert_file(src, None, {"kind": "euler", "outputs": ["quat"]}, digits=4)   # to stdout
+    >>> convert_file(src, None, {"kind": "euler", "outputs": ["quat"]}, digits=4); tmp.cleanup()
     qx,qy,qz,qw
     0,0,0.7071,0.7071
     0,0,1,0
     2
-    >>> tmp.cleanup()
     """
     cv.check_output(dest)  # before any work
     source = open_source(src, options["kind"])

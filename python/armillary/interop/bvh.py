@@ -498,8 +498,7 @@ def read(path: str | os.PathLike[str], positions: str = "replace") -> Bvh:
     --------
     >>> import os, tempfile
     >>> from armillary.interop import bvh
-    >>> tmp = tempfile.TemporaryDirectory()
-    >>> path = os.path.join(tmp.name, "take.bvh")
+    >>> tmp = tempfile.TemporaryDirectory(); path = os.path.join(tmp.name, "take.bvh")
     >>> bvh.parse("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Yrotation }\n"
     ...           "MOTION\nFrames: 2\nFrame Time: 0.04\n0\n45\n").write(path)
     >>> b = bvh.read(path); tmp.cleanup()

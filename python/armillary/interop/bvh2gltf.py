@@ -168,14 +168,14 @@ def bvh_to_gltf(src: str, dst: str, *, bones: bool = True, positions: str = "rep
     Examples
     --------
     >>> import os, tempfile
-    >>> from armillary.interop import bvh, gltf
-    >>> from armillary.interop.bvh2gltf import bvh_to_gltf
-    >>> tmp = tempfile.TemporaryDirectory(); src = os.path.join(tmp.name, "take.bvh")
-    >>> bvh.parse("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
-    ...           "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 2\nFrame Time: 0.5\n0\n90\n"
-    ...           ).write(src)
-    >>> bvh_to_gltf(src, os.path.join(tmp.name, "take.glb"))
-    >>> a = gltf.read(os.path.join(tmp.name, "take.glb")); tmp.cleanup()
+    >>> from armillary.interop import bvh, bvh2gltf, gltf
+    >>> text = ("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
+    ...         "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 2\nFrame Time: 0.5\n0\n90\n")
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     src, dst = os.path.join(tmp, "take.bvh"), os.path.join(tmp, "take.glb")
+    ...     bvh.parse(text).write(src)
+    ...     bvh2gltf.bvh_to_gltf(src, dst)
+    ...     a = gltf.read(dst)
     >>> [n.name for n in a.nodes], [m.name for m in a.meshes], a.clips[0].end
     (['Hips', 'Knee'], ['Hips_Bones'], 0.5)
     """

@@ -54,6 +54,15 @@ class DemoApp:
     server : viser.ViserServer
     views : dict of int to ClientView
         The connected tabs' demos, by viser client id.
+
+    Examples
+    --------
+    >>> from armillary.viewer.app import DemoApp
+    >>> app = DemoApp(port=0)                        # doctest: +SKIP
+    >>> app.url                                      # doctest: +SKIP
+    'http://127.0.0.1:...'
+    >>> app.view().show("Orientation")   # the newest tab, once one is open  # doctest: +SKIP
+    >>> app.stop()                                   # doctest: +SKIP
     """
 
     def __init__(
@@ -195,6 +204,13 @@ def release_free_memory() -> bool:
     A demo's objects are freed when its tab leaves, but the C allocator keeps the pages
     for reuse, so the process's resident size would stay at its peak. Returns whether
     the call was made (False where glibc is not the allocator).
+
+    Examples
+    --------
+    >>> import sys
+    >>> from armillary.viewer.app import release_free_memory
+    >>> release_free_memory() == sys.platform.startswith("linux")   # glibc's malloc_trim
+    True
     """
     if not sys.platform.startswith("linux"):
         return False

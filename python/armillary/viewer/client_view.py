@@ -58,6 +58,16 @@ class ClientView:
         The labs built so far (each is built the first time it is shown).
     active : str
         The lab shown.
+
+    Examples
+    --------
+    >>> import viser
+    >>> from armillary.viewer.client_view import ClientView
+    >>> server, views = viser.ViserServer(port=8080), {}               # doctest: +SKIP
+    >>> @server.on_client_connect                                      # doctest: +SKIP
+    ... def _(client):
+    ...     views[client.client_id] = ClientView(client, lab="Path")
+    >>> next(iter(views.values())).show("Orientation")   # once a tab is open  # doctest: +SKIP
     """
 
     def __init__(self, client: Any, lab: str = "Scene") -> None:
@@ -123,5 +133,13 @@ def default_camera(lab_class: Any) -> tuple[Any, Any]:
     The lab class names what must be seen (``view_points``, Unity coordinates) and where
     from (``view_direction``, from the content towards the camera); :func:`framing.frame`
     puts it left of the control panel at :data:`FOV_DEGREES`.
+
+    Examples
+    --------
+    >>> from armillary.viewer.client_view import default_camera
+    >>> from armillary.viewer.orientation_lab import OrientationLab
+    >>> position, look_at = default_camera(OrientationLab)
+    >>> position.round(2), look_at.round(2)
+    (array([ 5.74,  3.79, -6.31]), array([1.63, 0.43, 1.16]))
     """
     return framing.frame(lab_class.view_points, lab_class.view_direction, FOV_DEGREES)

@@ -44,7 +44,7 @@ _NO_CLIP = "(no animation)"
 
 @dataclass
 class Loaded:
-    """A file read for viewing (shared by every tab; ``lock`` guards the scene).
+    r"""A file read for viewing (shared by every tab; ``lock`` guards the scene).
 
     Attributes
     ----------
@@ -61,6 +61,18 @@ class Loaded:
     extent : ndarray, shape (8, 3)
         The corners of the bounding box (Unity) of the rest pose and of 9 times of each
         clip, for the camera.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from armillary.viewer.file_view import load
+    >>> tmp = tempfile.TemporaryDirectory(); path = pathlib.Path(tmp.name, "take.bvh")
+    >>> _ = path.write_text("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
+    ...     "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 2\nFrame Time: 0.5\n0\n90\n")
+    >>> world, skinned = load(path).pose_at(0, 0.5); tmp.cleanup()
+    >>> world[:, :3, 3].round(6) + 0.0, skinned   # the Hips turned: the Knee at x = -1 (Unity)
+    (array([[ 0.,  0.,  0.],
+           [-1.,  0.,  0.]]), [])
     """
 
     name: str
@@ -96,12 +108,23 @@ def _box(points: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]:
 
 
 def load(path: str | os.PathLike[str]) -> Loaded:
-    """Read ``path`` (``.gltf``, ``.glb`` or ``.bvh``) for viewing.
+    r"""Read ``path`` (``.gltf``, ``.glb`` or ``.bvh``) for viewing.
 
     Raises
     ------
     FormatError
         An unreadable file, or another extension.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile
+    >>> from armillary.viewer.file_view import load
+    >>> tmp = tempfile.TemporaryDirectory(); path = pathlib.Path(tmp.name, "take.bvh")
+    >>> _ = path.write_text("HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
+    ...     "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 2\nFrame Time: 0.5\n0\n90\n")
+    >>> loaded = load(path); tmp.cleanup()
+    >>> loaded.name, [c.name for c in loaded.clips], [m.name for _, m in loaded.static]
+    ('take.bvh', ['take'], ['Hips_Bones'])
     """
     path = os.fspath(path)
     name = os.path.basename(path)
@@ -163,6 +186,15 @@ class FileView:
     t : float
         Its time (seconds).
     playing : bool
+
+    Examples
+    --------
+    >>> from armillary.viewer.app import DemoApp
+    >>> from armillary.viewer.file_view import FileView, load
+    >>> loaded = load("capture.bvh")                                   # doctest: +SKIP
+    >>> app = DemoApp(port=0, view_factory=lambda c: FileView(c, loaded))  # doctest: +SKIP
+    >>> view = app.view(); view.select(loaded.clips[0].name)  # a tab is open  # doctest: +SKIP
+    >>> view.duration                                                  # doctest: +SKIP
     """
 
     def __init__(self, client: Any, loaded: Loaded) -> None:
@@ -285,6 +317,14 @@ def serve(path: str | os.PathLike[str], host: str = "127.0.0.1", port: int = 808
     -------
     armillary.viewer.app.DemoApp
         Started (its ``views`` are the tabs' FileViews; ``serve_forever()`` blocks).
+
+    Examples
+    --------
+    >>> from armillary.viewer.file_view import serve
+    >>> app = serve("capture.bvh", port=0)      # doctest: +SKIP
+    >>> print(app.url)                          # doctest: +SKIP
+    http://127.0.0.1:...
+    >>> app.serve_forever()   # until Ctrl-C    # doctest: +SKIP
     """
     from armillary.viewer.app import DemoApp
 

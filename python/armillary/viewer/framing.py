@@ -76,6 +76,15 @@ def frame(
     position, look_at : ndarray, shape (3,)
         Unity coordinates. ``look_at`` is the point on the view axis at the distance of
         the points' centre.
+
+    Examples
+    --------
+    >>> from armillary.viewer.framing import frame, project
+    >>> cube = [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    >>> position, look_at = frame(cube, direction=(0, 0, -1), fov_degrees=40)
+    >>> x, y = (project(cube, position, look_at, 40, 1280, 800) / (640, 400) - 1).T
+    >>> round(float(x.min()), 2), round(float(x.max()), 2)   # inside WINDOW_X = (-0.9, 0.26)
+    (-0.81, 0.17)
     """
     p = frames.points(np.asarray(points, dtype=float).reshape(-1, 3))
     r, u, f = _basis(frames.point(direction))
@@ -121,7 +130,16 @@ def project(
     height: float,
 ) -> npt.NDArray[np.float64]:
     """Pixel coordinates ``(x right, y down)`` of Unity points seen by a camera at
-    ``position`` looking at ``look_at`` (up +Y), shape (n, 2)."""
+    ``position`` looking at ``look_at`` (up +Y), shape (n, 2).
+
+    Examples
+    --------
+    >>> from armillary.viewer.framing import project
+    >>> project([(0, 0, 0), (1, 1, 0)], position=(0, 0, -10), look_at=(0, 0, 0),
+    ...         fov_degrees=90, width=800, height=600)   # +X is right, +Y up (y pixels down)
+    array([[400., 300.],
+           [430., 270.]])
+    """
     p = frames.points(np.asarray(points, dtype=float).reshape(-1, 3))
     cam, look = frames.point(position), frames.point(look_at)
     r, u, f = _basis(cam - look)

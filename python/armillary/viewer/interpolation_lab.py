@@ -48,7 +48,18 @@ _TIP = 1.3
 
 
 class InterpolationLab:
-    """Key orientations and their in-betweens, with traces."""
+    """Key orientations and their in-betweens, with traces.
+
+    Examples
+    --------
+    >>> import viser
+    >>> from armillary.viewer.interpolation_lab import InterpolationLab
+    >>> server = viser.ViserServer(port=8080)      # doctest: +SKIP
+    >>> lab = InterpolationLab(server)   # shown in every tab   # doctest: +SKIP
+    >>> lab.set_keys([(0, 0, 0), (0, 90, 0), (90, 90, 0)]); lab.set_t(0.5)   # doctest: +SKIP
+    >>> lab.sample(0.5)["Slerp"]                   # doctest: +SKIP
+    Quaternion(...)
+    """
 
     title = "Interpolation"
     #: What the default view must show (Unity): both rows, their traces and labels.

@@ -57,6 +57,14 @@ def gimbal_axes(seq: str, angles: tuple[float, float, float]) -> list[tuple[int,
 
     ``"unity"`` takes ``angles`` as (x, y, z) and is intrinsic ``YXZ`` with (y, x, z);
     an extrinsic sequence is the intrinsic one with reversed letters and angles.
+
+    Examples
+    --------
+    >>> from armillary.viewer.orientation_lab import gimbal_axes
+    >>> gimbal_axes("unity", (10, 20, 30))   # outer ring y, then x, then z
+    [(1, 20.0), (0, 10.0), (2, 30.0)]
+    >>> gimbal_axes("zyx", (10, 20, 30))
+    [(0, 30.0), (1, 20.0), (2, 10.0)]
     """
     if seq == "unity":
         x, y, z = angles
@@ -74,6 +82,12 @@ def ring_angles(seq: str) -> tuple[int, int, int]:
     ``"unity"``: (2, 1, 3) — the outer ring is y (Angle 2), then x (Angle 1), then z
     (Angle 3); an intrinsic (upper-case) sequence: (1, 2, 3); an extrinsic (lower-case)
     one: (3, 2, 1), its last letter being the outer ring.
+
+    Examples
+    --------
+    >>> from armillary.viewer.orientation_lab import ring_angles
+    >>> ring_angles("unity"), ring_angles("ZXY"), ring_angles("zxy")
+    ((2, 1, 3), (1, 2, 3), (3, 2, 1))
     """
     if seq == "unity":
         return (2, 1, 3)
@@ -87,6 +101,16 @@ def read_back(q: Quaternion, seq: str) -> tuple[float, float, float]:
     :func:`armillary.conversions.quat_to_euler` in the letters' order. At gimbal lock both set the
     third value (z for Unity, the last letter otherwise) to 0 and let the first of the
     two aligned angles carry the whole turn.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from armillary import Quaternion
+    >>> from armillary.viewer.orientation_lab import read_back
+    >>> np.round(read_back(Quaternion.euler(30, 60, 45), "unity"), 4)
+    array([30., 60., 45.])
+    >>> np.round(read_back(Quaternion.euler(90, 60, 45), "unity"), 4)   # gimbal lock
+    array([90., 15.,  0.])
     """
     if seq == "unity":
         return tuple(float(c) for c in q.euler_angles)  # type: ignore[return-value]
@@ -101,6 +125,18 @@ def lock_banner(seq: str, angles: tuple[float, float, float], q: Quaternion) -> 
     *third* value to 0 and puts the combined turn into the other aligned angle; the banner
     gives those numbers next to the sliders', so a student can see which slider "lost"
     its meaning.
+
+    Examples
+    --------
+    >>> from armillary import Quaternion
+    >>> from armillary.viewer.orientation_lab import lock_banner
+    >>> print(lock_banner("unity", (90.0, 60.0, 45.0), Quaternion.euler(90, 60, 45)))
+    ### ⚠ Gimbal lock
+    The middle ring, X ring (Angle 1), is at 90.0°: the outer Y ring (Angle 2) and the inner
+    Z ring (Angle 3) now turn about the same axis (both drawn magenta), and one degree of
+    freedom is lost.
+    ...Sliders: (90.0, 60.0, 45.0). Read back from the rotation: (90.0, 15.0, 0.0) — Angle 3
+    is set to 0 and Angle 2 carries the combined turn: the same orientation, other numbers.
     """
     rings = gimbal_axes(seq, angles)
     nums = ring_angles(seq)
@@ -122,7 +158,18 @@ def lock_banner(seq: str, angles: tuple[float, float, float], q: Quaternion) -> 
 
 
 class OrientationLab:
-    """Euler angles, a gimbal, the representations, gimbal lock and handedness."""
+    """Euler angles, a gimbal, the representations, gimbal lock and handedness.
+
+    Examples
+    --------
+    >>> import viser
+    >>> from armillary.viewer.orientation_lab import OrientationLab
+    >>> server = viser.ViserServer(port=8080)          # doctest: +SKIP
+    >>> lab = OrientationLab(server)   # shown in every tab   # doctest: +SKIP
+    >>> lab.set_sequence("ZYX"); lab.set_angles((30.0, 90.0, 0.0))   # doctest: +SKIP
+    >>> lab.rotation()                                 # doctest: +SKIP
+    Quaternion(...)
+    """
 
     title = "Orientation"
     #: What the default view must show (Unity): the gimbal and the axis labels.

@@ -34,7 +34,17 @@ ORIENTATIONS = ("tangent", "transport")
 
 
 class PathLab:
-    """A Catmull-Rom path with gizmos, moving frames and a follower."""
+    """A Catmull-Rom path with gizmos, moving frames and a follower.
+
+    Examples
+    --------
+    >>> import viser
+    >>> from armillary.viewer.path_lab import PathLab
+    >>> server = viser.ViserServer(port=8080)      # doctest: +SKIP
+    >>> lab = PathLab(server)   # shown in every tab   # doctest: +SKIP
+    >>> lab.move_point(0, (-6.0, 1.0, 0.0)); lab.tick(1.0)   # doctest: +SKIP
+    >>> position, rotation = lab.pose()            # doctest: +SKIP
+    """
 
     title = "Path"
     #: What the default view must show (Unity): every control point and the follower

@@ -68,6 +68,16 @@ class SceneView:
         Simulated seconds per real second.
     selected : str
         Name of the selected object.
+
+    Examples
+    --------
+    >>> import viser
+    >>> from armillary.viewer.scene_view import SceneView
+    >>> server = viser.ViserServer(port=8080)      # doctest: +SKIP
+    >>> lab = SceneView(server)   # shown in every tab   # doctest: +SKIP
+    >>> lab.select("Cube"); lab.tick(0.5)          # doctest: +SKIP
+    >>> lab.object("Cube").transform.position      # doctest: +SKIP
+    Vector3(...)
     """
 
     title = "Scene"

@@ -62,6 +62,18 @@ def dismiss_notices(page: Any, timeout: float = 5.0) -> int:
 
     The notice appears a moment after the page connects, so this waits up to ``timeout``
     seconds for one before giving up (a browser with a GPU shows none).
+
+    Examples
+    --------
+    >>> from playwright.sync_api import sync_playwright                # doctest: +SKIP
+    >>> from armillary.viewer.app import DemoApp
+    >>> from armillary.viewer.screenshots import CHROMIUM, CHROMIUM_FLAGS, dismiss_notices
+    >>> app = DemoApp(port=0)                                          # doctest: +SKIP
+    >>> with sync_playwright() as p:                                   # doctest: +SKIP
+    ...     page = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS).new_page()
+    ...     _ = page.goto(app.url)
+    ...     print(dismiss_notices(page))   # software WebGL: one notice
+    1
     """
     closed = 0
     end = time.monotonic() + timeout
@@ -88,7 +100,20 @@ def shoot_labs(
 ) -> list[Path]:
     """Take :data:`LAB_SHOTS` of one connected tab: click each lab's button, set up its
     state on the tab's :class:`~armillary.viewer.client_view.ClientView`, wait ``settle``
-    seconds for the software renderer, save ``<stem><suffix>.png``."""
+    seconds for the software renderer, save ``<stem><suffix>.png``.
+
+    Examples
+    --------
+    >>> from playwright.sync_api import sync_playwright                # doctest: +SKIP
+    >>> from armillary.viewer.app import DemoApp
+    >>> from armillary.viewer.screenshots import CHROMIUM, CHROMIUM_FLAGS, shoot_labs
+    >>> app = DemoApp(port=0)                                          # doctest: +SKIP
+    >>> with sync_playwright() as p:                                   # doctest: +SKIP
+    ...     page = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_FLAGS).new_page()
+    ...     _ = page.goto(app.url); page.wait_for_selector("canvas")
+    ...     print([f.name for f in shoot_labs(page, app.view(), "shots", settle=1.0)])
+    ['demo_scene.png', 'demo_transformations.png', 'demo_orientation.png', ...]
+    """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
@@ -131,6 +156,14 @@ def capture(
     -------
     list of Path
         The files written.
+
+    Examples
+    --------
+    >>> from armillary.viewer.screenshots import capture
+    >>> paths = capture("shots", settle=1.0)   # a server and Chromium  # doctest: +SKIP
+    >>> [p.name for p in paths]                                       # doctest: +SKIP
+    ['demo_scene.png', 'demo_transformations.png', 'demo_orientation.png',
+     'demo_interpolation.png', 'demo_path.png']
     """
     from playwright.sync_api import sync_playwright
 

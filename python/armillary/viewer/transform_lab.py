@@ -181,6 +181,16 @@ class TransformLab:
         The triangles sent with them (winding reversed once more when ``det(M) < 0``).
     readouts : dict of str to handle
         The read-only text fields, by label.
+
+    Examples
+    --------
+    >>> import viser
+    >>> from armillary.viewer.transform_lab import TransformLab
+    >>> server = viser.ViserServer(port=8080)      # doctest: +SKIP
+    >>> lab = TransformLab(server)   # shown in every tab   # doctest: +SKIP
+    >>> lab.preset("Lecture TRS example")          # doctest: +SKIP
+    >>> lab.matrices()["M"].multiply_point((1, 0, 0))   # doctest: +SKIP
+    Vector3(...)
     """
 
     title = "Transformations"
