@@ -75,6 +75,8 @@ def test_every_example_is_a_gallery_script():
 # left out: they have no docstring of their own. A module joins the list once it is done.
 EXAMPLES_MODULES = [
     "armillary",
+    "armillary.batch",
+    "armillary.tour",
     "armillary.conversions",
     "armillary.interpolation",
     "armillary.scene",

@@ -316,6 +316,12 @@ def euler_to_quat(
     -------
     ndarray, shape (..., 4)
         Unit quaternions ``(x, y, z, w)``; NaN where an angle is not finite.
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.euler_to_quat([0.0, 90.0, 0.0], "xyz", degrees=True).round(6))
+    [0.       0.707107 0.       0.707107]
     """
     _options(seq, degrees)
 
@@ -346,6 +352,13 @@ def quat_to_euler(
     ------
     ValueError
         For a bad ``seq`` or a zero quaternion.
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> q = batch.euler_to_quat([10.0, 20.0, 30.0], "ZXY", degrees=True)
+    >>> print(batch.quat_to_euler(q, "ZXY", degrees=True).round(6))
+    [10. 20. 30.]
     """
     _options(seq, degrees)
 
@@ -364,6 +377,12 @@ def unity_euler_to_quat(angles: ArrayLike, *, out: np.ndarray | None = None) -> 
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.unity_euler_to_quat([0.0, 90.0, 0.0]).round(6))  # Quaternion.Euler(0, 90, 0)
+    [0.       0.707107 0.       0.707107]
     """
     return _core.batch_unity_euler_to_quat(angles, out)
 
@@ -379,6 +398,13 @@ def quat_to_unity_euler(q: ArrayLike, *, out: np.ndarray | None = None) -> Float
     Returns
     -------
     ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> q = batch.unity_euler_to_quat([30.0, 60.0, 45.0])
+    >>> print(batch.quat_to_unity_euler(q).round(6))
+    [30. 60. 45.]
     """
     return _core.batch_quat_to_unity_euler(q, out)
 
@@ -402,6 +428,14 @@ def quat_to_matrix(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     ------
     ValueError
         For a zero quaternion.
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_to_matrix([0.0, 0.0, np.sqrt(0.5), np.sqrt(0.5)]).round(6) + 0.0)
+    [[ 0. -1.  0.]
+     [ 1.  0.  0.]
+     [ 0.  0.  1.]]
     """
     return _core.batch_quat_to_matrix(q, out)
 
@@ -422,6 +456,13 @@ def matrix_to_quat(
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.quat_to_matrix([0.0, 0.0, np.sqrt(0.5), np.sqrt(0.5)])
+    >>> print(batch.matrix_to_quat(m).round(6))
+    [0.       0.       0.707107 0.707107]
     """
     if tol is not None and not isinstance(tol, (int, float, np.floating, np.integer)):
         raise TypeError(f"tol must be a number or None, got {type(tol).__name__}")
@@ -446,6 +487,13 @@ def quat_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None) 
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> z90 = [0.0, 0.0, np.sqrt(0.5), np.sqrt(0.5)]
+    >>> print(batch.quat_multiply(z90, z90).round(6) + 0.0)  # 180° about z
+    [0. 0. 1. 0.]
     """
     return _core.batch_quat_multiply(a, b, out)
 
@@ -461,6 +509,12 @@ def quat_inverse(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_inverse([0.0, 0.0, 0.0, 2.0]) + 0.0)  # q* / |q|²
+    [0.  0.  0.  0.5]
     """
     return _core.batch_quat_inverse(q, out)
 
@@ -476,6 +530,12 @@ def quat_conjugate(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_conjugate([0.1, 0.2, 0.3, 0.9]))
+    [-0.1 -0.2 -0.3  0.9]
     """
     return _core.batch_quat_conjugate(q, out)
 
@@ -491,6 +551,13 @@ def quat_normalize(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_normalize([[0.0, 0.0, 0.0, 2.0], [3.0, 0.0, 4.0, 0.0]]))
+    [[0.  0.  0.  1. ]
+     [0.6 0.  0.8 0. ]]
     """
     return _core.batch_quat_normalize(q, out)
 
@@ -507,6 +574,14 @@ def quat_rotate(q: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = None) ->
     Returns
     -------
     ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> q = batch.axis_angle_to_quat([0.0, 1.0, 0.0, np.pi / 2])  # 90° about y
+    >>> print(batch.quat_rotate(q, [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]).round(6) + 0.0)
+    [[ 1.  0.  0.]
+     [ 0.  0. -1.]]
     """
     return _core.batch_quat_rotate(q, v, out)
 
@@ -522,6 +597,12 @@ def quat_exp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_exp([0.0, 0.0, np.pi / 4, 0.0]).round(6))
+    [0.       0.       0.707107 0.707107]
     """
     return _core.batch_quat_exp(q, out)
 
@@ -538,6 +619,12 @@ def quat_log(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     -------
     ndarray, shape (..., 4)
         ``log(0)`` has real part −∞.
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_log([0.0, 0.0, np.sqrt(0.5), np.sqrt(0.5)]).round(6))
+    [0.       0.       0.785398 0.      ]
     """
     return _core.batch_quat_log(q, out)
 
@@ -556,6 +643,13 @@ def quat_canonical(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_canonical([[0.0, 0.0, 0.6, -0.8], [0.0, 0.0, 0.6, 0.8]]) + 0.0)
+    [[ 0.   0.  -0.6  0.8]
+     [ 0.   0.   0.6  0.8]]
     """
     return _core.batch_quat_canonical(q, out)
 
@@ -571,6 +665,12 @@ def quat_magnitude(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     Returns
     -------
     ndarray, shape (...)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_magnitude([[0.0, 0.0, 0.0, 2.0], [3.0, 0.0, 4.0, 0.0]]))  # angles
+    [0.         3.14159265]
     """
     return _core.batch_quat_magnitude(q, out)
 
@@ -592,6 +692,12 @@ def quat_to_rotvec(
     Returns
     -------
     ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_to_rotvec([0.0, 0.0, np.sqrt(0.5), np.sqrt(0.5)]).round(6))
+    [0.       0.       1.570796]
     """
     _options(degrees=degrees)
 
@@ -616,6 +722,12 @@ def quat_to_axis_angle(
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_to_axis_angle([0.0, 0.0, np.sqrt(0.5), np.sqrt(0.5)]).round(6))
+    [0.       0.       1.       1.570796]
     """
     _options(degrees=degrees)
 
@@ -642,6 +754,12 @@ def axis_angle_to_quat(
     ------
     ValueError
         A zero axis (the message gives its flat index).
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.axis_angle_to_quat([0.0, 1.0, 0.0, np.pi / 2]).round(6))  # (axis, angle) rows
+    [0.       0.707107 0.       0.707107]
     """
     _options(degrees=degrees)
 
@@ -662,6 +780,12 @@ def rotvec_to_quat(
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.rotvec_to_quat([0.0, 0.0, np.pi]).round(6))
+    [0. 0. 1. 0.]
     """
     _options(degrees=degrees)
 
@@ -681,6 +805,12 @@ def mrp_to_quat(mrp: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.mrp_to_quat([0.0, 0.0, 1.0]).round(6))  # tan(θ/4) = 1: a half turn
+    [0. 0. 1. 0.]
     """
     return _core.batch_mrp_to_quat(mrp, out)
 
@@ -696,6 +826,12 @@ def quat_to_mrp(q: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     Returns
     -------
     ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_to_mrp([0.0, 0.0, 1.0, 0.0]).round(6))
+    [0. 0. 1.]
     """
     return _core.batch_quat_to_mrp(q, out)
 
@@ -717,6 +853,13 @@ def quat_slerp(
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> q = batch.quat_slerp([0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.5, 1.0])
+    >>> print(batch.quat_to_rotvec(q)[:, 2].round(6))  # angle about z: constant speed
+    [0.       1.570796 3.141593]
     """
     return _core.batch_quat_slerp(p, q, t, out)
 
@@ -735,6 +878,12 @@ def quat_nlerp(
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.quat_nlerp([0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0], 0.5).round(6))
+    [0.       0.       0.707107 0.707107]
     """
     return _core.batch_quat_nlerp(p, q, t, out)
 
@@ -765,6 +914,13 @@ def quat_squad(
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> i, z = [0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0]
+    >>> print(batch.quat_squad(i, z, i, z, 0.5).round(6))
+    [0.       0.       0.707107 0.707107]
     """
     return _core.batch_quat_squad(q0, q1, a0, b0, t, out)
 
@@ -791,6 +947,16 @@ def trs_matrix(
     -------
     ndarray, shape (..., 4, 4)
         ``m[..., row, column]``.
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.trs_matrix([5.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0], [2.0, 3.0, 4.0])
+    >>> print(m)
+    [[2. 0. 0. 5.]
+     [0. 3. 0. 1.]
+     [0. 0. 4. 0.]
+     [0. 0. 0. 1.]]
     """
     return _core.batch_trs_matrix(t, q, s, out)
 
@@ -816,6 +982,14 @@ def transform_points(
     Returns
     -------
     ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.trs_matrix([5.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0], [2.0, 2.0, 2.0])
+    >>> print(batch.transform_points(m, [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0]]))  # w = 1: translated
+    [[5. 1. 0.]
+     [7. 1. 0.]]
     """
 
     return _core.batch_transform_points(m, p, projective, out)
@@ -833,6 +1007,13 @@ def transform_vectors(m: ArrayLike, v: ArrayLike, *, out: np.ndarray | None = No
     Returns
     -------
     ndarray, shape (..., 3)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.trs_matrix([5.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0], [2.0, 2.0, 2.0])
+    >>> print(batch.transform_vectors(m, [[1.0, 0.0, 0.0]]))  # w = 0: not translated
+    [[2. 0. 0.]]
     """
     return _core.batch_transform_vectors(m, v, out)
 
@@ -853,6 +1034,16 @@ def affine_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
     ------
     ValueError
         When an upper 3x3 block is singular.
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.trs_matrix([1.0, 2.0, 3.0], [0.0, 0.0, 0.0, 1.0], [2.0, 2.0, 2.0])
+    >>> print(batch.affine_inverse(m).round(6) + 0.0)
+    [[ 0.5  0.   0.  -0.5]
+     [ 0.   0.5  0.  -1. ]
+     [ 0.   0.   0.5 -1.5]
+     [ 0.   0.   0.   1. ]]
     """
     return _core.batch_affine_inverse(m, out)
 
@@ -883,6 +1074,13 @@ def look_rotation(
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> q = batch.look_rotation([1.0, 0.0, 0.0])  # Unity: forward +z turned to +x
+    >>> print(batch.quat_rotate(q, [0.0, 0.0, 1.0]).round(6) + 0.0)
+    [1. 0. 0.]
     """
     if up is None:
         # float32 when forward is (a NumPy, dask, JAX … array of float32)
@@ -906,6 +1104,13 @@ def from_to_rotation(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = Non
     Returns
     -------
     ndarray, shape (..., 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> q = batch.from_to_rotation([1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    >>> print(batch.quat_rotate(q, [1.0, 0.0, 0.0]).round(6) + 0.0)
+    [0. 1. 0.]
     """
     return _core.batch_from_to_rotation(a, b, out)
 
@@ -930,6 +1135,13 @@ def exp_coords_to_matrix(exp_coords: ArrayLike, *, out: np.ndarray | None = None
     Returns
     -------
     ndarray, shape (..., 4, 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.exp_coords_to_matrix([0.0, 0.0, 0.0, 1.0, 2.0, 3.0])  # a pure translation
+    >>> print(m[:3, 3])
+    [1. 2. 3.]
     """
     return _core.batch_exp_coords_to_matrix(exp_coords, out)
 
@@ -948,6 +1160,13 @@ def matrix_to_exp_coords(m: ArrayLike, *, out: np.ndarray | None = None) -> Floa
     Returns
     -------
     ndarray, shape (..., 6)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.trs_matrix([1.0, 2.0, 3.0], [0, 0, 0, 1.0], [1.0, 1, 1])
+    >>> print(batch.matrix_to_exp_coords(m).round(6) + 0.0)
+    [0. 0. 0. 1. 2. 3.]
     """
     return _core.batch_matrix_to_exp_coords(m, out)
 
@@ -968,6 +1187,16 @@ def dual_quat_to_matrix(dual_quat: ArrayLike, *, out: np.ndarray | None = None) 
     Returns
     -------
     ndarray, shape (..., 4, 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> dq = batch.matrix_to_dual_quat(batch.trs_matrix([0.0, 2, 0], [0, 0, 0, 1.0], [1.0, 1, 1]))
+    >>> print(batch.dual_quat_to_matrix(dq).round(6) + 0.0)
+    [[1. 0. 0. 0.]
+     [0. 1. 0. 2.]
+     [0. 0. 1. 0.]
+     [0. 0. 0. 1.]]
     """
     return _core.batch_dual_quat_to_matrix(dual_quat, out)
 
@@ -986,6 +1215,13 @@ def matrix_to_dual_quat(m: ArrayLike, *, out: np.ndarray | None = None) -> Float
     Returns
     -------
     ndarray, shape (..., 8)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.trs_matrix([2.0, 0, 0], [0, 0, 0, 1.0], [1.0, 1, 1])
+    >>> print(batch.matrix_to_dual_quat(m).round(6) + 0.0)  # real part, then dual part
+    [0. 0. 0. 1. 1. 0. 0. 0.]
     """
     return _core.batch_matrix_to_dual_quat(m, out)
 
@@ -1002,6 +1238,13 @@ def dual_quat_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = N
     Returns
     -------
     ndarray, shape (..., 8)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> a = batch.matrix_to_dual_quat(batch.trs_matrix([1.0, 0, 0], [0, 0, 0, 1.0], [1.0, 1, 1]))
+    >>> print(batch.dual_quat_to_matrix(batch.dual_quat_multiply(a, a))[:3, 3].round(6) + 0.0)
+    [2. 0. 0.]
     """
     return _core.batch_dual_quat_multiply(a, b, out)
 
@@ -1017,6 +1260,13 @@ def matrix_multiply(a: ArrayLike, b: ArrayLike, *, out: np.ndarray | None = None
     Returns
     -------
     ndarray, shape (..., 4, 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> a = batch.trs_matrix([1.0, 0, 0], [0, 0, 0, 1.0], [1.0, 1, 1])
+    >>> print(batch.matrix_multiply(a, a)[:3, 3])
+    [2. 0. 0.]
     """
     return _core.batch_matrix_multiply(a, b, out)
 
@@ -1035,6 +1285,13 @@ def rigid_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:
     Returns
     -------
     ndarray, shape (..., 4, 4)
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.trs_matrix([1.0, 2.0, 3.0], [0.0, 0.0, 1.0, 0.0], [1.0, 1, 1])
+    >>> print(batch.rigid_inverse(m)[:3, 3].round(6) + 0.0)
+    [ 1.  2. -3.]
     """
     return _core.batch_rigid_inverse(m, out)
 
