@@ -47,6 +47,7 @@ def _png_size(path) -> tuple[int, int]:
 
 
 _BUILDERS = {
+    "handedness": plots.handedness_figure,
     "slerp_vs_lerp": plots.slerp_vs_lerp_figure,
     "path_frames": plots.path_frames_figure,
     "gimbal_lock": plots.gimbal_lock_figure,

@@ -10,6 +10,8 @@ the right, y up, z into the page) and not its mirror image.
 ==================  ==========================================================
 figure              what it shows
 ==================  ==========================================================
+``handedness``      Unity's left-handed frame beside a right-handed one, and
+                    the same rotation drawn in both
 ``slerp_vs_lerp``   angle from the start key vs t: Slerp is linear (constant
                     angular speed), Lerp (normalised) is not; and the speed
 ``path_frames``     a Catmull-Rom path with parallel-transport frames
@@ -43,6 +45,8 @@ __all__ = [
     "draw_gimbal",
     "gimbal_lock",
     "gimbal_lock_figure",
+    "handedness",
+    "handedness_figure",
     "path_frames",
     "path_frames_figure",
     "slerp_vs_lerp",
@@ -471,6 +475,85 @@ def gimbal_lock(path: str | Path, angles: Sequence[float] = (90.0, 30.0, 20.0)) 
     return _save(gimbal_lock_figure(angles), path)
 
 
+def handedness_figure() -> Any:
+    """Unity's left-handed frame beside a right-handed one, and one rotation in both.
+
+    Left: Unity, +X right, +Y up, +Z forward (into the page). Right: a right-handed frame
+    with +Y up (glTF, OpenGL, three.js as a viewer facing a model's front sees them), +Z
+    toward the viewer. The black arc is +X turned by ``Quaternion.euler(0, a, 0)`` for
+    ``a`` from 0 to 90: the same numbers, ``(1, 0, 0) → (0, 0, −1)``, in both; clockwise
+    seen from +Y in Unity's frame, counter-clockwise in the other (docs/conventions.md,
+    "Frame and handedness"). Unity's ``(x, y, z)`` is drawn on matplotlib's ``(x, z, y)``
+    (module docstring), the right-handed frame's on ``(x, −z, y)``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two 3D axes.
+
+    Examples
+    --------
+    >>> fig = handedness_figure()
+    >>> [ax.get_title().splitlines()[0] for ax in fig.axes]
+    ['Unity: left-handed, +Z forward', 'right-handed (glTF, OpenGL): +Z toward you']
+    """
+    plt = _plt()
+
+    def unity(p: Any) -> npt.NDArray[np.float64]:
+        return _xzy(p)
+
+    def right_handed(p: Any) -> npt.NDArray[np.float64]:
+        a = np.asarray(p, dtype=float)
+        return np.stack([a[..., 0], -a[..., 2], a[..., 1]], axis=-1)
+
+    arc = np.array(
+        [np.asarray(Quaternion.euler(0, a, 0) * Vector3.right) for a in np.linspace(0, 90, 46)]
+    )
+    fig = plt.figure(figsize=(9.0, 4.6), dpi=DPI, layout="constrained")
+    panels = (
+        ("Unity: left-handed, +Z forward", unity, "clockwise seen from +Y"),
+        ("right-handed (glTF, OpenGL): +Z toward you", right_handed, "counter-clockwise"),
+    )
+    for i, (title, draw, sense) in enumerate(panels):
+        ax = fig.add_subplot(1, 2, i + 1, projection="3d")
+        for k, name in enumerate("XYZ"):
+            tip = draw(np.eye(3)[k] * 1.2)
+            ax.quiver(0, 0, 0, *tip, color=_AXIS_COLOURS[k], lw=2.5, arrow_length_ratio=0.12)
+            ax.text(*(tip * 1.12), f"+{name}", color=_AXIS_COLOURS[k], fontsize=12,
+                    fontweight="bold")  # fmt: skip
+        a = draw(arc * 0.8)
+        ax.plot(a[:, 0], a[:, 1], a[:, 2], color="k", lw=2)
+        ax.quiver(*a[-2], *(a[-1] - a[-2]) * 4, color="k", lw=2, arrow_length_ratio=1.0)
+        ax.set(xlim=(-1.2, 1.2), ylim=(-1.2, 1.2), zlim=(-1.2, 1.2))
+        ax.set(xticks=[], yticks=[], zticks=[])
+        ax.set_box_aspect((1, 1, 1))
+        ax.view_init(elev=22, azim=-60)
+        ax.set_title(f"{title}\nEuler(0, 90, 0): x → (0, 0, −1), {sense}", fontsize=10)
+    return fig
+
+
+def handedness(path: str | Path) -> Path:
+    """Write :func:`handedness_figure` as a PNG file.
+
+    Parameters
+    ----------
+    path : str or Path
+        The PNG file to write (its directory is created).
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> handedness(pathlib.Path(tempfile.mkdtemp()) / "h.png").name
+    'h.png'
+    """
+    return _save(handedness_figure(), path)
+
+
 def _save(fig: Any, path: str | Path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -483,6 +566,7 @@ def _save(fig: Any, path: str | Path) -> Path:
 
 #: Figure name -> function(path).
 FIGURES: dict[str, Callable[[str | Path], Path]] = {
+    "handedness": handedness,
     "slerp_vs_lerp": slerp_vs_lerp,
     "path_frames": path_frames,
     "gimbal_lock": gimbal_lock,
