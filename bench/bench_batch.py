@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 from scipy.spatial.transform import Rotation as SR
 
-from armillary import Matrix4x4, Quaternion, Vector3
+from armillary import Matrix4x4, Quaternion, RigidTransform, Rotation, Vector3
 from armillary import batch as B
 
 
@@ -236,7 +236,7 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
     peers: dict[str, Callable[[], Any]] = {"numpy": lambda: np_euler_xyz(ang)}
     if f64:
         peers["scipy"] = lambda: SR.from_euler("xyz", ang).as_quat()
-    ops.append(("euler->quat", lambda: B.euler_to_quat(ang, "xyz"), lambda r: same_rot(r, a_e, tol), peers, None, out4))  # fmt: skip
+    ops.append(("euler->quat", lambda: B.euler_to_quat(ang, "xyz"), lambda r: same_rot(r, a_e, tol), peers, (3 + 4) * item, out4))  # fmt: skip
 
     a_m = B.quat_to_matrix(q)
     peers = {"numpy": lambda: np_to_matrix(q)}
@@ -259,7 +259,7 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
             peers["numpy-quaternion"] = lambda: np.roll(nq.as_float_array(nq.from_rotation_matrix(m)), -1, -1)  # fmt: skip
         if qn:
             peers["quaternionic"] = lambda: np.roll(np.asarray(qn.array.from_rotation_matrix(m)), -1, -1)  # fmt: skip
-    ops.append(("matrix->quat (validated)", lambda: B.matrix_to_quat(m), lambda r: same_rot(r, a_q, tol), peers, None, out4))  # fmt: skip
+    ops.append(("matrix->quat (validated)", lambda: B.matrix_to_quat(m), lambda r: same_rot(r, a_q, tol), peers, (9 + 4) * item, out4))  # fmt: skip
 
     a_mul = B.quat_multiply(q, p)
     peers = {"numpy": lambda: np_qmul(q, p)}
@@ -276,13 +276,58 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
     a_conj = B.quat_conjugate(q)
     sign = np.array([-1, -1, -1, 1], dtype)
     peers = {"numpy": lambda: q * sign}
-    ops.append(("conjugate", lambda: B.quat_conjugate(q), lambda r: close(r, a_conj, 0), peers, 8 * item, out4))  # fmt: skip
+    if nq and f64:
+        qa = nq.as_quat_array(qw)
+        peers["numpy-quaternion"] = lambda: np.conjugate(qa)
+    ops.append(("conjugate", lambda: B.quat_conjugate(q), lambda r: close(_xyzw(r), a_conj, 0), peers, 8 * item, out4))  # fmt: skip
+
+    # the multiplicative inverse and the normalisation: numpy-quaternion's ufuncs
+    # (np.reciprocal, np.normalized) against the kernels that keep the extreme-magnitude path
+    a_inv = B.quat_inverse(q)
+    peers = {"numpy": lambda: q * sign / np.sum(q * q, axis=-1, keepdims=True)}
+    if nq and f64:
+        qa = nq.as_quat_array(qw)
+        peers["numpy-quaternion"] = lambda: np.reciprocal(qa)
+    ops.append(("inverse", lambda: B.quat_inverse(q), lambda r: close(_xyzw(r), a_inv, tol), peers, 8 * item, out4))  # fmt: skip
+    p3 = p * dtype(3)
+    a_nrm = B.quat_normalize(p3)
+    peers = {"numpy": lambda: p3 / np.linalg.norm(p3, axis=-1, keepdims=True)}
+    if nq and f64:
+        pa3 = nq.as_quat_array(to_wxyz(p3))
+        peers["numpy-quaternion"] = lambda: np.normalized(pa3)
+    ops.append(("normalize", lambda: B.quat_normalize(p3), lambda r: close(_xyzw(r), a_nrm, tol), peers, 8 * item, out4))  # fmt: skip
 
     a_rot = B.quat_rotate(q, v)
     peers = {"numpy": lambda: np_rotate(q, v)}
     if f64:
         peers["scipy"] = lambda: SR.from_quat(q).apply(v)
     ops.append(("rotate vectors", lambda: B.quat_rotate(q, v), lambda r: close(r, a_rot, tol * 10), peers, 10 * item, out3))  # fmt: skip
+
+    # One rotation, many vectors: NumPy's matmul with the matrix (BLAS) is the peer to beat.
+    q1 = np.ascontiguousarray(q[0])
+    r1 = B.quat_to_matrix(q1)
+    a_rot1 = B.quat_rotate(q1, v)
+    peers = {"numpy": lambda: v @ r1.T}
+    if f64:
+        s1 = SR.from_quat(q1)
+        peers["scipy"] = lambda: s1.apply(v)
+    ops.append(("rotate by one", lambda: B.quat_rotate(q1, v), lambda r: close(r, a_rot1, tol * 10), peers, 6 * item, out3))  # fmt: skip
+    m41 = np.eye(4, dtype=dtype)
+    m41[:3, :3] = r1
+    peers = {"numpy": lambda: v @ r1.T}
+    ops.append(("transform_vectors (1 matrix)", lambda: B.transform_vectors(m41, v), lambda r: close(r, a_rot1, tol * 10), peers, 6 * item, out3))  # fmt: skip
+    if f64:
+        # the classes (float64 only, as scipy's): their call overhead on top of the kernels
+        ar1 = Rotation.from_quat(q1)
+        peers = {"numpy": lambda: v @ r1.T, "scipy": lambda: s1.apply(v)}
+        ops.append(("Rotation.apply (1 rotation)", lambda: ar1.apply(v), lambda r: close(r, a_rot1, tol * 10), peers, 6 * item, None))  # fmt: skip
+        at1 = RigidTransform.from_matrix(m41)
+        peers = {"numpy": lambda: v @ r1.T + m41[:3, 3]}
+        srt = getattr(importlib.import_module("scipy.spatial.transform"), "RigidTransform", None)
+        if srt is not None:
+            st1 = srt.from_matrix(m41)
+            peers["scipy"] = lambda: st1.apply(v)
+        ops.append(("RigidTransform.apply (1)", lambda: at1.apply(v), lambda r: close(r, a_rot1, tol * 10), peers, 6 * item, None))  # fmt: skip
 
     a_sl = B.quat_slerp(q, p, t)
     peers = {"numpy": lambda: np_slerp(q, p, t)}
@@ -292,7 +337,7 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
         pshort = np.where(np.sum(q * p, axis=1, keepdims=True) < 0, -p, p)
         qq, pq = qn.array(to_wxyz(q)), qn.array(to_wxyz(pshort))
         peers["quaternionic"] = lambda: np.roll(np.asarray(qn.slerp(qq, pq, t)), -1, -1)
-    ops.append(("slerp", lambda: B.quat_slerp(q, p, t), lambda r: same_rot(r, a_sl, tol * 100), peers, None, out4))  # fmt: skip
+    ops.append(("slerp", lambda: B.quat_slerp(q, p, t), lambda r: same_rot(r, a_sl, tol * 100), peers, (4 + 4 + 1 + 4) * item, out4))  # fmt: skip
 
     a_rv = B.rotvec_to_quat(rv)
     peers = {"numpy": lambda: np_rotvec_to_quat(rv)}
@@ -300,7 +345,7 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
         peers["scipy"] = lambda: SR.from_rotvec(rv).as_quat()
         if nq:
             peers["numpy-quaternion"] = lambda: np.roll(nq.as_float_array(nq.from_rotation_vector(rv)), -1, -1)  # fmt: skip
-    ops.append(("rotvec->quat", lambda: B.rotvec_to_quat(rv), lambda r: same_rot(r, a_rv, tol), peers, None, out4))  # fmt: skip
+    ops.append(("rotvec->quat", lambda: B.rotvec_to_quat(rv), lambda r: same_rot(r, a_rv, tol), peers, (3 + 4) * item, out4))  # fmt: skip
 
     peers = {}
     if f64:
@@ -308,12 +353,12 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
         if nq:
             qa = nq.as_quat_array(qw)
             peers["numpy-quaternion"] = lambda: nq.as_rotation_vector(qa)
-    ops.append(("quat->rotvec", lambda: B.quat_to_rotvec(q), lambda r: same_rot(B.rotvec_to_quat(r), q, tol), peers, None, out3))  # fmt: skip
+    ops.append(("quat->rotvec", lambda: B.quat_to_rotvec(q), lambda r: same_rot(B.rotvec_to_quat(r), q, tol), peers, (4 + 3) * item, out3))  # fmt: skip
 
     peers = {"numpy": lambda: np_quat_to_euler_xyz(q)}
     if f64:
         peers["scipy"] = lambda: SR.from_quat(q).as_euler("xyz")
-    ops.append(("quat->euler", lambda: B.quat_to_euler(q, "xyz"), lambda r: same_rot(B.euler_to_quat(r, "xyz"), q, tol * 10), peers, None, out3))  # fmt: skip
+    ops.append(("quat->euler", lambda: B.quat_to_euler(q, "xyz"), lambda r: same_rot(B.euler_to_quat(r, "xyz"), q, tol * 10), peers, (4 + 3) * item, out3))  # fmt: skip
 
     a0, b0 = B.quat_slerp(q, p, 0.3), B.quat_slerp(q, p, 0.6)
     a_sq = B.quat_squad(q, p, a0, b0, t)
@@ -322,7 +367,7 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
             np_slerp(q, p, t, False), np_slerp(a0, b0, t, False), 2 * t * (1 - t), False
         )
     }
-    ops.append(("squad", lambda: B.quat_squad(q, p, a0, b0, t), lambda r: same_rot(r, a_sq, tol * 100), peers, None, out4))  # fmt: skip
+    ops.append(("squad", lambda: B.quat_squad(q, p, a0, b0, t), lambda r: same_rot(r, a_sq, tol * 100), peers, (4 * 4 + 1 + 4) * item, out4))  # fmt: skip
 
     mm = B.trs_matrix([1.0, 2.0, 3.0], q[0], [1.0, 2.0, 0.5]).astype(dtype)
     a_tp = B.transform_points(mm, v)
@@ -350,6 +395,10 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
             "multiply": lambda o: B.quat_multiply(q, p, out=o),
             "conjugate": lambda o: B.quat_conjugate(q, out=o),
             "rotate vectors": lambda o: B.quat_rotate(q, v, out=o),
+            "rotate by one": lambda o: B.quat_rotate(q1, v, out=o),
+            "transform_vectors (1 matrix)": lambda o: B.transform_vectors(m41, v, out=o),
+            "inverse": lambda o: B.quat_inverse(q, out=o),
+            "normalize": lambda o: B.quat_normalize(p3, out=o),
             "slerp": lambda o: B.quat_slerp(q, p, t, out=o),
             "rotvec->quat": lambda o: B.rotvec_to_quat(rv, out=o),
             "quat->rotvec": lambda o: B.quat_to_rotvec(q, out=o),
@@ -360,6 +409,8 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
     )
 
     for name, arm, check, peers, stream, out in ops:
+        if ONLY and not any(o in name for o in ONLY):
+            continue
         # Above N = 10^6, a peer whose rate at a smaller N says one call would take over
         # PEER_BUDGET seconds is skipped (and named): some take ~20 µs per element.
         skipped = {
@@ -373,10 +424,10 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
             check(pf())
         ta = best(arm, n)
         fl = sfl = ""
-        if out is None:
-            tout = float("nan")
-        elif stream:
-            calls = [lambda: arm_out(name, arm, out)] + floor_calls(stream)
+        if stream:
+            # (a row without out=, a class's method, is put beside its floor by its fresh call)
+            own = arm if out is None else lambda: arm_out(name, arm, out)
+            calls = [own] + floor_calls(stream)
             if name in two_inputs:
                 calls += streams_floor_calls(two_inputs[name])
             if n >= 10**7:
@@ -388,8 +439,12 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
                 # and floor both ran at DRAM speed), and a floor measured once for the run
                 # drifted with this VM's bandwidth (ratios 0.9 to 2.7 for unchanged kernels).
                 tout, *floors = [best(c, n) for c in calls]
+            if out is None:
+                ta, tout = min(ta, tout), float("nan")
             fl = f"{min(floors[:2]):.2f}"
             sfl = f"{min(floors[2:]):.2f}" if name in two_inputs else ""
+        elif out is None:
+            tout = float("nan")
         else:
             tout = best(lambda: arm_out(name, arm, out), n)
         times = {pn: best(pf, n) for pn, pf in peers.items()}
@@ -418,6 +473,16 @@ def run(n: int, dtype: type, rows: list[list[str]]) -> None:
 
 
 _OUT_CALLS: dict[str, Callable[[np.ndarray], Any]] = {}
+# --only: the ops whose names contain one of these (all when empty)
+ONLY: list[str] = []
+
+
+def _xyzw(r: Any) -> np.ndarray:
+    """A peer's result in armillary's (x, y, z, w) order: numpy-quaternion's arrays are
+    (w, x, y, z) quaternions; plain arrays are returned as they are."""
+    if nq is not None and isinstance(r, np.ndarray) and r.dtype == np.dtype(nq.quaternion):
+        return np.roll(nq.as_float_array(r), -1, -1)
+    return np.asarray(r)
 
 # ns/element of each (dtype, op, peer) at the last N it ran, and the longest a single peer
 # call may be expected to take (seconds) before it is skipped at a larger N.
@@ -470,9 +535,14 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--big", action="store_true", help="also N = 10^7")
     ap.add_argument("--quick", action="store_true", help="only N = 10^3 and 10^5")
+    ap.add_argument("--only", default="", help="comma-separated parts of op names to run")
+    ap.add_argument("--sizes", default="", help="comma-separated N (overrides the defaults)")
     args = ap.parse_args()
+    ONLY.extend(x for x in args.only.split(",") if x)
     print(f"load average at start: {os.getloadavg()}")
     sizes = [10**3, 10**5] if args.quick else [10**3, 10**6] + ([10**7] if args.big else [])
+    if args.sizes:
+        sizes = [int(float(x)) for x in args.sizes.split(",")]
     print(
         "N | dtype | op | armillary ns/el | armillary out= ns/el | peers ns/el | fastest peer |"
         " speed-up vs fastest | copy floor ns/el | three-stream floor ns/el"
@@ -481,9 +551,10 @@ def main() -> None:
         for dtype in (np.float64, np.float32):
             rows: list[list[str]] = []
             run(n, dtype, rows)
-    print("\nscalar call latency (ns/call): op | armillary | PyGLM | PyGLM/armillary")
-    for r in scalar_table():
-        print(" | ".join(r))
+    if not ONLY:
+        print("\nscalar call latency (ns/call): op | armillary | PyGLM | PyGLM/armillary")
+        for r in scalar_table():
+            print(" | ".join(r))
     print(f"load average at end: {os.getloadavg()}")
 
 

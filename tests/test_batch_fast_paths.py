@@ -247,3 +247,60 @@ def test_streamed_outputs_equal_the_same_rows_computed_in_small_pieces():
     _same_bits(B.quat_multiply(a, b), _in_pieces(B.quat_multiply, 100_000, a, b))
     q32 = np.tile(q.astype(np.float32)[:250_000], (4, 1))  # quat->matrix f32: 36 MB out
     _same_bits(B.quat_to_matrix(q32), _in_pieces(B.quat_to_matrix, 100_000, q32))
+
+
+# Row counts around the 64-row blocks, the tails, and rayon's split at 2^15 rows.
+ONE_ROTATION_COUNTS = [0, 1, 2, 7, 63, 64, 65, 127, 128, 129, 2**15 - 1, 2**15, 2**15 + 1]
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_one_rotation_for_many_vectors_equals_the_rotation_repeated(dtype):
+    # One quaternion for many vectors is turned into its matrix once and the vectors stream
+    # through the one-matrix loop; the bits are those of the rotation given per row, of
+    # transform_vectors with that rotation's 4x4, and of Rotation.apply.
+    from armillary import Quaternion, Rotation, Vector3
+
+    rng = np.random.default_rng(14)
+    q1 = np.array([0.1, -0.7, 0.3, 0.6], dtype)
+    m4 = np.eye(4, dtype=dtype)
+    m4[:3, :3] = B.quat_to_matrix(q1 / np.linalg.norm(q1))
+    u1 = (q1 / np.linalg.norm(q1)).astype(dtype)
+    for n in ONE_ROTATION_COUNTS:
+        v = rng.normal(size=(n, 3)).astype(dtype)
+        if n > 65:
+            v[[0, 64, n - 1]] = np.nan  # NaN rows at a block's start and at the end
+        each = B.quat_rotate(np.repeat(q1[None], n, 0), v)
+        for q in (q1, q1[None]):  # shape (4,) and (1, 4)
+            _same_bits(B.quat_rotate(q, v), each)
+        _same_bits(
+            B.transform_vectors(m4, v), B.transform_vectors(np.repeat(m4[None], n, 0), v)
+        )
+        if n and dtype == np.float64:
+            _same_bits(Rotation.from_quat(u1).apply(v), B.quat_rotate(u1, v))
+    v = rng.normal(size=(129, 3))
+    got = B.quat_rotate(q1.astype(np.float64), v)
+    qs = Quaternion(*q1.astype(np.float64))
+    for i in (0, 63, 64, 128):  # the scalar product, q * v
+        assert tuple(got[i]) == tuple(qs * Vector3(*v[i]))
+    # non-contiguous and byte-swapped vectors, into a non-contiguous out
+    big = rng.normal(size=(260, 3)).astype(dtype)
+    want = B.quat_rotate(q1, np.ascontiguousarray(big[::2]))
+    _same_bits(B.quat_rotate(q1, big[::2]), want)
+    _same_bits(B.quat_rotate(q1, big[::2].astype(big.dtype.newbyteorder(">"))), want)
+    out = np.zeros((130, 6), dtype)[:, ::2]
+    B.quat_rotate(q1, big[::2], out=out)
+    _same_bits(out, want)
+    # a NaN quaternion: every row NaN
+    assert np.isnan(B.quat_rotate(np.array([np.nan, 0, 0, 1], dtype), big)).all()
+
+
+def test_one_rotation_streamed_output_equals_small_pieces():
+    # 1.5e6 rows of f64: a 36 MB output, written with non-temporal stores (batch/stream.rs)
+    n = 1_500_000
+    rng = np.random.default_rng(15)
+    v = rng.normal(size=(n, 3))
+    v[[3, 64 * 700 + 5, n - 1]] = np.nan
+    q1 = np.array([0.1, -0.7, 0.3, 0.6])
+    big = B.quat_rotate(q1, v)
+    _same_bits(big, _in_pieces(lambda x: B.quat_rotate(q1, x), 100_000, v))
+    assert np.isnan(big[n - 1]).all() and not np.isnan(big[n - 2]).any()

@@ -139,7 +139,26 @@ pub fn quat_normalize<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 }
 
 /// Vectors `v` rotated by (unit) quaternions `q`, by [`Quat::rotate`].
+///
+/// One quaternion for many vectors (`q` one row) is turned into its matrix once
+/// ([`Quat::to_mat3`]) and the vectors stream through the one-matrix loop of the point
+/// transforms ([`super::transform::apply_one`]): `Quat::rotate` is `q.to_mat3().mul_vec(v)`,
+/// so the bits are those of the per-row path and of the scalar `q * v`.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::rotation::quat_rotate;
+/// let h = 0.5_f64.sqrt();
+/// let q = [0.0, 0.0, h, h]; // 90° about z
+/// let mut out = [0.0; 6];
+/// quat_rotate(&q, &[1.0, 0.0, 0.0, 0.0, 1.0, 0.0], &mut out).unwrap();
+/// assert!((out[1] - 1.0).abs() < 1e-15 && (out[3] + 1.0).abs() < 1e-15);
+/// ```
 pub fn quat_rotate<T: Real>(q: &[T], v: &[T], out: &mut [T]) -> BatchResult {
+    if q.len() == 4 && v.len() != 3 {
+        let m = q4(row(q, 0)).to_mat3();
+        return super::transform::apply_one(m, v, "v", out, |m: &Mat3<T>, v| m.mul_vec(v));
+    }
     map2((q, "q"), (v, "v"), out, move |a: [T; 4], b: [T; 3]| {
         Ok(q4(a).rotate(v3(b)).to_array())
     })
@@ -631,6 +650,44 @@ mod tests {
             let d = q4(row::<f64, 4>(&q, i)).dot(q4(row::<f64, 4>(&back, i)));
             assert!((d.abs() - 1.0).abs() < 1e-15);
         }
+    }
+
+    #[test]
+    fn one_rotation_equals_the_rotation_repeated_bit_for_bit() {
+        // The one-quaternion path (its matrix once, the one-matrix loop) against the per-row
+        // path: at the 64-row block boundaries, the tails and no rows at all.
+        let q = [0.1, -0.7, 0.3, 0.6_f64];
+        for n in [0, 1, 2, 7, 63, 64, 65, 127, 128, 129, 200] {
+            let v: Vec<f64> = (0..3 * n).map(|i| (i as f64 * 0.37).sin() * 3.0).collect();
+            let reps: Vec<f64> = (0..n).flat_map(|_| q).collect();
+            let (mut one, mut each) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+            quat_rotate(&q, &v, &mut one).unwrap();
+            quat_rotate(&reps, &v, &mut each).unwrap();
+            assert_eq!(one, each, "n = {n}");
+            for i in 0..n {
+                let s = q4(q).rotate(v3(row::<f64, 3>(&v, i))).to_array();
+                assert_eq!(&one[3 * i..3 * i + 3], &s);
+            }
+        }
+        // f32, a NaN vector row, a NaN quaternion (every row NaN), a wrong length
+        let v: Vec<f32> = (0..3 * 70).map(|i| i as f32 * 0.25 - 20.0).collect();
+        let mut v = v;
+        v[3 * 64 + 1] = f32::NAN;
+        let q32 = [0.5_f32, 0.5, -0.5, 0.5];
+        let reps: Vec<f32> = (0..70).flat_map(|_| q32).collect();
+        let (mut one, mut each) = (vec![0.0; 210], vec![0.0; 210]);
+        quat_rotate(&q32, &v, &mut one).unwrap();
+        quat_rotate(&reps, &v, &mut each).unwrap();
+        assert!(one
+            .iter()
+            .zip(&each)
+            .all(|(a, b)| a == b || (a.is_nan() && b.is_nan())));
+        assert!(one[192..195].iter().all(|x| x.is_nan()) && one[195].is_finite());
+        quat_rotate(&[f32::NAN, 0.0, 0.0, 1.0], &v, &mut one).unwrap();
+        assert!(one.iter().all(|x| x.is_nan()));
+        let e = quat_rotate(&q32, &v[..208], &mut one).unwrap_err();
+        assert_eq!(e.index, None);
+        assert!(e.to_string().contains('v'));
     }
 
     #[test]

@@ -52,16 +52,38 @@ pub fn trs_matrix<T: Real>(t: &[T], q: &[T], s: &[T], out: &mut [T]) -> BatchRes
     )
 }
 
-/// Shared loop of the point and vector transforms: one matrix (parsed once) or one per row.
+/// One matrix (or any value computed once, `one`) applied to every row of 3 of `p`:
+/// `out[i] = f(&one, p[i])`. The loop of every "one transform, many vectors" kernel (the
+/// point and vector transforms with one 4x4, [`super::rotation::quat_rotate`] with one
+/// quaternion): `one` is captured by value (`move`), so that its numbers stay in registers
+/// and the row loop vectorises across rows (see `ARCHITECTURE.md`, "Batch loops vectorise
+/// by construction"); outputs of `STREAM_BYTES` or more are written with non-temporal stores
+/// by the row loop (`batch/map.rs`).
+#[inline(always)]
+pub(crate) fn apply_one<T: Real, M, F>(
+    one: M,
+    p: &[T],
+    arg: &'static str,
+    out: &mut [T],
+    f: F,
+) -> BatchResult
+where
+    M: Copy + Sync,
+    F: Fn(&M, Vec3<T>) -> Vec3<T> + Sync,
+{
+    map1(p, arg, out, move |p: [T; 3]| {
+        Ok(f(&one, Vec3::from_array(p)).to_array())
+    })
+}
+
+/// Shared loop of the point and vector transforms: one matrix (parsed once, [`apply_one`])
+/// or one per row.
 fn transform3<T: Real, F>(m: &[T], p: &[T], arg: &'static str, out: &mut [T], f: F) -> BatchResult
 where
     F: Fn(&Mat4<T>, Vec3<T>) -> Vec3<T> + Sync,
 {
     if m.len() == 16 {
-        let one = mat4_from_row(row(m, 0));
-        map1(p, arg, out, move |p: [T; 3]| {
-            Ok(f(&one, Vec3::from_array(p)).to_array())
-        })
+        apply_one(mat4_from_row(row(m, 0)), p, arg, out, f)
     } else {
         map2((m, "m"), (p, arg), out, move |m: [T; 16], p: [T; 3]| {
             Ok(f(&mat4_from_row(m), Vec3::from_array(p)).to_array())
