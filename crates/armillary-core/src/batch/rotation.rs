@@ -51,10 +51,32 @@ pub fn euler_to_quat<T: Real>(
     degrees: bool,
     out: &mut [T],
 ) -> BatchResult {
-    map_rows(
-        Arg::<T, 3>(angles, "angles"),
-        out,
-        EulerToQuat { seq, degrees },
+    // One loop per pair of first axes and kind (12, the sequences up to intrinsic or
+    // extrinsic): the plan's axes are then constants and each row's components are put in
+    // place without a per-row choice (a runtime axis made the loop 40% longer).
+    let plan = euler::EulerQuatPlan::new(seq);
+    let args = Arg::<T, 3>(angles, "angles");
+    macro_rules! by_axes {
+        ($(($i:literal, $j:literal, $p:literal)),+) => {
+            match (plan.i, plan.j, plan.proper) {
+                $(($i, $j, $p) => map_rows(args, out, EulerToQuat::<$i, $j, $p> { seq, degrees }),)+
+                _ => unreachable!("EulerSequence::parse accepts only valid sequences"),
+            }
+        };
+    }
+    by_axes!(
+        (0, 1, false),
+        (0, 2, false),
+        (1, 0, false),
+        (1, 2, false),
+        (2, 0, false),
+        (2, 1, false),
+        (0, 1, true),
+        (0, 2, true),
+        (1, 0, true),
+        (1, 2, true),
+        (2, 0, true),
+        (2, 1, true)
     )
 }
 
@@ -387,16 +409,20 @@ impl<T: Real> RowKernel<[T; 9], T, 4> for MatrixToQuat<T> {
     }
 }
 
-/// The row function of [`euler_to_quat`].
-struct EulerToQuat {
+/// The row function of [`euler_to_quat`] for the sequences whose first two axes (of the
+/// product, [`euler::EulerQuatPlan`]) are `I`, `J`, proper Euler when `P`.
+struct EulerToQuat<const I: usize, const J: usize, const P: bool> {
     seq: EulerSequence,
     degrees: bool,
 }
 
-impl<T: Real> RowKernel<[T; 3], T, 4> for EulerToQuat {
+impl<T: Real, const I: usize, const J: usize, const P: bool> RowKernel<[T; 3], T, 4>
+    for EulerToQuat<I, J, P>
+{
     #[inline(always)]
     fn fast(&self, a: [T; 3]) -> ([T; 4], bool) {
-        let (q, valid) = euler::euler_to_quat_reduced(radians(a, self.degrees), self.seq);
+        let plan = euler::EulerQuatPlan::of_axes(I, J, P, self.seq.intrinsic);
+        let (q, valid) = euler::euler_to_quat_planned(radians(a, self.degrees), plan);
         (q.to_array(), valid)
     }
     #[inline(always)]

@@ -201,21 +201,113 @@ pub fn euler_to_quat<T: Real>(angles: [T; 3], seq: EulerSequence) -> Result<Quat
 /// ```
 #[inline(always)]
 pub fn euler_to_quat_reduced<T: Real>(angles: [T; 3], seq: EulerSequence) -> (Quat<T>, bool) {
+    euler_to_quat_planned(angles, EulerQuatPlan::new(seq))
+}
+
+/// [`euler_to_quat_reduced`] by a plan (for the batch kernel, which builds it from
+/// constants).
+#[inline(always)]
+pub(crate) fn euler_to_quat_planned<T: Real>(
+    angles: [T; 3],
+    plan: EulerQuatPlan,
+) -> (Quat<T>, bool) {
     let limit = crate::trig::reduced_limit::<T>() + crate::trig::reduced_limit::<T>();
     let valid = angles.iter().fold(true, |ok, a| ok & (a.abs() <= limit));
-    (euler_quat_with::<T, true>(angles, seq), valid)
+    (plan.quat::<T, true>(angles), valid)
 }
 
 #[inline(always)]
 fn euler_quat_with<T: Real, const REDUCED: bool>(angles: [T; 3], seq: EulerSequence) -> Quat<T> {
-    // (not `array::from_fn`: its closure, holding the sine, is not always inlined)
-    let q1 = axis_quat_with::<T, REDUCED>(seq.axes[0], angles[0]);
-    let q2 = axis_quat_with::<T, REDUCED>(seq.axes[1], angles[1]);
-    let q3 = axis_quat_with::<T, REDUCED>(seq.axes[2], angles[2]);
-    if seq.intrinsic {
-        q1 * q2 * q3
-    } else {
-        q3 * q2 * q1
+    EulerQuatPlan::new(seq).quat::<T, REDUCED>(angles)
+}
+
+/// How [`euler_to_quat`] multiplies the three axis quaternions of a sequence, as numbers a
+/// loop can hold constant: the product `A ⊗ B ⊗ C` (intrinsic: angles 0, 1, 2; extrinsic:
+/// 2, 1, 0), `A` about axis `i`, `B` about `j ≠ i`, `C` about `k` (Tait–Bryan, the third
+/// axis) or `i` (proper Euler). A batch kernel builds it from constants
+/// ([`EulerQuatPlan::of_axes`]) so that each sequence's loop is compiled on its own, with
+/// no per-row choice of components.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct EulerQuatPlan {
+    /// `A`'s angle is `angles[0]` (intrinsic) or `angles[2]` (extrinsic).
+    pub intrinsic: bool,
+    /// Axes of `A` and `B`, and the third axis.
+    pub i: usize,
+    pub j: usize,
+    pub k: usize,
+    /// `C` is about `i` (proper Euler) rather than `k` (Tait–Bryan).
+    pub proper: bool,
+}
+
+impl EulerQuatPlan {
+    /// The plan of `seq`.
+    #[inline(always)]
+    pub(crate) fn new(seq: EulerSequence) -> Self {
+        let (a, c) = if seq.intrinsic {
+            (seq.axes[0], seq.axes[2])
+        } else {
+            (seq.axes[2], seq.axes[0])
+        };
+        Self::of_axes(a, seq.axes[1], a == c, seq.intrinsic)
+    }
+
+    /// The plan of `A` about `i`, `B` about `j` (`i ≠ j`, both below 3), proper or not.
+    #[inline(always)]
+    pub(crate) const fn of_axes(i: usize, j: usize, proper: bool, intrinsic: bool) -> Self {
+        Self {
+            intrinsic,
+            i,
+            j,
+            k: 3 - i - j,
+            proper,
+        }
+    }
+
+    /// `A ⊗ B ⊗ C`, the two Hamilton products written out for axis quaternions
+    /// `(s e_axis, c)`. With `σ = ε_ijk` (+1 when `(i, j, k)` is a cyclic order of x, y, z):
+    /// `P = A ⊗ B` has `P_i = s_A c_B`, `P_j = c_A s_B`, `P_k = σ s_A s_B`, `P_w = c_A c_B`;
+    /// then `P ⊗ C`, Tait–Bryan (`C` about `k`):
+    /// `(P_i c_C + σ P_j s_C, P_j c_C − σ P_i s_C, P_w s_C + P_k c_C, P_w c_C − P_k s_C)`,
+    /// proper Euler (`C` about `i`):
+    /// `(P_w s_C + P_i c_C, P_j c_C + σ P_k s_C, P_k c_C − σ P_j s_C, P_w c_C − P_i s_C)`
+    /// (on components i, j, k, w). Each component is the sum of the (at most two) non-zero
+    /// terms of the full product `Quat * Quat`, so the values are the full product's, bit for
+    /// bit, but for the sign of a zero; the zero terms are not computed.
+    #[inline(always)]
+    pub(crate) fn quat<T: Real, const REDUCED: bool>(self, angles: [T; 3]) -> Quat<T> {
+        let half = T::lit(0.5);
+        let (first, last) = if self.intrinsic {
+            (angles[0], angles[2])
+        } else {
+            (angles[2], angles[0])
+        };
+        let (sa, ca) = crate::trig::sin_cos_by::<T, REDUCED>(first * half);
+        let (sb, cb) = crate::trig::sin_cos_by::<T, REDUCED>(angles[1] * half);
+        let (sc, cc) = crate::trig::sin_cos_by::<T, REDUCED>(last * half);
+        let cyclic = self.j == (self.i + 1) % 3;
+        // σ x, exactly (a negation)
+        let sg = |x: T| if cyclic { x } else { -x };
+        let (pi, pj, pk, pw) = (sa * cb, ca * sb, sg(sa * sb), ca * cb);
+        let (ri, rj, rk, rw) = if self.proper {
+            (
+                pw * sc + pi * cc,
+                pj * cc + sg(pk * sc),
+                pk * cc - sg(pj * sc),
+                pw * cc - pi * sc,
+            )
+        } else {
+            (
+                pi * cc + sg(pj * sc),
+                pj * cc - sg(pi * sc),
+                pw * sc + pk * cc,
+                pw * cc - pk * sc,
+            )
+        };
+        let mut v = [T::zero(); 3];
+        v[self.i] = ri;
+        v[self.j] = rj;
+        v[self.k] = rk;
+        Quat::new(v[0], v[1], v[2], rw)
     }
 }
 
@@ -508,6 +600,41 @@ pub fn gimbal_lock<T: Real>(q: Quat<T>, seq: EulerSequence, tol: T) -> Result<Gi
 mod tests {
     use super::*;
     use crate::{deg_to_rad, Vec3};
+
+    #[test]
+    fn planned_product_equals_the_full_product_of_axis_quaternions() {
+        // The written-out product (EulerQuatPlan::quat) is the full Hamilton product of the
+        // three axis quaternions with its zero terms left out: the same values (== takes
+        // −0 for 0) for every convention, angles of both signs, zeros and beyond π.
+        let vals = [0.0, -0.0, 0.3, -1.2, 2.0, 3.1, -4.0, 7.5, 1e3];
+        for seq in EulerSequence::all() {
+            for (n, &a) in vals.iter().enumerate() {
+                for &b in &vals[n % 3..] {
+                    let angles = [a, b, vals[(n * 5 + 2) % vals.len()]];
+                    let q: [Quat<f64>; 3] =
+                        core::array::from_fn(|i| axis_quat(seq.axes[i], angles[i]));
+                    let full = if seq.intrinsic {
+                        q[0] * q[1] * q[2]
+                    } else {
+                        q[2] * q[1] * q[0]
+                    };
+                    let got = euler_to_quat(angles, seq).unwrap();
+                    assert_eq!(got, full, "{seq} {angles:?}");
+                    let (r, valid) = euler_to_quat_reduced(angles, seq);
+                    assert!(valid && r == full);
+                    let a32 = angles.map(|x| x as f32);
+                    let q32: [Quat<f32>; 3] =
+                        core::array::from_fn(|i| axis_quat(seq.axes[i], a32[i]));
+                    let full32 = if seq.intrinsic {
+                        q32[0] * q32[1] * q32[2]
+                    } else {
+                        q32[2] * q32[1] * q32[0]
+                    };
+                    assert_eq!(euler_to_quat(a32, seq).unwrap(), full32);
+                }
+            }
+        }
+    }
 
     fn angle_between(a: Quat<f64>, b: Quat<f64>) -> f64 {
         let a = a.try_normalize().unwrap();
