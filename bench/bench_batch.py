@@ -484,6 +484,7 @@ def _xyzw(r: Any) -> np.ndarray:
         return np.roll(nq.as_float_array(r), -1, -1)
     return np.asarray(r)
 
+
 # ns/element of each (dtype, op, peer) at the last N it ran, and the longest a single peer
 # call may be expected to take (seconds) before it is skipped at a larger N.
 _RATES: dict[tuple[str, str, str], float] = {}

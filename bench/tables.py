@@ -2,6 +2,7 @@
 """Markdown tables for docs/performance.md from one or more logs of bench_batch.py.
 
     python bench/tables.py run1.log run2.log run3.log > tables.md
+    python bench/tables.py --before old1.log old2.log --after new1.log new2.log > compare.md
 
 Each number is the best (lowest ns/element) over the logs given, for armillary and for every
 peer separately; speed-ups are computed from those bests. Ratios to a floor, and the scalar
@@ -129,7 +130,55 @@ def table(
     return lines
 
 
+def compare(before: list[str], after: list[str]) -> list[str]:
+    """One table of the rows both sets of logs have: armillary before and after (fresh
+    output; ``out=``), the fastest peer (best over all the logs), the speed-up over it and the
+    ratio of the after ``out=`` (or fresh, for a row without ``out=``) to the copy floor
+    (range over the after logs)."""
+    old, _, _ = parse(before)
+    new, _, _ = parse(after)
+    ratios = RATIOS  # of the after logs (parsed last)
+    both, _, _ = parse(before + after)
+    lines = [
+        "| N | dtype | op | before | after | fastest peer | speed-up (fresh; out=) | copy floor | after / floor |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    own = ("armillary", "armillary out=", "floor", "streams floor")
+    for key, row in new.items():
+        if key not in old:
+            continue
+        n, dtype, op = key
+        b, a = old[key], row
+
+        def pair(r: dict[str, float]) -> str:
+            out = r.get("armillary out=")
+            return fmt(r["armillary"]) + (f"; {fmt(out)}" if out else "")
+
+        peers = {k: v for k, v in both[key].items() if k not in own}
+        if peers:
+            fast = min(peers, key=peers.__getitem__)
+            ao = a.get("armillary out=", a["armillary"])
+            speed = f"{peers[fast] / a['armillary']:.1f}x; {peers[fast] / ao:.1f}x"
+            peer = f"{fast} {fmt(peers[fast])}"
+        else:
+            peer, speed = "–", "–"
+        fl = a.get("floor")
+        rr = ratios.get(key, {}).get("floor", [])
+        if fl and not rr:  # a row without out=: its fresh time against the floor
+            rr = [a["armillary"] / fl]
+        cells = [n, dtype, op, pair(b), pair(a), peer, speed]
+        cells += [fmt(fl) if fl else "", span(rr) if rr else ""]
+        lines.append("| " + " | ".join(cells) + " |")
+    return lines
+
+
 def main() -> None:
+    if "--before" in sys.argv and "--after" in sys.argv:
+        i, j = sys.argv.index("--before"), sys.argv.index("--after")
+        before = sys.argv[i + 1 : j] if i < j else sys.argv[i + 1 :]
+        after = sys.argv[j + 1 : i] if j < i else sys.argv[j + 1 :]
+        print("\n".join(compare(before, after)))
+        return
     best, skipped, scalar = parse(sys.argv[1:])
     sizes = sorted({k[0] for k in best}, key=float)
     for n in sizes:

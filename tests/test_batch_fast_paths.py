@@ -272,9 +272,7 @@ def test_one_rotation_for_many_vectors_equals_the_rotation_repeated(dtype):
         each = B.quat_rotate(np.repeat(q1[None], n, 0), v)
         for q in (q1, q1[None]):  # shape (4,) and (1, 4)
             _same_bits(B.quat_rotate(q, v), each)
-        _same_bits(
-            B.transform_vectors(m4, v), B.transform_vectors(np.repeat(m4[None], n, 0), v)
-        )
+        _same_bits(B.transform_vectors(m4, v), B.transform_vectors(np.repeat(m4[None], n, 0), v))
         if n and dtype == np.float64:
             _same_bits(Rotation.from_quat(u1).apply(v), B.quat_rotate(u1, v))
     v = rng.normal(size=(129, 3))

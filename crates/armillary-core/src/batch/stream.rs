@@ -4,7 +4,7 @@
 //! A plain store first reads the cache line it writes (read for ownership), so a kernel that
 //! writes `w` bytes per row moves `2w` through memory where a copy moves `w`. For outputs
 //! too large to stay in cache, the row loop (`batch/map.rs`) writes each full block through
-//! [`stream_copy`] instead (AVX-512 and AVX2 builds). Only the kind of store changes,
+//! [`stream_copy`] instead (AVX-512 builds only, so far). Only the kind of store changes,
 //! never a value.
 
 use super::simd::Isa;
@@ -22,10 +22,16 @@ use crate::Real;
 /// were mixed. (This machine's bandwidth varies by up to 2× from hour to hour.)
 pub(crate) const STREAM_BYTES: usize = 32 << 20;
 
-/// Whether [`stream_copy`] streams with this instruction set: AVX-512 (64-byte stores) and
-/// AVX2 (two 32-byte stores per line; the machines without AVX-512, e.g. AMD Zen 3).
+/// Whether [`stream_copy`] streams with this instruction set: AVX-512 only. An AVX2 build
+/// (two 32-byte non-temporal stores per line) was measured on a CPU without AVX-512 (AMD
+/// EPYC, Zen 3), 10⁷ rows f64, before → streamed: `out=` conjugate 1.99 → 2.34 ns per row,
+/// inverse 1.83 → 2.88, transform_points 2.81 → 1.56; a new result (fresh, not yet touched
+/// pages) conjugate 2.60 → 5.42, inverse 2.93 → 5.85 (likely because the operating system
+/// clears a fresh page through the cache on its first write, and the streaming store then
+/// has to push those lines out again). Most calls write a fresh result, so AVX2 builds use
+/// plain stores.
 pub(crate) const fn can_stream<S: Isa>() -> bool {
-    S::AVX512 || S::AVX
+    S::AVX512
 }
 
 /// Copies `src` to `dst` (same length), the whole 64-byte lines of `dst` by non-temporal
@@ -36,13 +42,6 @@ pub(crate) fn stream_copy<S: Isa, T: Real>(src: &[T], dst: &mut [T]) {
     if S::AVX512 {
         // SAFETY: AVX-512 code path (see `store_rows`); lengths checked inside.
         unsafe { x86::stream_copy(src, dst) };
-        return;
-    }
-    #[cfg(target_arch = "x86_64")]
-    if S::AVX {
-        // SAFETY: AVX code path (compiled inside `simd`'s AVX2 wrapper, run only on CPUs that
-        // have it); lengths checked inside.
-        unsafe { x86::stream_copy_avx(src, dst) };
         return;
     }
     dst.copy_from_slice(src);
@@ -81,34 +80,6 @@ mod x86 {
             unsafe {
                 let v = _mm512_loadu_si512(src.as_ptr().add(i).cast());
                 _mm512_stream_si512(dst.as_mut_ptr().add(i).cast(), v);
-            }
-            i += per;
-        }
-        dst[i..].copy_from_slice(&src[i..]);
-    }
-
-    /// [`stream_copy`] with 32-byte non-temporal stores, two per 64-byte line.
-    ///
-    /// # Safety
-    /// AVX must be available.
-    #[inline]
-    #[target_feature(enable = "avx")]
-    pub(super) unsafe fn stream_copy_avx<T: Copy>(src: &[T], dst: &mut [T]) {
-        assert_eq!(src.len(), dst.len());
-        let size = core::mem::size_of::<T>();
-        let n = src.len();
-        let head = (((64 - dst.as_ptr() as usize % 64) % 64) / size).min(n);
-        dst[..head].copy_from_slice(&src[..head]);
-        let (per, half) = (64 / size, 32 / size);
-        let mut i = head;
-        while i + per <= n {
-            // SAFETY: i + per ≤ n; dst + i is 64-byte aligned, so both halves are 32-byte
-            // aligned.
-            unsafe {
-                let a = _mm256_loadu_si256(src.as_ptr().add(i).cast());
-                let b = _mm256_loadu_si256(src.as_ptr().add(i + half).cast());
-                _mm256_stream_si256(dst.as_mut_ptr().add(i).cast(), a);
-                _mm256_stream_si256(dst.as_mut_ptr().add(i + half).cast(), b);
             }
             i += per;
         }
