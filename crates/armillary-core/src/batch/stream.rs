@@ -24,12 +24,11 @@ pub(crate) const STREAM_BYTES: usize = 32 << 20;
 
 /// Whether [`stream_copy`] streams with this instruction set: AVX-512 only. An AVX2 build
 /// (two 32-byte non-temporal stores per line) was measured on a CPU without AVX-512 (AMD
-/// EPYC, Zen 3), 10⁷ rows f64, before → streamed: `out=` conjugate 1.99 → 2.34 ns per row,
-/// inverse 1.83 → 2.88, transform_points 2.81 → 1.56; a new result (fresh, not yet touched
-/// pages) conjugate 2.60 → 5.42, inverse 2.93 → 5.85 (likely because the operating system
-/// clears a fresh page through the cache on its first write, and the streaming store then
-/// has to push those lines out again). Most calls write a fresh result, so AVX2 builds use
-/// plain stores.
+/// EPYC, Zen 3), 10⁷ rows f64, plain → streamed, best of 5 calls in three alternating rounds
+/// (load average 4.6): `out=` conjugate 2.51–2.78 → 2.25–2.33 ns per row, inverse
+/// 2.87–3.03 → 2.81–3.11; a new result (fresh pages) conjugate 4.76–5.40 → 5.07–5.70,
+/// inverse 5.69–6.26 → 5.47–7.20. No clear gain, and most calls write a fresh result, so
+/// AVX2 builds keep plain stores.
 pub(crate) const fn can_stream<S: Isa>() -> bool {
     S::AVX512
 }
