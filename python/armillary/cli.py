@@ -8,9 +8,10 @@ docs/conventions.md.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
 from armillary import cli_convert as cv
@@ -124,9 +125,7 @@ def _run_bvh_many(files: list[str], args: argparse.Namespace) -> int:
         raise cv.ConvertError("two inputs have the same file name: their outputs would collide")
     out_dir.mkdir(parents=True, exist_ok=True)
     if args.scheduler is not None:
-        from distributed import Client
-
-        with Client(args.scheduler) as client:
+        with _dask_client(args) as client:
             results = client.gather(client.map(_bvh_to_glb, files, targets, pure=False))
     else:
         if args.workers is not None and args.workers < 1:
@@ -174,32 +173,7 @@ def _run_convert_file(
             args.file, args.output, options, as_json=as_json, progress=progress, digits=args.digits
         )
         return 0
-    try:
-        from distributed import Client, LocalCluster
-    except ImportError:
-        raise cv.ConvertError(
-            "--workers and --scheduler need dask.distributed (pip install distributed)"
-        ) from None
-    if args.scheduler is not None:
-        with Client(args.scheduler) as client:
-            cli_stream.convert_file(
-                args.file,
-                args.output,
-                options,
-                as_json=as_json,
-                progress=progress,
-                client=client,
-                digits=args.digits,
-            )
-        return 0
-    if args.workers < 1:
-        raise cv.ConvertError(f"--workers must be at least 1, got {args.workers}")
-    with (
-        LocalCluster(
-            n_workers=args.workers, threads_per_worker=1, dashboard_address=None
-        ) as cluster,
-        Client(cluster) as client,
-    ):
+    with _dask_client(args) as client:
         cli_stream.convert_file(
             args.file,
             args.output,
@@ -210,6 +184,31 @@ def _run_convert_file(
             digits=args.digits,
         )
     return 0
+
+
+@contextlib.contextmanager
+def _dask_client(args: argparse.Namespace) -> Iterator[Any]:
+    """A ``dask.distributed`` client: of the cluster at ``--scheduler``, or of a
+    ``LocalCluster`` of ``--workers`` single-threaded processes started (and closed) here."""
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        raise cv.ConvertError(
+            "--workers and --scheduler need dask.distributed (pip install distributed)"
+        ) from None
+    if args.scheduler is not None:
+        with Client(args.scheduler) as client:
+            yield client
+        return
+    if args.workers < 1:
+        raise cv.ConvertError(f"--workers must be at least 1, got {args.workers}")
+    with (
+        LocalCluster(
+            n_workers=args.workers, threads_per_worker=1, dashboard_address=None
+        ) as cluster,
+        Client(cluster) as client,
+    ):
+        yield client
 
 
 def _run_convert(args: argparse.Namespace) -> int:

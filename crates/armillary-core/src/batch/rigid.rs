@@ -6,26 +6,10 @@
 //! Each row is computed by the core function named in the doc comment. See [`crate::batch`]
 //! for the broadcasting and error rules.
 
+use super::transform::{mat4_from_row, mat4_to_row};
 use super::{map1, map2, BatchResult};
 use crate::rotation::{dual_quat, se3};
 use crate::{Mat4, Real};
-
-/// A row-major 4x4 row as a `Mat4`.
-#[inline(always)]
-fn mat4_from_row<T: Real>(a: [T; 16]) -> Mat4<T> {
-    let r = |i: usize| [a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]];
-    Mat4::from_rows([r(0), r(1), r(2), r(3)])
-}
-
-/// A `Mat4` as a row-major row of 16.
-#[inline(always)]
-fn mat4_to_row<T: Real>(m: &Mat4<T>) -> [T; 16] {
-    let mut o = [T::zero(); 16];
-    for (r, row) in m.to_rows().iter().enumerate() {
-        o[4 * r..4 * r + 4].copy_from_slice(row);
-    }
-    o
-}
 
 /// `exp(ω, v)` as 4x4 matrices, by [`se3::exp_coords_to_matrix`].
 ///

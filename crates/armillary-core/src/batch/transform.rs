@@ -8,16 +8,16 @@
 use super::{map1, map2, map3, row, BatchResult};
 use crate::{unity, Error, Mat4, Quat, Real, Vec3};
 
-/// A row-major 4x4 row as a `Mat4`.
+/// A row-major 4x4 row as a `Mat4` (also for [`super::rigid`]).
 #[inline(always)]
-fn mat4_from_row<T: Real>(a: [T; 16]) -> Mat4<T> {
+pub(super) fn mat4_from_row<T: Real>(a: [T; 16]) -> Mat4<T> {
     let r = |i: usize| [a[4 * i], a[4 * i + 1], a[4 * i + 2], a[4 * i + 3]];
     Mat4::from_rows([r(0), r(1), r(2), r(3)])
 }
 
-/// A `Mat4` as a row-major row of 16.
+/// A `Mat4` as a row-major row of 16 (also for [`super::rigid`]).
 #[inline(always)]
-fn mat4_to_row<T: Real>(m: &Mat4<T>) -> [T; 16] {
+pub(super) fn mat4_to_row<T: Real>(m: &Mat4<T>) -> [T; 16] {
     let mut o = [T::zero(); 16];
     for (r, row) in m.to_rows().iter().enumerate() {
         o[4 * r..4 * r + 4].copy_from_slice(row);
