@@ -150,7 +150,7 @@ def dask_workers(rows: int, max_workers: int = 4, chart: Path | None = None) -> 
         ax.plot(counts, ideal, "--", color="grey", label=f"linear up to {os.cpu_count()} cores")
         ax.axhline(rows / default / 1e6, color="C1", ls=":", label="1 worker, kernels on all cores")
         ax.set(xlabel="worker processes (one thread each)", ylabel="M rows/s", xticks=counts)
-        ax.set_title(f"batch.quat_to_euler on dask, {rows:.0e} rows, {os.cpu_count()} cores")
+        ax.set_title(f"batch.quat_to_euler on dask, {rows:.3g} rows, {os.cpu_count()} cores")
         ax.set_ylim(bottom=0)
         ax.legend(fontsize=8)
         fig.savefig(chart, dpi=200)
