@@ -124,6 +124,9 @@ def test_view_plays_the_file_and_the_clip_selector_works(browser, tmp_path, kind
         ctx, page, view = _open(browser, app)
         try:
             assert view.playing and view.clip == 0
+            if kind == "skinned":  # RiggedSimple's first clip holds its joint still
+                view.select("animation1")
+                assert view.clip == 1
             t0 = view.t
             poll(lambda: view.t != t0, 10)  # the clock runs
             assert poll(lambda: _moving(page, kind) > 200, 60)  # the model moves on screen
@@ -145,3 +148,15 @@ def test_view_plays_the_file_and_the_clip_selector_works(browser, tmp_path, kind
             ctx.close()
     finally:
         app.stop()
+
+
+def test_riggedsimple_second_clip_bends_the_skin_and_the_first_holds_it():
+    """What the browser test relies on: the skinned mesh moves in clip 1 (the first clip of
+    RiggedSimple keeps its joint at one pose), so pixels that change are the model's."""
+    from test_interop_gltf_skins import RIGGED, real_file
+
+    g = file_view.load(real_file(RIGGED[1]))
+    (v0,), (v1,) = g.pose_at(1, 0.4)[1], g.pose_at(1, 1.0)[1]
+    assert np.abs(v1 - v0).max() > 0.5
+    (s0,), (s1,) = g.pose_at(0, 0.4)[1], g.pose_at(0, 1.0)[1]
+    assert np.abs(s1 - s0).max() < 1e-6
