@@ -134,7 +134,8 @@ def test_view_plays_the_file_and_the_clip_selector_works(browser, tmp_path, kind
             page.get_by_text("Playing", exact=True).click(no_wait_after=True)
             poll(lambda: not view.playing, 10)
             time.sleep(0.5)
-            assert _moving(page, f"{kind}_paused") < 50
+            # the picture comes to rest (frames already sent may still be drawing)
+            assert poll(lambda: _moving(page, f"{kind}_paused") < 50, 15)
             # scrub: the time slider's value poses the model
             view.g_time.value = 0.5 * view.duration
             poll(lambda: abs(view.t - 0.5 * view.duration) < 1e-2, 10)
