@@ -56,16 +56,21 @@ def test_each_connection_gets_its_own_demo_and_leaving_frees_it():
     try:
         url = app.url.replace("http://", "ws://")
         refs: list[weakref.ref[ClientView]] = []
+        ids: set[int] = set()
 
         def connected() -> bool:
             if len(app.views) < 3:
                 return False
-            refs[:] = [weakref.ref(v) for v in app.views.values()]
+            views = list(app.views.values())
+            refs[:] = [weakref.ref(v) for v in views]
+            # The ids are taken while all three views are alive (the views may be freed
+            # as soon as the tabs leave, and a freed object's id can be reused).
+            ids.update(id(v) for v in views)
             return True
 
         frames = asyncio.run(_tabs(url, 3, connected))
         assert frames == 9  # every tab was sent its frames
-        assert len(refs) == 3 and len({id(r()) for r in refs}) == 3  # three demos
+        assert len(refs) == 3 and len(ids) == 3  # three demos, alive at once
         assert _wait(lambda: not app.views)  # dropped on disconnect
         assert _wait(lambda: gc.collect() is not None and all(r() is None for r in refs))
         assert app.errors == 0
