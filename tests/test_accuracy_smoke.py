@@ -29,3 +29,13 @@ def test_no_worse_than_scipy():
     assert not bad, bad
     # and within a few ulps everywhere (errors are in units of eps)
     assert max(r[3] for r in rows) < 8.0, max(rows, key=lambda r: r[3])
+
+
+def test_same_seed_same_report_and_hand_written_sections_are_kept():
+    mod = _load()
+    assert mod.run(n=3, seed=11) == mod.run(n=3, seed=11)
+    assert mod.run(n=3, seed=11) != mod.run(n=3, seed=12)
+    assert "seeded with 11" in mod.markdown(mod.run(n=3, seed=11), 3, 1.0, 11)
+    text = "# Accuracy\n\n| a | b |\n\n## Angular velocity\n\nkept.\n\n## More\n"
+    assert mod.hand_written(text) == "## Angular velocity\n\nkept.\n\n## More\n"
+    assert mod.hand_written("# Accuracy\n\nno sections\n") == ""

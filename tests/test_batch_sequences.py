@@ -250,6 +250,41 @@ def test_angular_velocity_shapes_signs_and_dtype() -> None:
     assert np.allclose(m32.velocity, m.velocity, atol=1e-4)
 
 
+def test_angular_velocity_nan_propagates_and_a_zero_quaternion_is_named() -> None:
+    t = np.linspace(0, 1, 6)
+    q = np.stack([fixed_axis_motion(t, 1.0, 0.3)[0], fixed_axis_motion(t, 2.0, 0.5)[0]], axis=1)
+    bad = q.copy()
+    bad[2, 1, 0] = np.nan
+    m = B.angular_velocity(t, bad)
+    ref = B.angular_velocity(t, q)
+    assert np.isnan(m.velocity[1:4, 1]).all() and np.isfinite(m.velocity[[0, 4, 5], 1]).all()
+    assert np.isnan(m.acceleration[0, 1]).all()  # the end takes sample 1's acceleration
+    assert np.array_equal(m.velocity[:, 0], ref.velocity[:, 0])  # the other sequence
+    zero = q.copy()
+    zero[3, 1] = 0
+    with pytest.raises(ValueError, match=r"zero length.*flat index 7"):
+        B.angular_velocity(t, zero)
+    # samples that do not move: zero rates, also across many threads' worth of rows
+    still = np.tile(q[:1], (40_000, 1, 1))
+    s = B.angular_velocity(np.arange(40_000.0), still, frame="body")
+    assert not s.velocity.any() and not s.acceleration.any()
+
+
+def test_angular_velocity_of_many_sequences_equals_each_alone() -> None:
+    """Above the batch threshold the samples are split over threads: every sequence's
+    rows are those of the sequence on its own, bit for bit."""
+    g = np.random.default_rng(5)
+    n, m = 20_000, 3
+    t = np.cumsum(g.uniform(0.5, 1.5, n))
+    q = B.rotvec_to_quat(np.cumsum(g.normal(scale=0.01, size=(n, m, 3)), axis=0))
+    for frame in ("world", "body"):
+        all_ = B.angular_velocity(t, q, frame=frame)
+        for j in range(m):
+            one = B.angular_velocity(t, np.ascontiguousarray(q[:, j]), frame=frame)
+            assert np.array_equal(all_.velocity[:, j], one.velocity)
+            assert np.array_equal(all_.acceleration[:, j], one.acceleration)
+
+
 @pytest.mark.parametrize(
     ("call", "message"),
     [

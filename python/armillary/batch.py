@@ -1393,6 +1393,14 @@ def angular_velocity(
     AngularMotion
         ``velocity`` and ``acceleration``, shape ``q.shape[:-1] + (3,)``.
 
+    Raises
+    ------
+    ValueError
+        For bad ``times`` or shapes, and for a zero quaternion (the message gives its flat
+        index in ``q.reshape(-1, 4)``). A quaternion holding NaN or ±∞ is no error: the
+        rows that use it (``"central"``: its sample and the two beside it, and an end
+        sample's acceleration taken from them) are NaN.
+
     Examples
     --------
     >>> t = np.array([0.0, 0.1, 0.35, 0.4])

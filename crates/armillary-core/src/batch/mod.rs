@@ -33,6 +33,7 @@ pub mod simd;
 mod stream;
 pub mod transform;
 mod transpose;
+mod velocity;
 
 use crate::{Error, Real};
 use core::fmt;

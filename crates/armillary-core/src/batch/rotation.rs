@@ -622,35 +622,22 @@ pub fn quat_unflip<T: Real>(q: &[T], len: usize, out: &mut [T]) -> BatchResult {
 
 /// Angular velocities and accelerations of `m = q.len() / (4 len)` sequences sampled at
 /// the `len` `times` (step-major, as [`quat_unflip`]): rows of 6 `(ω, α)` in `out`, world
-/// frame or (`body`) the body's, by [`crate::rotation::velocity::angular_velocity`].
+/// frame or (`body`) the body's, by [`crate::rotation::velocity`]'s row function, in
+/// parallel over the samples. A quaternion with NaN or ±∞ gives NaN in the rows that use
+/// it; a zero one is an error naming its row.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::rotation::angular_velocity;
+/// let h = 0.05_f64.sin(); // two sequences: still, and 1 rad/s about x
+/// let q = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, h, 0.0, 0.0, 0.05_f64.cos()];
+/// let mut out = [0.0; 24];
+/// angular_velocity(&[0.0, 0.1], &q, false, &mut out).unwrap();
+/// assert_eq!(out[..6], [0.0; 6]);
+/// assert!((out[6] - 1.0).abs() < 1e-14 && (out[18] - 1.0).abs() < 1e-14);
+/// ```
 pub fn angular_velocity<T: Real>(times: &[T], q: &[T], body: bool, out: &mut [T]) -> BatchResult {
-    let len = times.len();
-    if len == 0 || !q.len().is_multiple_of(4 * len) || out.len() != q.len() / 4 * 6 {
-        return Err(super::BatchError {
-            index: None,
-            error: Error::Invalid {
-                arg: "q",
-                detail: format!("{} numbers are not {len} steps of quaternions", q.len()),
-            },
-        });
-    }
-    let m = q.len() / (4 * len);
-    let (mut seq, mut res) = (vec![T::zero(); 4 * len], vec![T::zero(); 6 * len]);
-    for j in 0..m {
-        for i in 0..len {
-            seq[4 * i..4 * i + 4].copy_from_slice(&q[4 * (i * m + j)..4 * (i * m + j) + 4]);
-        }
-        crate::rotation::velocity::angular_velocity(times, &seq, body, &mut res).map_err(
-            |error| super::BatchError {
-                index: Some(j),
-                error,
-            },
-        )?;
-        for i in 0..len {
-            out[6 * (i * m + j)..6 * (i * m + j) + 6].copy_from_slice(&res[6 * i..6 * i + 6]);
-        }
-    }
-    Ok(())
+    super::velocity::angular_velocity(times, q, body, out)
 }
 
 #[cfg(test)]
