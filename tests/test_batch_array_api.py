@@ -104,3 +104,27 @@ def test_accelerator_arrays_and_gradients_are_type_errors_saying_what_to_do():
         B.quat_inverse(_OnDevice())
     with pytest.raises(TypeError, match=r"v requires gradients.*v\.detach\(\)"):
         B.quat_rotate(np.array([0.0, 0.0, 0.0, 1.0]), _NeedsGrad())
+
+
+def test_results_for_jax_are_aligned_so_that_jax_takes_them_without_a_copy():
+    """JAX imports DLPack memory without a copy only when it is 64-byte aligned: results
+    of batch functions are computed into such memory, and other results are moved there."""
+    jnp = pytest.importorskip("jax.numpy")
+    from armillary import _batch_array_api as aa
+    from armillary.scipy_transform import Rotation
+
+    for shape in [(3,), (5, 3, 3), (0, 4)]:
+        a = aa.aligned_empty(shape, np.float32)
+        assert a.shape == shape and a.dtype == np.float32 and a.flags.c_contiguous
+        assert a.size == 0 or a.ctypes.data % 64 == 0
+    q = np.random.default_rng(1).normal(size=(1000, 4))
+    m = B.quat_to_matrix(jnp.asarray(q))
+    assert np.from_dlpack(m).ctypes.data % 64 == 0
+    assert np.array_equal(np.asarray(m), B.quat_to_matrix(q))
+    unaligned = np.empty(1000 * 9 + 1)[1:].reshape(1000, 3, 3)  # 8 bytes off any 64
+    unaligned[...] = B.quat_to_matrix(q)
+    moved = aa.from_numpy(unaligned, jnp)
+    assert np.from_dlpack(moved).ctypes.data % 64 == 0
+    assert np.array_equal(np.asarray(moved), unaligned)
+    r = Rotation.from_quat(jnp.asarray(q)).as_matrix()
+    assert np.from_dlpack(r).ctypes.data % 64 == 0

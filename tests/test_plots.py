@@ -246,3 +246,23 @@ def test_draw_gimbal_rings_carry_the_outer_turns():
     ]
     assert [r.axis for r in plots.draw_gimbal(ax, "xyz", (1, 2, 3), forward=None)] == [2, 1, 0]
     assert rings[0].style["color"] != rings[1].style["color"]
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"radii": (1.0, 0.5)}, "radii must be 3 numbers"),
+        ({"radii": (1.0, 0.5, -0.2)}, "radii must be finite and positive"),
+        ({"ring_axes": (1.0, np.nan, 1.0)}, "ring_axes must be finite and positive"),
+        ({"ring_axes": [[1, 1, 1]]}, "ring_axes must be 3 numbers"),
+    ],
+)
+def test_draw_gimbal_bad_radii_and_ring_axes(kwargs, message):
+    import matplotlib.pyplot as plt
+
+    ax = plt.figure().add_subplot(projection="3d")
+    try:
+        with pytest.raises(ValueError, match=message):
+            plots.draw_gimbal(ax, "XYZ", (0, 0, 0), **kwargs)
+    finally:
+        plt.close("all")

@@ -105,3 +105,11 @@ def test_headless_tab_speaks_as_a_browser_tab():
         assert _wait(lambda: not app.views)
     finally:
         app.stop()
+
+
+@pytest.mark.parametrize("url", ["localhost:8080", "ftp://x", "ws://", ""])
+def test_headless_tab_refuses_what_is_not_a_websocket_address(url):
+    with pytest.raises(ValueError, match="url must be a ws://"):
+        asyncio.run(open_tab(url))
+    with pytest.raises(TypeError, match="url must be a str"):
+        asyncio.run(open_tab(8080))  # type: ignore[arg-type]

@@ -12,7 +12,8 @@ method is wrapped once (:func:`install`) so that
 - an object made from such arrays (a ``Rotation``, ``Slerp``, …) carries that library in
   its ``_xp`` attribute, and passes it on to the objects its methods return;
 - the arrays and NumPy scalars a method returns to its caller are arrays of that library
-  (its ``from_dlpack``, else its ``asarray``), of the dtype NumPy computed (float64).
+  (:func:`armillary._batch_array_api.from_numpy`: its ``from_dlpack``, else its
+  ``asarray``), of the dtype NumPy computed (float64).
 
 Only the outermost call converts: inside a method, the methods it calls see and return
 NumPy (a thread-local depth), so the NumPy implementation underneath is the one scipy's
@@ -30,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from armillary._batch_array_api import _namespace, is_foreign, to_numpy
+from armillary._batch_array_api import _namespace, from_numpy, is_foreign, to_numpy
 
 __all__ = [
     "LibraryAttribute",
@@ -92,13 +93,7 @@ def _to_numpy(value: Any, name: str) -> Any:
 def to_library(value: Any, xp: Any) -> Any:
     """``value`` (a method's result) with its NumPy arrays as ``xp``'s arrays."""
     if isinstance(value, np.ndarray):
-        from_dlpack = getattr(xp, "from_dlpack", None)
-        if from_dlpack is not None:
-            try:
-                return from_dlpack(np.ascontiguousarray(value))
-            except (BufferError, TypeError, RuntimeError, ValueError):
-                pass
-        return xp.asarray(value)
+        return from_numpy(value, xp)
     if isinstance(value, np.generic):
         return xp.asarray(value.item())
     if isinstance(value, tuple):

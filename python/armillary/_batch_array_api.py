@@ -21,12 +21,11 @@ NumPy arrays and Python numbers may be mixed with the arrays of one other librar
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import math
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
-
-from armillary import _core
 
 _CPU = 1  # DLPack's kDLCPU
 _DLPACK_DEVICES = {1: "CPU", 2: "CUDA", 3: "CUDA host", 4: "OpenCL", 7: "Vulkan", 8: "Metal",
@@ -74,14 +73,52 @@ def to_numpy(x: Any, name: str) -> np.ndarray:
         raise TypeError(f"{name} could not be read through DLPack: {e}") from None
 
 
+# XLA's CPU client (JAX) imports DLPack memory without a copy only when it is aligned to
+# 64 bytes; NumPy's allocations are aligned to 16, and JAX copied a 72 MB result at about
+# 1.3 GB/s (54 ms; an aligned one: 0.06 ms). Results for JAX are therefore made aligned.
+_ALIGN = 64
+
+
+def aligned_empty(shape: tuple[int, ...], dtype: Any) -> np.ndarray:
+    """An uninitialised C-contiguous array whose data start on a multiple of 64 bytes."""
+    dtype = np.dtype(dtype)
+    nbytes = math.prod(shape) * dtype.itemsize
+    buf = np.empty(nbytes + _ALIGN, np.uint8)
+    start = (-buf.ctypes.data) % _ALIGN
+    return buf[start : start + nbytes].view(dtype).reshape(shape)
+
+
+def wants_aligned(xp: Any) -> bool:
+    """Whether ``xp`` (a namespace) copies unaligned memory it imports: JAX."""
+    return xp.__name__.split(".")[0] == "jax"
+
+
+def from_numpy(value: np.ndarray, xp: Any) -> Any:
+    """The NumPy array ``value`` as an array of ``xp``: its ``from_dlpack`` (no copy), else
+    its ``asarray``; for JAX first moved to aligned memory if it is not there (one copy
+    by NumPy, cheaper than JAX's)."""
+    from_dlpack = getattr(xp, "from_dlpack", None)
+    if from_dlpack is not None:
+        if wants_aligned(xp) and value.ctypes.data % _ALIGN:
+            moved = aligned_empty(value.shape, value.dtype)
+            np.copyto(moved, value)
+            value = moved
+        try:
+            return from_dlpack(np.ascontiguousarray(value))
+        except (BufferError, TypeError, RuntimeError, ValueError):
+            pass
+    return xp.asarray(value)
+
+
 def call(
     kernel: str,
     args: Sequence[tuple[Any, str, tuple[int, ...]]],
-    options: tuple[Any, ...],
     out: Any,
+    compute: Callable[[list[Any], Callable[..., np.ndarray]], np.ndarray],
 ) -> Any:
-    """``_core.<kernel>`` over ``args`` (one library's arrays among them), its result an
-    array of that library."""
+    """``compute(arrays, allocate)`` (``_core.<kernel>`` over NumPy ``arrays``, its result
+    made by ``allocate(shape, dtype)``) over ``args`` (one library's arrays among them), its
+    result an array of that library."""
     libraries = {_namespace(x).__name__: x for x, _, _ in args if is_foreign(x)}
     if len(libraries) > 1:
         raise TypeError(
@@ -95,12 +132,6 @@ def call(
             "(the result is returned as an array of that library)"
         )
     arrays = [to_numpy(x, name) if is_foreign(x) else x for x, name, _ in args]
-    result = getattr(_core, kernel)(*arrays, *options, None)
     xp = _namespace(next(iter(libraries.values())))
-    from_dlpack = getattr(xp, "from_dlpack", None)
-    if from_dlpack is not None:
-        try:
-            return from_dlpack(result)
-        except (BufferError, TypeError, RuntimeError, ValueError):
-            pass
-    return xp.asarray(result)
+    result = compute(arrays, aligned_empty if wants_aligned(xp) else np.empty)
+    return from_numpy(result, xp)

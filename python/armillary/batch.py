@@ -65,7 +65,7 @@ Rules common to every function
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple, Union
 
 import numpy as np
@@ -226,7 +226,12 @@ def _foreign(
             )
     for x, _, _ in args:
         if _batch_array_api.is_foreign(x):
-            return _batch_array_api.call(kernel, args, options, out)
+
+            def compute(arrays: list[Any], allocate: Callable[..., np.ndarray]) -> Any:
+                pairs = zip(arrays, specs)
+                return _numpy(kernel, pairs, options, out_trailing, None, allocate)
+
+            return _batch_array_api.call(kernel, args, out, compute)
     return _numpy(kernel, zip(objects, specs), options, out_trailing, out)
 
 
@@ -236,8 +241,10 @@ def _numpy(
     options: tuple[Any, ...],
     out_trailing: tuple[int, ...],
     out: np.ndarray | None,
+    allocate: Callable[..., np.ndarray] = np.empty,
 ) -> FloatArray:
-    """The general path over NumPy: ``args`` yields ``(object, (name, trailing shape))``."""
+    """The general path over NumPy: ``args`` yields ``(object, (name, trailing shape))``;
+    without ``out`` the result is made by ``allocate(shape, dtype)``."""
     arrays = []
     strong_f32 = True
     any_strong = False
@@ -282,7 +289,7 @@ def _numpy(
         and out.flags.writeable
         and out.dtype.isnative
     )
-    target = out if (direct and out is not None) else np.empty(out_shape, dtype)
+    target = out if (direct and out is not None) else allocate(out_shape, dtype)
     inputs = [c.copy() if np.may_share_memory(c, target) else c for c in inputs]
     # prepared arrays take the direct path (the kernel raises RuntimeError if they do not:
     # another thread's call writing one of them as its out=)

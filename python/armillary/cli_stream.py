@@ -381,12 +381,11 @@ class _ArrowSink:
     def write(self, rows: npt.NDArray[np.float64]) -> None:
         self.writer.write(self._batch(rows))
 
-    def encode(self, rows: npt.NDArray[np.float64]) -> bytes | None:
+    def encode(self, rows: npt.NDArray[np.float64]) -> bytes:
         """The CSV text of ``rows``, formatted apart from the file, so that chunks can be
-        formatted in parallel (:class:`_Background`) and written in order by :meth:`put`;
-        None for Parquet, whose writer holds state across chunks."""
-        if self.parquet:
-            return None
+        formatted in parallel (:class:`_Background`) and written in order by :meth:`put`.
+        CSV only: Parquet's writer holds state across chunks, so :class:`_Background`
+        gives Parquet chunks to :meth:`write`, in order."""
         import pyarrow.csv as pc
 
         out = self.pa.BufferOutputStream()

@@ -311,6 +311,19 @@ class GimbalRing(NamedTuple):
     """(3, 3), the rotation carrying the ring: the product of its own and the outer rings'."""
 
 
+def _three_positive(values: Sequence[float], name: str) -> tuple[float, float, float]:
+    """``values`` as three finite positive floats, or a ValueError naming ``name``."""
+    try:
+        a = np.asarray(values, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be 3 numbers, got {values!r}") from None
+    if a.shape != (3,):
+        raise ValueError(f"{name} must be 3 numbers (outer ring first), got shape {a.shape}")
+    if not (np.isfinite(a).all() and (a > 0).all()):
+        raise ValueError(f"{name} must be finite and positive, got {a.tolist()}")
+    return (float(a[0]), float(a[1]), float(a[2]))
+
+
 def draw_gimbal(
     ax: Any,
     seq: str,
@@ -351,6 +364,12 @@ def draw_gimbal(
     list of GimbalRing
         The three rings, outer first.
 
+    Raises
+    ------
+    ValueError
+        If ``radii`` or ``ring_axes`` is not three finite positive numbers, or ``seq`` is
+        not a sequence (its message).
+
     Examples
     --------
     >>> import matplotlib.pyplot as plt
@@ -362,6 +381,9 @@ def draw_gimbal(
     """
     from armillary.viewer.orientation_lab import gimbal_axes
 
+    radii = _three_positive(radii, "radii")
+    if ring_axes is not None:
+        ring_axes = _three_positive(ring_axes, "ring_axes")
     rot = Quaternion.identity
     rings = []
     for i, (axis, angle) in enumerate(gimbal_axes(seq, tuple(angles))):  # type: ignore[arg-type]

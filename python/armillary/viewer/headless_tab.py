@@ -38,8 +38,9 @@ async def open_tab(url: str, **connect_options: Any) -> Any:
     Parameters
     ----------
     url : str
-        The server's websocket address (``ws://host:port``; an ``http://`` address is
-        accepted and rewritten).
+        The server's websocket address (``ws://host:port``; an ``http://`` (``https://``)
+        address is accepted and rewritten to ``ws://`` (``wss://``)). Anything else is a
+        ``ValueError``.
     **connect_options
         Passed to ``websockets.connect`` (``compression=None``, …); ``max_size`` defaults
         to no limit, as a scene's first frame can be large.
@@ -68,8 +69,14 @@ async def open_tab(url: str, **connect_options: Any) -> Any:
     import viser
     import websockets
 
+    if not isinstance(url, str):
+        raise TypeError(f"url must be a str, got {type(url).__name__}")
     if url.startswith("http://"):
         url = "ws://" + url[len("http://") :]
+    elif url.startswith("https://"):
+        url = "wss://" + url[len("https://") :]
+    if not url.startswith(("ws://", "wss://")) or len(url.split("://", 1)[1]) == 0:
+        raise ValueError(f"url must be a ws://, wss:// or http:// address, got {url!r}")
     options: dict[str, Any] = {"max_size": None, **connect_options}
     protocol: Any = f"viser-v{viser.__version__}"  # websockets types it as a Subprotocol
     ws = await websockets.connect(url, subprotocols=[protocol], **options)
