@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -38,6 +39,36 @@ def best(f: Callable[[], Any], n: int, budget: float = 0.5) -> float:
         f()
         times.append(time.perf_counter() - t0)
     return min(times) / n * 1e9
+
+
+# Bytes each operation reads and writes per element (float64; a RigidTransform holds its
+# 4x4 matrices, a Rotation its quaternions): the memory traffic of the copy floor.
+STREAMED = {
+    "from_matrix": 128 + 128,
+    "from_components": 24 + 32 + 128,
+    "from_exp_coords": 48 + 128,
+    "from_dual_quat": 64 + 128,
+    "as_exp_coords": 128 + 48,
+    "as_dual_quat": 128 + 64,
+    "apply": 128 + 24 + 24,
+    "inv": 128 + 128,
+    "a * b": 128 + 128 + 128,
+    "** 0.5": 128 + 128,
+}
+_POOL = ThreadPoolExecutor(2)
+
+
+def copy_floor(nbytes_per_elem: int, n: int) -> float:
+    """ns per element of ``np.copyto`` moving as many bytes as an op that reads and writes
+    ``nbytes_per_elem`` (a copy of half as many reads and writes them): the better of one
+    thread and two (NumPy releases the GIL; armillary's kernels use both cores)."""
+    src = np.ones(nbytes_per_elem * n // 16)
+    dst = np.empty_like(src)
+    h = len(src) // 2
+    one = best(lambda: np.copyto(dst, src), n)
+    halves = [slice(0, h), slice(h, len(src))]
+    two = best(lambda: list(_POOL.map(lambda s: np.copyto(dst[s], src[s]), halves)), n)
+    return min(one, two)
 
 
 def matrices(tf: Any) -> np.ndarray:
@@ -74,13 +105,18 @@ def run(n: int, rows: list[list[str]]) -> None:
     ]
     for name, arm, sci, tol in ops:
         ra, rs = arm(), sci()
+        moved = STREAMED[name]
         ra = matrices(ra) if hasattr(ra, "as_matrix") else np.asarray(ra)
         rs = matrices(rs) if hasattr(rs, "as_matrix") else np.asarray(rs)
         if name == "as_dual_quat":  # the double cover: compare up to sign
             ra = ra * np.sign(np.sum(ra[:, :4] * rs[:, :4], axis=1))[:, None]
         assert np.allclose(ra, rs, atol=tol, rtol=0), (name, np.abs(ra - rs).max())
         ta, ts = best(arm, n), best(sci, n)
-        rows.append([f"{n:.0e}", "f64", name, f"{ta:8.1f}", f"{ts:8.1f}", f"{ts / ta:6.1f}x"])
+        fl = copy_floor(moved, n)
+        rows.append(
+            [f"{n:.0e}", "f64", name, f"{ta:8.1f}", f"{ts:8.1f}", f"{ts / ta:6.1f}x",
+             f"{fl:6.2f}", f"{ta / fl:6.1f}"]
+        )  # fmt: skip
     m32, e32, p32 = m.astype(np.float32), e.astype(np.float32), p.astype(np.float32)
     for name, f in [
         ("batch.exp_coords_to_matrix", lambda: B.exp_coords_to_matrix(e32)),
@@ -90,7 +126,7 @@ def run(n: int, rows: list[list[str]]) -> None:
         ("batch.matrix_multiply", lambda: B.matrix_multiply(m32, m32)),
         ("batch.rigid_inverse", lambda: B.rigid_inverse(m32)),
     ]:
-        rows.append([f"{n:.0e}", "f32", name, f"{best(f, n):8.1f}", "", ""])
+        rows.append([f"{n:.0e}", "f32", name, f"{best(f, n):8.1f}", "", "", "", ""])
 
 
 def main() -> None:
@@ -100,7 +136,7 @@ def main() -> None:
     rows: list[list[str]] = []
     for n in (1000,) if args.quick else (1000, 1_000_000):
         run(n, rows)
-    head = ["N", "dtype", "op", "armillary ns", "scipy ns", "speed-up"]
+    head = ["N", "dtype", "op", "armillary ns", "scipy ns", "speed-up", "floor ns", "/ floor"]
     widths = [max(len(r[i]) for r in [head, *rows]) for i in range(len(head))]
     for r in [head, *rows]:
         print(

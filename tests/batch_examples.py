@@ -66,6 +66,7 @@ def example_calls(n: int = 50, seed: int = 0) -> dict[str, tuple[list[np.ndarray
         "look_rotation": ([v, v2], {}),
         "exp_coords_to_matrix": ([e6], {}),
         "matrix_to_exp_coords": ([rigid], {}),
+        "components_to_matrix": ([v, q], {}),
         "dual_quat_to_matrix": ([dq], {}),
         "matrix_to_dual_quat": ([rigid], {}),
         "dual_quat_multiply": ([dq, dq[::-1].copy()], {}),

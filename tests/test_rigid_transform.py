@@ -293,3 +293,34 @@ def test_batch_kernels_follow_the_batch_rules() -> None:
         B.dual_quat_to_matrix(np.ones((2, 4)))
     # NaN propagates, as in every batch kernel
     assert np.isnan(B.exp_coords_to_matrix([np.nan, 0, 0, 0, 0, 0])[:3]).all()
+
+
+def test_components_to_matrix_is_the_rotation_matrix_beside_the_translation() -> None:
+    """batch.components_to_matrix: R has the bits of quat_to_matrix (any norm), t is put in
+    as given; at the kernel's block boundaries, with broadcasting, NaN and zero rows."""
+    g = np.random.default_rng(8)
+    for n in (1, 63, 64, 65, 1000):
+        q = g.normal(size=(n, 4)) * g.uniform(0.5, 3.0, size=(n, 1))
+        t = g.normal(size=(n, 3))
+        m = B.components_to_matrix(t, q)
+        assert m.shape == (n, 4, 4)
+        assert np.array_equal(m[:, :3, :3], B.quat_to_matrix(q))
+        assert np.array_equal(m[:, :3, 3], t)
+        assert np.array_equal(m[:, 3], np.tile([0.0, 0, 0, 1], (n, 1)))
+        ref = ST.from_components(t, SR.from_quat(q)).as_matrix()
+        assert np.allclose(m, ref, atol=1e-15, rtol=0)
+    one = B.components_to_matrix([1.0, 2, 3], q)  # one translation for all
+    assert np.array_equal(one[:, :3, 3], np.tile([1.0, 2, 3], (1000, 1)))
+    tiny = B.components_to_matrix(t[:2], q[:2] * 1e-300)  # the checked (scaled) path
+    assert np.allclose(tiny[:, :3, :3], B.quat_to_matrix(q[:2]), atol=1e-15)
+    bad = q[:3].copy()
+    bad[1] = np.nan
+    assert np.isnan(B.components_to_matrix(t[:3], bad)[1]).all()
+    bad[1] = 0.0
+    with pytest.raises(ValueError, match="zero length"):
+        B.components_to_matrix(t[:3], bad)
+    with pytest.raises(ValueError, match="translation"):
+        B.components_to_matrix(np.zeros((3, 2)), q[:3])
+    m32 = B.components_to_matrix(t.astype(np.float32), q.astype(np.float32))
+    assert m32.dtype == np.float32
+    assert np.allclose(m32, B.components_to_matrix(t, q), atol=1e-6)

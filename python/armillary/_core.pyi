@@ -813,6 +813,9 @@ def batch_exp_coords_to_matrix(
 def batch_matrix_to_exp_coords(
     m: _In, out: _Arr | None = None, *, prepared: bool = False
 ) -> _Arr: ...
+def batch_components_to_matrix(
+    translation: _In, q: _In, out: _Arr | None = None, *, prepared: bool = False
+) -> _Arr: ...
 def batch_dual_quat_to_matrix(
     dual_quat: _In, out: _Arr | None = None, *, prepared: bool = False
 ) -> _Arr: ...

@@ -82,6 +82,7 @@ __all__ = [
     "affine_inverse",
     "angular_velocity",
     "axis_angle_to_quat",
+    "components_to_matrix",
     "dual_quat_multiply",
     "dual_quat_to_matrix",
     "euler_to_quat",
@@ -1176,6 +1177,44 @@ def matrix_to_exp_coords(m: ArrayLike, *, out: np.ndarray | None = None) -> Floa
     [0. 0. 0. 1. 2. 3.]
     """
     return _core.batch_matrix_to_exp_coords(m, out)
+
+
+def components_to_matrix(
+    translation: ArrayLike, q: ArrayLike, *, out: np.ndarray | None = None
+) -> FloatArray:
+    """The rigid 4x4 matrices ``[[R, t], [0, 1]]`` of translations and rotations.
+
+    ``R`` is the rotation matrix of ``q / |q|``, the same numbers as :func:`quat_to_matrix`:
+    scipy's ``RigidTransform.from_components(t, Rotation.from_quat(q))``, and
+    ``trs_matrix(t, q, 1)`` for unit ``q``.
+
+    Parameters
+    ----------
+    translation : array_like, shape (..., 3)
+    q : array_like, shape (..., 4)
+        Quaternions ``(x, y, z, w)``, any non-zero norm.
+    out : ndarray, shape (..., 4, 4), optional
+
+    Returns
+    -------
+    ndarray, shape (..., 4, 4)
+        ``m[..., row, column]``.
+
+    Raises
+    ------
+    ValueError
+        For a zero quaternion (naming its row); a NaN quaternion gives a NaN matrix.
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> print(batch.components_to_matrix([5.0, 1.0, 0.0], [0.0, 0.0, 0.0, 2.0]))
+    [[1. 0. 0. 5.]
+     [0. 1. 0. 1.]
+     [0. 0. 1. 0.]
+     [0. 0. 0. 1.]]
+    """
+    return _core.batch_components_to_matrix(translation, q, out)
 
 
 def dual_quat_to_matrix(dual_quat: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray:

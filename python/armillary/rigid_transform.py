@@ -185,16 +185,17 @@ class RigidTransform:
             raise TypeError(
                 f"Expected `rotation` to be a `Rotation` instance, got {type(rotation)}."
             )
-        r = rotation.as_matrix()
+        q = rotation._q  # its unit quaternions (as_quat() would copy them)
         try:
-            shape = np.broadcast_shapes(t.shape[:-1], r.shape[:-2])
+            np.broadcast_shapes(t.shape[:-1], q.shape[:-1])
         except ValueError:
             ts = t.shape[:-1] if t.ndim > 1 else (1,)
-            rs = r.shape[:-2] if r.ndim > 2 else (1,)
+            rs = q.shape[:-1] if q.ndim > 1 else (1,)
             raise ValueError(
                 f"Cannot broadcast {ts} transforms in first to {rs} transforms in second object."
             ) from None
-        return RigidTransform._raw(_embed(np.broadcast_to(r, shape + (3, 3)), t))
+        # one pass in the kernel, R the bits of rotation.as_matrix()
+        return RigidTransform._raw(batch.components_to_matrix(t, q))
 
     @staticmethod
     def from_exp_coords(exp_coords: npt.ArrayLike) -> RigidTransform:

@@ -370,6 +370,7 @@ elementwise! {
     fn batch_look_rotation(forward: V, up: V) -> Q => br::look_rotation;
     fn batch_exp_coords_to_matrix(exp_coords: E6) -> M4 => brg::exp_coords_to_matrix;
     fn batch_matrix_to_exp_coords(m: M4) -> E6 => brg::matrix_to_exp_coords;
+    fn batch_components_to_matrix(translation: V, q: Q) -> M4 => brg::components_to_matrix;
     fn batch_dual_quat_to_matrix(dual_quat: DQ) -> M4 => brg::dual_quat_to_matrix;
     fn batch_matrix_to_dual_quat(m: M4) -> DQ => brg::matrix_to_dual_quat;
     fn batch_dual_quat_multiply(a: DQ, b: DQ) -> DQ => brg::dual_quat_multiply;

@@ -7,9 +7,9 @@
 //! for the broadcasting and error rules.
 
 use super::transform::{mat4_from_row, mat4_to_row};
-use super::{map1, map2, BatchResult};
+use super::{map1, map2, map_rows, Arg, BatchResult, RowKernel};
 use crate::rotation::{dual_quat, se3};
-use crate::{Mat4, Real};
+use crate::{Error, Mat4, Quat, Real, Vec3};
 
 /// `exp(ω, v)` as 4x4 matrices, by [`se3::exp_coords_to_matrix`].
 ///
@@ -24,6 +24,53 @@ pub fn exp_coords_to_matrix<T: Real>(e: &[T], out: &mut [T]) -> BatchResult {
     map1(e, "exp_coords", out, move |e: [T; 6]| {
         Ok(mat4_to_row(&se3::exp_coords_to_matrix(e)?))
     })
+}
+
+/// The rigid 4x4 matrices `[[R, t], [0, 1]]` of translations `t` (rows of 3) and
+/// quaternions `q` (rows of 4, any non-zero norm): `R` is the rotation matrix of `q / |q|`
+/// by [`Quat::to_rotation_mat3`], the bits of [`super::rotation::quat_to_matrix`]
+/// (scipy's `RigidTransform.from_components(t, Rotation.from_quat(q))`). A zero `q` is an
+/// error; NaN gives the NaN row.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::rigid::components_to_matrix;
+/// let h = 0.5_f64.sqrt();
+/// let mut m = [0.0; 16];
+/// components_to_matrix(&[5.0, 1.0, 0.0], &[0.0, 0.0, h, h], &mut m).unwrap(); // 90° about z
+/// assert!((m[1] + 1.0).abs() < 1e-15 && (m[4] - 1.0).abs() < 1e-15);
+/// assert_eq!((m[3], m[7], m[11], m[15]), (5.0, 1.0, 0.0, 1.0));
+/// ```
+pub fn components_to_matrix<T: Real>(t: &[T], q: &[T], out: &mut [T]) -> BatchResult {
+    let args = (Arg::<T, 3>(t, "translation"), Arg::<T, 4>(q, "q"));
+    map_rows(args, out, ComponentsToMatrix)
+}
+
+/// The row function of [`components_to_matrix`]: the branch-free rotation matrix
+/// ([`Quat::to_rotation_mat3_reduced`]) and the checked one for zero, non-finite and
+/// extreme quaternions.
+struct ComponentsToMatrix;
+
+impl<T: Real> RowKernel<([T; 3], [T; 4]), T, 16> for ComponentsToMatrix {
+    #[inline(always)]
+    fn fast(&self, (t, q): ([T; 3], [T; 4])) -> ([T; 16], bool) {
+        let (r, valid) = Quat::from_array(q).to_rotation_mat3_reduced();
+        let m = Mat4::from_mat3_translation(&r, Vec3::from_array(t));
+        (mat4_to_row(&m), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, (t, q): ([T; 3], [T; 4])) -> crate::Result<[T; 16]> {
+        let q = Quat::from_array(q);
+        let r = q.to_rotation_mat3().ok_or(if q.is_finite() {
+            Error::ZeroLength { arg: "q" }
+        } else {
+            Error::NonFinite { arg: "q" }
+        })?;
+        Ok(mat4_to_row(&Mat4::from_mat3_translation(
+            &r,
+            Vec3::from_array(t),
+        )))
+    }
 }
 
 /// The exponential coordinates of rigid 4x4 matrices, by [`se3::matrix_to_exp_coords`].
