@@ -123,8 +123,12 @@ def test_view_plays_the_file_and_the_clip_selector_works(browser, tmp_path, kind
     try:
         ctx, page, view = _open(browser, app)
         try:
-            assert view.playing and view.clip == 0
-            if kind == "skinned":  # RiggedSimple's first clip holds its joint still
+            # a tab opens with the first clip that moves: RiggedSimple's first holds its
+            # joint still, so it opens with its second
+            assert view.playing and view.clip == (1 if kind == "skinned" else 0)
+            if kind == "skinned":
+                view.select("animation0")
+                assert view.clip == 0
                 view.select("animation1")
                 assert view.clip == 1
             t0 = view.t
@@ -161,3 +165,24 @@ def test_riggedsimple_second_clip_bends_the_skin_and_the_first_holds_it():
     assert np.abs(v1 - v0).max() > 0.5
     (s0,), (s1,) = g.pose_at(0, 0.4)[1], g.pose_at(0, 1.0)[1]
     assert np.abs(s1 - s0).max() < 1e-6
+
+
+def test_a_tab_opens_with_the_first_clip_that_moves():
+    """load's first_clip: RiggedSimple's second clip (its first holds the pose); a file
+    whose only clip moves opens with it; a file whose clips all hold still, with the first."""
+    from test_interop_gltf_skins import RIGGED, real_file
+
+    assert file_view.load(real_file(RIGGED[1])).first_clip == 1
+    import pathlib
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        moving = pathlib.Path(tmp, "moving.bvh")
+        moving.write_text(
+            "HIERARCHY\nROOT Hips { OFFSET 0 0 0 CHANNELS 1 Zrotation\n"
+            "JOINT Knee { OFFSET 0 -1 0 } }\nMOTION\nFrames: 2\nFrame Time: 0.5\n0\n90\n"
+        )
+        assert file_view.load(moving).first_clip == 0
+        still = pathlib.Path(tmp, "still.bvh")
+        still.write_text(moving.read_text().replace("\n90\n", "\n0\n"))
+        assert file_view.load(still).first_clip == 0

@@ -61,6 +61,9 @@ class Loaded:
     extent : ndarray, shape (8, 3)
         The corners of the bounding box (Unity) of the rest pose and of 9 times of each
         clip, for the camera.
+    first_clip : int or None
+        The clip a tab opens with: the first that moves anything at those 9 times (a file's
+        first clip may hold a pose), else the first; None without clips.
 
     Examples
     --------
@@ -81,6 +84,7 @@ class Loaded:
     static: list[tuple[GameObject, Mesh]]
     skinned: list[gltf.GltfMesh]
     extent: npt.NDArray[np.float64]
+    first_clip: int | None = None
     lock: threading.RLock = field(default_factory=threading.RLock)
 
     def pose_at(self, clip: int | None, t: float) -> tuple[Any, list[npt.NDArray[Any]]]:
@@ -154,21 +158,33 @@ def load(path: str | os.PathLike[str]) -> Loaded:
     for clip in clips:
         end = max(float(ch.times[-1]) for ch in clip.channels)
         poses += [(clip, float(t)) for t in np.linspace(0.0, end, 9)]
+    moves = [False] * len(clips)  # whether a clip's poses at those times differ
+    first_pose: dict[int, list[npt.NDArray[Any]]] = {}
     for c, t in poses:
         weights = {}
         if c is not None:
             c.apply(t)
             weights = c.sample_weights(t)
         world = scene.world_matrices()
+        shown = [world[:, :3, 3], world[:, :3, :3]]
         for go, mesh in static:
             w = world[go.transform.index]
             pts.append(mesh.vertices @ w[:3, :3].T + w[:3, 3])
         for m in skinned:
-            pts.append(m.skinned_vertices(morph_weights=weights.get(m.node)))
+            v = m.skinned_vertices(morph_weights=weights.get(m.node))
+            pts.append(v)
+            shown.append(v)
         pts.append(world[:, :3, 3])
-    if clips:
-        clips[0].apply(0.0)
-    return Loaded(name, scene, clips, static, skinned, _box(np.concatenate(pts)))
+        if c is not None:
+            k = clips.index(c)
+            ref = first_pose.setdefault(k, shown)
+            moves[k] = moves[k] or any(
+                not np.allclose(a, b, rtol=0, atol=1e-9) for a, b in zip(ref, shown)
+            )
+    first = (moves.index(True) if any(moves) else 0) if clips else None
+    if first is not None:
+        clips[first].apply(0.0)
+    return Loaded(name, scene, clips, static, skinned, _box(np.concatenate(pts)), first)
 
 
 class FileView:
@@ -200,7 +216,7 @@ class FileView:
     def __init__(self, client: Any, loaded: Loaded) -> None:
         self.client, self.loaded = client, loaded
         self.lock = threading.RLock()
-        self.clip: int | None = 0 if loaded.clips else None
+        self.clip: int | None = loaded.first_clip
         self.t = 0.0
         self.playing = True
         sc, gui = client.scene, client.gui
@@ -218,7 +234,8 @@ class FileView:
             "(the labelled axes at the origin)."
         )
         names = [c.name for c in loaded.clips] or [_NO_CLIP]
-        self.g_clip = gui.add_dropdown("Clip", tuple(names), initial_value=names[0])
+        initial = names[self.clip] if self.clip is not None else names[0]
+        self.g_clip = gui.add_dropdown("Clip", tuple(names), initial_value=initial)
         self.g_playing = gui.add_checkbox("Playing", self.clip is not None)
         self.g_time = gui.add_slider("Time (s)", 0.0, max(self.duration, 1e-3), 1e-3, 0.0)
         self.g_shown = _widgets.add_readout(gui, "Shown", "")
@@ -311,7 +328,9 @@ class FileView:
 
 
 def serve(path: str | os.PathLike[str], host: str = "127.0.0.1", port: int = 8080) -> Any:
-    """A viewer server for ``path``: every tab that connects gets its :class:`FileView`.
+    """A viewer server for ``path``: every tab that connects gets its :class:`FileView`,
+    playing the file's first clip that moves (:attr:`Loaded.first_clip`; the ``Clip``
+    dropdown picks another).
 
     Returns
     -------
