@@ -83,9 +83,23 @@ pub fn matrix_to_exp_coords<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
 /// The 4x4 matrices of dual quaternions, normalised as scipy, by
 /// [`dual_quat::dual_quat_to_matrix`].
 pub fn dual_quat_to_matrix<T: Real>(dq: &[T], out: &mut [T]) -> BatchResult {
-    map1(dq, "dual_quat", out, move |d: [T; 8]| {
+    map_rows(Arg::<T, 8>(dq, "dual_quat"), out, DualQuatToMatrix)
+}
+
+/// The row function of [`dual_quat_to_matrix`]: the branch-free normalisation
+/// ([`dual_quat::DualQuat::normalize_as_scipy_reduced`]) and the checked one.
+struct DualQuatToMatrix;
+
+impl<T: Real> RowKernel<[T; 8], T, 16> for DualQuatToMatrix {
+    #[inline(always)]
+    fn fast(&self, d: [T; 8]) -> ([T; 16], bool) {
+        let (d, valid) = dual_quat::DualQuat::from_array(d).normalize_as_scipy_reduced();
+        (mat4_to_row(&d.to_mat4()), valid)
+    }
+    #[inline(always)]
+    fn slow(&self, d: [T; 8]) -> crate::Result<[T; 16]> {
         Ok(mat4_to_row(&dual_quat::dual_quat_to_matrix(d)))
-    })
+    }
 }
 
 /// The unit dual quaternions of rigid 4x4 matrices, by [`dual_quat::matrix_to_dual_quat`].
@@ -163,5 +177,40 @@ mod tests {
         // NaN propagates (the batch rule)
         dual_quat_to_matrix(&bad, &mut m2[..16]).unwrap();
         assert!(m2[..12].iter().all(|x| x.is_nan()));
+    }
+
+    #[test]
+    fn dual_quat_rows_equal_the_scalar_function_on_every_path() {
+        // ordinary, zero real part (identity rotation), tiny and huge real parts (the
+        // checked path), NaN; 70 rows so that one block is fast and one has checked rows
+        let special = [
+            [0.1, -0.2, 0.3, 0.9, 0.5, 0.1, -0.3, 0.2],
+            [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 0.0],
+            [1e-300, 0.0, 0.0, 1e-300, 1.0, 0.0, 0.0, 0.0],
+            [1e300, 0.0, 0.0, 1e300, 0.0, 1e300, 0.0, 0.0],
+        ];
+        let mut dq: Vec<f64> = Vec::new();
+        for i in 0..70 {
+            let r = if i >= 64 {
+                special[i % 4]
+            } else {
+                special[0].map(|x| x * (1.0 + i as f64))
+            };
+            dq.extend(r);
+        }
+        dq[8 * 66] = f64::NAN;
+        let mut m = vec![0.0; 16 * 70];
+        dual_quat_to_matrix(&dq, &mut m).unwrap();
+        for i in 0..70 {
+            let d: [f64; 8] = dq[8 * i..8 * i + 8].try_into().unwrap();
+            let want = mat4_to_row(&dual_quat::dual_quat_to_matrix(d));
+            let got = &m[16 * i..16 * i + 16];
+            assert!(
+                got.iter()
+                    .zip(want)
+                    .all(|(a, b)| a.to_bits() == b.to_bits()),
+                "{i}"
+            );
+        }
     }
 }

@@ -62,6 +62,7 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// From the 8 numbers `(real x, y, z, w, dual x, y, z, w)`.
+    #[inline(always)]
     #[must_use]
     pub fn from_array(a: [T; 8]) -> Self {
         Self {
@@ -71,6 +72,7 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// The 8 numbers `(real x, y, z, w, dual x, y, z, w)`.
+    #[inline(always)]
     #[must_use]
     pub fn to_array(self) -> [T; 8] {
         let (r, d) = (self.real, self.dual);
@@ -90,6 +92,7 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// The rotation and translation of a unit dual quaternion: `(real, 2 (dual real*)ᵥ)`.
+    #[inline(always)]
     #[must_use]
     pub fn to_rotation_translation(self) -> (Quat<T>, Vec3<T>) {
         let two = T::lit(2.0);
@@ -113,20 +116,45 @@ impl<T: Real> DualQuat<T> {
     /// the identity rotation (the dual part is kept, as scipy: a pure translation).
     #[must_use]
     pub fn normalize_as_scipy(self) -> Self {
+        let (d, valid) = self.normalize_as_scipy_reduced();
+        if valid {
+            return d;
+        }
         let n = self.real.norm();
         let (real, n) = if n == T::zero() {
             (Quat::identity(), T::one())
         } else {
             (self.real, n)
         };
+        Self::divided(real, self.dual, n)
+    }
+
+    /// [`DualQuat::normalize_as_scipy`] without a branch, for the batch kernel, and whether
+    /// it is valid: `|r|²` finite and not near underflow (`linalg/norm.rs`), so that
+    /// `|r| = sqrt(|r|²)` is [`Quat::norm`]; otherwise (a zero, tiny, huge or non-finite
+    /// real part) the result is garbage and [`DualQuat::normalize_as_scipy`] gives it.
+    ///
+    /// # Examples
+    /// ```
+    /// use armillary_core::rotation::dual_quat::DualQuat;
+    /// let d = DualQuat::from_array([0.0, 0.0, 0.0, 2.0, 1.0, 0.0, 0.0, 0.5_f64]);
+    /// assert_eq!(d.normalize_as_scipy_reduced(), (d.normalize_as_scipy(), true));
+    /// assert!(!DualQuat::<f64>::from_array([0.0; 8]).normalize_as_scipy_reduced().1);
+    /// ```
+    #[inline(always)]
+    #[must_use]
+    pub fn normalize_as_scipy_reduced(self) -> (Self, bool) {
+        let n2 = self.real.norm_squared();
+        let valid = crate::linalg::squares_in_range(n2);
+        (Self::divided(self.real, self.dual, n2.sqrt()), valid)
+    }
+
+    /// Both parts divided by `n`, then the dual part made orthogonal to the real one.
+    #[inline(always)]
+    fn divided(real: Quat<T>, dual: Quat<T>, n: T) -> Self {
         let (real, dual) = (
             Quat::new(real.x / n, real.y / n, real.z / n, real.w / n),
-            Quat::new(
-                self.dual.x / n,
-                self.dual.y / n,
-                self.dual.z / n,
-                self.dual.w / n,
-            ),
+            Quat::new(dual.x / n, dual.y / n, dual.z / n, dual.w / n),
         );
         let dual = dual - real * real.dot(dual);
         Self { real, dual }
@@ -140,6 +168,7 @@ impl<T: Real> DualQuat<T> {
     }
 
     /// The 4x4 matrix `[[R, t], [0, 1]]` of a unit dual quaternion.
+    #[inline(always)]
     #[must_use]
     pub fn to_mat4(self) -> Mat4<T> {
         let (r, t) = self.to_rotation_translation();
