@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import assume, given
+from hypothesis import assume, example, given
 
 from armillary import Matrix4x4, Quaternion, RigidTransform, Vector3
 from conftest import close, unit_quats, vec3s
@@ -49,6 +49,7 @@ def test_dual_quat_equals_rigid_transforms_property(t, q) -> None:
 
 
 @given(vec3s, unit_quats())
+@example((0.0, 0.0, 2.2250738585e-313), Quaternion(0.0, 0.0, 0.0, 1.0))  # 1/|t| overflows
 def test_screw_parameters_rebuild_the_motion_property(t, q) -> None:
     m = Matrix4x4.trs(t, q, (1, 1, 1))
     axis, moment, angle, pitch = m.screw_parameters()

@@ -212,8 +212,9 @@ impl<T: Real> DualQuat<T> {
         if s <= T::EPS * r.w.abs() || s == T::zero() {
             // a pure translation
             let tl = t.length();
+            // (t / |t| as three divisions: the reciprocal of a subnormal |t| overflows)
             let axis = if tl > T::zero() {
-                t * (T::one() / tl)
+                Vec3::new(t.x / tl, t.y / tl, t.z / tl)
             } else {
                 Vec3::new(T::zero(), T::zero(), T::one())
             };
@@ -337,6 +338,15 @@ pub fn dual_quat_to_rigid_matrix<T: Real>(dq: [T; 8]) -> crate::Result<Mat4<T>> 
 mod tests {
     use super::*;
     use crate::rotation::axis_angle::rotvec_to_quat;
+
+    #[test]
+    fn screw_of_a_subnormal_translation_has_a_unit_axis() {
+        // |t| = 2.2e-313: its reciprocal overflows, t / |t| does not
+        let t = Vec3::new(0.0, 0.0, 2.2250738585e-313_f64);
+        let s = DualQuat::from_rotation_translation(Quat::identity(), t).screw();
+        assert_eq!(s.axis, Vec3::new(0.0, 0.0, 1.0));
+        assert_eq!((s.angle, s.pitch), (0.0, t.z));
+    }
 
     fn motion(seed: u64) -> DualQuat<f64> {
         // a small deterministic generator: enough spread for the laws below
