@@ -62,6 +62,7 @@ def example_calls(n: int = 50, seed: int = 0) -> dict[str, tuple[list[np.ndarray
         "transform_points": ([m4, v], {"projective": True}),
         "transform_vectors": ([m4, v], {}),
         "affine_inverse": ([m4], {}),
+        "decompose_affine": ([m4], {}),
         "from_to_rotation": ([v, v2], {}),
         "look_rotation": ([v, v2], {}),
         "exp_coords_to_matrix": ([e6], {}),

@@ -594,3 +594,35 @@ def test_every_elementwise_kernel_has_its_public_function():
     grouped = {"quat_mean", "quat_to_davenport", "matrix_to_quat_orthogonalized"}
     kernels = {n[len("batch_") :] for n in dir(_core) if n.startswith("batch_")} - grouped
     assert kernels == set(B.__all__)
+
+
+def test_decompose_affine_equals_matrix4x4_decompose_row_by_row():
+    from armillary import Matrix4x4
+
+    g = np.random.default_rng(4)
+    n = 130
+    q = g.normal(size=(n, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    m = B.trs_matrix(g.normal(size=(n, 3)), q, g.uniform(0.2, 3, (n, 3)))
+    m[:, :3, :3] += 0.1 * g.normal(size=(n, 3, 3))  # shear, and some negative determinants
+    d = B.decompose_affine(m)
+    assert d.translation.shape == d.scale.shape == d.shear.shape == (n, 3)
+    assert d.rotation.shape == (n, 4)
+    for i in range(n):
+        e = Matrix4x4.from_rows(m[i]).decompose()
+        assert np.array_equal(d.translation[i], tuple(e.translation))
+        assert np.array_equal(d.rotation[i], tuple(e.rotation))
+        assert np.array_equal(d.scale[i], tuple(e.scale))
+        assert np.array_equal(d.shear[i], tuple(e.shear))
+    bad = m[:3].copy()
+    bad[1, :3, 1] = bad[1, :3, 0]  # two equal columns: singular
+    with pytest.raises(ValueError, match="singular.*flat index 1"):
+        B.decompose_affine(bad)
+    bad = m[:3].copy()
+    bad[2, 3] = [0.0, 0.0, 0.5, 1.0]
+    with pytest.raises(ValueError, match="projective.*flat index 2"):
+        B.decompose_affine(bad)
+    bad = m[:3].copy()
+    bad[0, 0, 0] = np.nan
+    assert np.isnan(B.decompose_affine(bad).scale[0]).all()
+    assert np.isfinite(B.decompose_affine(bad).scale[1:]).all()

@@ -54,18 +54,20 @@ def test_results_equal_numpys_in_the_callers_library(xp, name):
     f = getattr(B, name)
     want = f(*arrays, **options)
     got = f(*(_to(xp, a) for a in arrays), **options)
-    if name == "gimbal_margin":  # a named tuple of the library's arrays
-        want, got = want.margin, got.margin
-    assert type(got) is type(_to(xp, arrays[0]))
-    assert np.array_equal(np.asarray(got), want, equal_nan=True)
+    # a named tuple (gimbal_margin, decompose_affine) holds the library's arrays
+    wants, gots = (want, got) if isinstance(want, tuple) else ((want,), (got,))
+    assert type(got) is type(want) or not isinstance(want, tuple)
+    for w, g in zip(wants, gots, strict=True):
+        assert type(g) is type(_to(xp, arrays[0]))
+        assert np.array_equal(np.asarray(g), w, equal_nan=True)
     # float32 in, float32 out; NumPy arrays and numbers may be mixed in
     got32 = f(
         _to(xp, arrays[0].astype(np.float32)),
         *(a.astype(np.float32) for a in arrays[1:]),
         **options,
     )
-    if name == "gimbal_margin":
-        got32 = got32.margin
+    if isinstance(got32, tuple):
+        got32 = got32[0]
     assert "float32" in str(got32.dtype)
 
 

@@ -83,6 +83,7 @@ __all__ = [
     "angular_velocity",
     "axis_angle_to_quat",
     "components_to_matrix",
+    "decompose_affine",
     "dual_quat_multiply",
     "dual_quat_to_matrix",
     "euler_to_quat",
@@ -1054,6 +1055,54 @@ def affine_inverse(m: ArrayLike, *, out: np.ndarray | None = None) -> FloatArray
      [ 0.   0.   0.   1. ]]
     """
     return _core.batch_affine_inverse(m, out)
+
+
+class AffineDecomposition(NamedTuple):
+    """Result of :func:`decompose_affine`: ``M = T(translation) · R(rotation) · S(scale) ·
+    H(shear)``, arrays of shape (..., 3), (..., 4), (..., 3) and (..., 3)."""
+
+    translation: FloatArray
+    rotation: FloatArray
+    scale: FloatArray
+    shear: FloatArray
+
+
+def decompose_affine(m: ArrayLike) -> AffineDecomposition:
+    """The factors ``M = T · R · S · H`` of affine 4x4 matrices, for arrays: what
+    :meth:`armillary.Matrix4x4.decompose` gives for one.
+
+    QR by Gram–Schmidt of the 3x3 block: ``R`` a proper rotation (a negative determinant
+    shows as a negative ``scale[..., 2]``), ``scale`` the diagonal, ``shear`` ``(xy, xz,
+    yz)`` of the unit upper-triangular rest; for a TRS matrix with positive scale, its
+    ``t``, ``±q``, ``s`` and zero shear.
+
+    Parameters
+    ----------
+    m : array_like, shape (..., 4, 4)
+        Affine matrices (last row ``0 0 0 1`` within 8 ε).
+
+    Returns
+    -------
+    AffineDecomposition
+        ``translation`` (..., 3), ``rotation`` (..., 4) unit quaternions ``(x, y, z, w)``,
+        ``scale`` (..., 3), ``shear`` (..., 3).
+
+    Raises
+    ------
+    ValueError
+        For a projective or a singular matrix (the message gives its flat index). A matrix
+        with NaN or ±∞ gives NaN in every factor.
+
+    Examples
+    --------
+    >>> from armillary import batch
+    >>> m = batch.trs_matrix([5.0, 1.0, -2.0], [0.0, 0.0, 0.0, 1.0], [2.0, 3.0, 4.0])
+    >>> d = batch.decompose_affine(m)
+    >>> d.translation, d.scale, d.shear
+    (array([ 5.,  1., -2.]), array([2., 3., 4.]), array([0., 0., 0.]))
+    """
+    r = _core.batch_decompose_affine(m, None)
+    return AffineDecomposition(r[..., 0:3], r[..., 3:7], r[..., 7:10], r[..., 10:13])
 
 
 # ------------------------------------------------------------------ Unity constructors

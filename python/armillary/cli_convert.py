@@ -132,7 +132,9 @@ def _matrix(vals: Sequence[float]) -> npt.NDArray[np.float64]:
 
 def decompose_matrices(rows: npt.ArrayLike) -> dict[str, npt.NDArray[np.float64]]:
     """The decompositions ``M = T·R·S·H`` of 4x4 affine matrices (the core's
-    :meth:`armillary.Matrix4x4.decompose`, one matrix at a time): the one function behind a
+    :meth:`armillary.Matrix4x4.decompose`, all rows at once by
+    :func:`armillary.batch.decompose_affine`; row by row only to name a bad row): the one
+    function behind a
     pasted 4x4 matrix (``matrix_parts``) and the 16-column rows of ``--file``
     (:func:`convert_rows`).
 
@@ -164,6 +166,19 @@ def decompose_matrices(rows: npt.ArrayLike) -> dict[str, npt.NDArray[np.float64]
     (array([[ 5.,  1., -2.]]), array([[2., 3., 4.]]))
     """
     m4 = np.asarray(rows, dtype=float).reshape(-1, 4, 4)
+    projective = ~np.all(m4[:, 3] == [0.0, 0.0, 0.0, 1.0], axis=1)
+    if not projective.any() and np.isfinite(np.sum(m4)):
+        try:
+            parts = batch.decompose_affine(m4)  # all rows at once, in the core
+        except ValueError:
+            pass  # a singular matrix: the row by row loop below names it
+        else:
+            return {
+                "position": np.asarray(parts.translation, dtype=np.float64),
+                "rotation": np.asarray(parts.rotation, dtype=np.float64),
+                "scale": np.asarray(parts.scale, dtype=np.float64),
+                "shear": np.asarray(parts.shear, dtype=np.float64),
+            }
     n = len(m4)
     out = {k: np.empty((n, c)) for k, c in (("position", 3), ("rotation", 4), ("scale", 3))}
     out["shear"] = np.empty((n, 3))

@@ -57,6 +57,8 @@ const E6: &[usize] = &[6];
 const DQ: &[usize] = &[8];
 /// Two numbers per element (a margin and a flag).
 const TWO: &[usize] = &[2];
+/// An affine decomposition: translation 3, quaternion 4, scale 3, shear 3.
+const TRSH: &[usize] = &[13];
 /// A number per element (`t`, a magnitude).
 const NUM: &[usize] = &[];
 
@@ -366,6 +368,7 @@ elementwise! {
         => |m, p, o| bt::transform_points(m, p, projective, o);
     fn batch_transform_vectors(m: M4, v: V) -> V => bt::transform_vectors;
     fn batch_affine_inverse(m: M4) -> M4 => bt::affine_inverse;
+    fn batch_decompose_affine(m: M4) -> TRSH => bt::decompose_affine;
     fn batch_from_to_rotation(a: V, b: V) -> Q => br::from_to_rotation;
     fn batch_look_rotation(forward: V, up: V) -> Q => br::look_rotation;
     fn batch_exp_coords_to_matrix(exp_coords: E6) -> M4 => brg::exp_coords_to_matrix;

@@ -6,7 +6,7 @@
 //! for the broadcasting and error rules.
 
 use super::{map1, map2, map3, row, BatchResult};
-use crate::{unity, Error, Mat4, Quat, Real, Vec3};
+use crate::{affine, unity, Error, Mat4, Quat, Real, Vec3};
 
 /// A row-major 4x4 row as a `Mat4` (also for [`super::rigid`]).
 #[inline(always)]
@@ -23,6 +23,29 @@ pub(super) fn mat4_to_row<T: Real>(m: &Mat4<T>) -> [T; 16] {
         o[4 * r..4 * r + 4].copy_from_slice(row);
     }
     o
+}
+
+/// The factors `M = T · R · S · H` of affine 4x4 matrices, by [`affine::decompose`]: rows of
+/// 13, `(translation 3, rotation quaternion 4, scale 3, shear xy xz yz 3)`. A projective or
+/// singular matrix is an error naming its row; a non-finite one gives the NaN row.
+///
+/// # Examples
+/// ```
+/// use armillary_core::batch::transform::{decompose_affine, trs_matrix};
+/// let mut m = [0.0_f64; 16];
+/// trs_matrix(&[1.0, 2.0, 3.0], &[0.0, 0.0, 0.0, 1.0], &[2.0, 3.0, 4.0], &mut m).unwrap();
+/// let mut d = [0.0; 13];
+/// decompose_affine(&m, &mut d).unwrap();
+/// assert_eq!(d, [1.0, 2.0, 3.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 0.0, 0.0, 0.0]);
+/// ```
+pub fn decompose_affine<T: Real>(m: &[T], out: &mut [T]) -> BatchResult {
+    map1(m, "m", out, move |a: [T; 16]| {
+        let d = affine::decompose(&mat4_from_row(a))?;
+        let (t, q, s, h) = (d.translation, d.rotation, d.scale, d.shear);
+        Ok([
+            t.x, t.y, t.z, q.x, q.y, q.z, q.w, s.x, s.y, s.z, h.x, h.y, h.z,
+        ])
+    })
 }
 
 /// `Matrix4x4.TRS(t, q, s)` per row (translation, quaternion as given, scale), by
