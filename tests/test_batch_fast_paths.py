@@ -99,6 +99,64 @@ def test_matrix_to_quat_validated_fast_rows_equal_checked_rows_and_errors():
         B.matrix_to_quat(m)
 
 
+# Row counts around the 4- and 8-row transposes and the 64-row blocks of the staged inputs
+# (batch/stage.rs).
+STAGED_INPUT_COUNTS = [1, 2, 3, 4, 5, 7, 8, 9, 63, 64, 65, 127, 128, 129, 1000]
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+@pytest.mark.parametrize("tol", [1e-5, None])
+def test_matrix_to_quat_staged_rows_equal_rows_alone_for_every_row_count(dtype, tol):
+    # Rows of 9 are copied into columns a block at a time before the vectorised kernel reads
+    # them; every count, NaN rows at block edges, non-contiguous and byte-swapped inputs
+    # must give the bits of each row alone (the checked scalar form).
+    rng = np.random.default_rng(16)
+    q = rng.normal(size=(1000, 4))
+    q[[1, 2, 3]] = [[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 1.0, 0]]  # each pivot case
+    q[4] = [np.sqrt(0.5), 0, 0, np.sqrt(0.5)]  # a tie between m00 and the trace
+    m = B.quat_to_matrix(q).astype(dtype)
+    m[[0, 63, 64, 128, 999]] = np.nan
+    f = lambda x: B.matrix_to_quat(x, tol=tol)  # noqa: E731
+    alone = _rows_alone(f, m)
+    for n in STAGED_INPUT_COUNTS:
+        _same_bits(f(m[:n]), alone[:n])
+    assert np.isnan(alone[[0, 63, 64, 128, 999]]).all() and not np.isnan(alone[1:63]).any()
+    big = np.full((1000, 2, 3, 3), 7.0, dtype)
+    big[:, 0] = m
+    _same_bits(f(big[:, 0]), alone)  # non-contiguous
+    _same_bits(f(m.astype(m.dtype.newbyteorder(">"))), alone)  # byte-swapped
+    if tol is not None:
+        for at in (5, 62, 65, 127, 998):  # no rotation: an error naming the row
+            bad = m.copy()
+            bad[at, 0, 0] = 1.5
+            with pytest.raises(ValueError, match=str(at)):
+                f(bad)
+
+
+@pytest.mark.parametrize("op", ["quat_inverse", "quat_normalize"])
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_inverse_and_normalize_staged_rows_equal_rows_alone_for_every_row_count(op, dtype):
+    # float32 rows of 4 are read through staged columns and stored through transposes.
+    rng = np.random.default_rng(17)
+    q = rng.normal(size=(1000, 4))
+    q[[7, 64, 130]] = np.nan
+    q[200] = [1e-30, 0, 0, 0]  # outside the float32 range taken as it is: rescaled
+    q = q.astype(dtype)
+    f = getattr(B, op)
+    alone = _rows_alone(f, q)
+    for n in STAGED_INPUT_COUNTS:
+        _same_bits(f(q[:n]), alone[:n])
+    _same_bits(f(np.repeat(q, 2, axis=0)[::2]), alone)  # non-contiguous
+    _same_bits(f(q.astype(q.dtype.newbyteorder(">"))), alone)  # byte-swapped
+    out = np.zeros((1000, 8), dtype)[:, ::2]
+    f(q, out=out)
+    _same_bits(out, alone)
+    zero = q.copy()
+    zero[65] = 0.0  # a zero quaternion: an error naming the row
+    with pytest.raises(ValueError, match="65"):
+        f(zero)
+
+
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
 def test_slerp_and_squad_fast_rows_equal_checked_rows(dtype):
     rng = np.random.default_rng(5)

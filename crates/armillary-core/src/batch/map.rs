@@ -12,6 +12,7 @@
 //! row, and the argument's name), alone or in tuples of up to five.
 
 use super::simd::{self, Isa, Kernel};
+use super::stage::{self, Columns};
 use super::stream::{can_stream, stream_copy, stream_fence, STREAM_BYTES};
 use super::transpose;
 use super::{check_rows, out_rows, put, row, run_chunks, BatchResult, OutPtr};
@@ -28,6 +29,10 @@ pub(crate) trait RowKernel<In, T, const O: usize>: Sync {
     /// The checked function: equal to `fast` on valid rows; the NaN row (`NonFinite`) or
     /// the error otherwise.
     fn slow(&self, x: In) -> crate::Result<[T; O]>;
+    /// Whether the loop reads each block of input rows through [`stage::columns`] (one
+    /// input only) rather than row by row: set by the kernels for which it was measured
+    /// faster.
+    const STAGED_INPUT: bool = false;
 }
 
 /// A closure returning a `Result` as a [`RowKernel`]: rows that are `Ok` are valid.
@@ -69,9 +74,26 @@ pub(crate) trait Args<T>: Copy + Sync {
     /// # Safety
     /// Every input must hold more than `i` rows.
     unsafe fn row_unchecked(&self, i: usize) -> Self::Row;
+    /// Whether [`Args::stage`] and [`Args::staged_row`] read the rows (one input of at
+    /// most [`stage::MAX_COLS`] numbers a row); the tuples do not.
+    const STAGEABLE: bool = false;
+    /// Copies rows `first .. first + rows` into `cols`, column by column.
+    ///
+    /// # Safety
+    /// Every input must hold `first + rows` rows, `rows ≤ BLOCK`.
+    #[inline(always)]
+    unsafe fn stage<S: Isa>(&self, _first: usize, _rows: usize, _cols: &mut Columns<T>) {}
+    /// Row `k` of a block copied by [`Args::stage`].
+    ///
+    /// # Safety
+    /// `k < BLOCK`; only called when [`Args::STAGEABLE`].
+    #[inline(always)]
+    unsafe fn staged_row(_cols: &Columns<T>, _k: usize) -> Self::Row {
+        unreachable!("the inputs are not staged")
+    }
 }
 
-impl<T: Copy + Sync, const K: usize> Args<T> for Arg<'_, T, K> {
+impl<T: Real, const K: usize> Args<T> for Arg<'_, T, K> {
     type Row = [T; K];
     #[inline(always)]
     fn check(&self, n: usize) -> BatchResult {
@@ -91,6 +113,19 @@ impl<T: Copy + Sync, const K: usize> Args<T> for Arg<'_, T, K> {
         // SAFETY: the caller guarantees that row i (K numbers from i·K) is inside the slice;
         // `[T; K]` has the alignment of `T`.
         unsafe { self.0.as_ptr().add(i * K).cast::<[T; K]>().read() }
+    }
+    const STAGEABLE: bool = K <= stage::MAX_COLS;
+    #[inline(always)]
+    unsafe fn stage<S: Isa>(&self, first: usize, rows: usize, cols: &mut Columns<T>) {
+        debug_assert!((first + rows) * K <= self.0.len() && rows <= BLOCK);
+        // SAFETY: the caller guarantees that the rows are inside the slice.
+        let src = unsafe { self.0.get_unchecked(first * K..(first + rows) * K) };
+        stage::columns::<S, T, K>(src, cols);
+    }
+    #[inline(always)]
+    unsafe fn staged_row(cols: &Columns<T>, k: usize) -> [T; K] {
+        // SAFETY: forwarded from the caller (K ≤ MAX_COLS as STAGEABLE).
+        unsafe { stage::row::<T, K>(cols, k) }
     }
 }
 
@@ -195,6 +230,7 @@ where
     K: RowKernel<X::Row, T, O>,
 {
     let mut stage = Aligned([[T::zero(); BLOCK]; O]); // unused (and removed) unless staged
+    let mut cols = Columns::<T>::new(); // the same, for staged inputs
     let stream = stream && can_stream::<S>();
     // one block of rows, put together before it is streamed (on the heap: only big outputs
     // stream, and a small call should not pay for clearing it)
@@ -215,15 +251,35 @@ where
         } else {
             &mut *block
         };
-        if transpose::pays::<T, O>() {
-            // (`min`: tells the compiler that k < BLOCK, so that the stores to `stage` need
-            // no bounds check; with one, LLVM ran the last 16 rows of every block, a quarter
-            // of them in f32, through a scalar copy of the loop.)
-            let rows = (dst.len() / O).min(BLOCK);
+        // Staged input: the block's rows are first copied column by column (`stage.rs`),
+        // and the kernel reads them from there.
+        let staged = K::STAGED_INPUT && X::STAGEABLE;
+        let rows = (dst.len() / O).min(BLOCK);
+        if staged {
+            // SAFETY: `map_rows` checked that every input holds all n rows, and
+            // first + rows ≤ start + (rows of this chunk) ≤ n; rows ≤ BLOCK.
+            unsafe { args.stage::<S>(first, rows, &mut cols) };
+        }
+        // Row k of the block: from the staged columns or straight from the inputs. (A macro,
+        // not a closure: a closure would hold references to `cols` and `args`.)
+        // SAFETY (at each use): k < rows ≤ BLOCK, and first + k < n as above.
+        macro_rules! input {
+            ($k:expr) => {
+                unsafe {
+                    if staged {
+                        X::staged_row(&cols, $k)
+                    } else {
+                        args.row_unchecked(first + $k)
+                    }
+                }
+            };
+        }
+        if transpose::pays::<T, O>() || (staged && transpose::pays_with_staged_input::<T, O>()) {
+            // (`rows` is bounded by BLOCK (`min`): tells the compiler that k < BLOCK, so that
+            // the stores to `stage` need no bounds check; with one, LLVM ran the last 16 rows
+            // of every block, a quarter of them in f32, through a scalar copy of the loop.)
             for k in 0..rows {
-                // SAFETY: `map_rows` checked that every input holds all n rows, and
-                // first + k < start + rows ≤ n.
-                let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
+                let (v, ok) = kernel.fast(input!(k));
                 for (c, x) in v.into_iter().enumerate() {
                     stage.0[c][k] = x;
                 }
@@ -232,8 +288,7 @@ where
             transpose::store_rows::<S, T, BLOCK, O>(&stage.0, rows, dst);
         } else {
             for (k, r) in dst.chunks_exact_mut(O).enumerate() {
-                // SAFETY: as above.
-                let (v, ok) = kernel.fast(unsafe { args.row_unchecked(first + k) });
+                let (v, ok) = kernel.fast(input!(k));
                 r.copy_from_slice(&v);
                 valid &= ok;
             }

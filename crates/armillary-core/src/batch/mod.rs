@@ -30,6 +30,7 @@ pub mod mean;
 pub mod rigid;
 pub mod rotation;
 pub mod simd;
+mod stage;
 mod stream;
 pub mod transform;
 mod transpose;

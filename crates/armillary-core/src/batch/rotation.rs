@@ -133,7 +133,13 @@ pub fn quat_to_matrix<T: Real>(q: &[T], out: &mut [T]) -> BatchResult {
 /// [`axis_angle::mat3_to_quat`]); with `None` it is not (as scipy's `from_matrix`, a
 /// non-orthogonal input then gives the quaternion of Shoemake's formula, normalised).
 pub fn matrix_to_quat<T: Real>(m: &[T], tol: Option<T>, out: &mut [T]) -> BatchResult {
-    map_rows(Arg::<T, 9>(m, "m"), out, MatrixToQuat { tol })
+    // (The check chosen outside the loop: a branch on `tol` inside it kept the loop from
+    // vectorising.)
+    let m = Arg::<T, 9>(m, "m");
+    match tol {
+        Some(tol) => map_rows(m, out, MatrixToQuat::<T, true> { tol }),
+        None => map_rows(m, out, MatrixToQuat::<T, false> { tol: T::zero() }),
+    }
 }
 
 /// Hamilton products `a ⊗ b` (`b` applies first).
@@ -362,6 +368,9 @@ impl<T: Real> RowKernel<[T; 4], T, 4> for QuatNormalize {
         let q = q4(a);
         checked_quat(q, q.try_normalize().map(Quat::to_array))
     }
+    // f32 rows of 4 are read through `stage.rs` (and so stored by `transpose.rs`): LLVM's
+    // de-interleaving shuffles cost what the 8 lanes save.
+    const STAGED_INPUT: bool = core::mem::size_of::<T>() == 4;
 }
 
 /// The row function of [`quat_inverse`], as [`QuatNormalize`] for [`Quat::try_inverse`].
@@ -380,33 +389,38 @@ impl<T: Real> RowKernel<[T; 4], T, 4> for QuatInverse {
         let q = q4(a);
         checked_quat(q, q.try_inverse().map(Quat::to_array))
     }
+    // f32 rows of 4 are read through `stage.rs` (and so stored by `transpose.rs`): LLVM's
+    // de-interleaving shuffles cost what the 8 lanes save.
+    const STAGED_INPUT: bool = core::mem::size_of::<T>() == 4;
 }
 
-/// The row function of [`matrix_to_quat`]: the check as [`Mat3::is_rotation`] (no error
-/// text built in the loop), the errors by [`axis_angle::mat3_to_quat`].
-struct MatrixToQuat<T> {
-    tol: Option<T>,
+/// The row function of [`matrix_to_quat`]: with `CHECK`, the check as [`Mat3::is_rotation`]
+/// within `tol` (no error text built in the loop), the errors by
+/// [`axis_angle::mat3_to_quat`]; without, no check.
+struct MatrixToQuat<T, const CHECK: bool> {
+    tol: T,
 }
 
-impl<T: Real> RowKernel<[T; 9], T, 4> for MatrixToQuat<T> {
+impl<T: Real, const CHECK: bool> RowKernel<[T; 9], T, 4> for MatrixToQuat<T, CHECK> {
     #[inline(always)]
     fn fast(&self, a: [T; 9]) -> ([T; 4], bool) {
         let m = mat3_from_row(a);
-        let valid = match self.tol {
-            Some(t) => m.is_rotation(t),
-            None => true,
-        };
+        let valid = !CHECK || m.is_rotation(self.tol);
         (Quat::from_mat3(&m).to_array(), valid)
     }
     #[inline(always)]
     fn slow(&self, a: [T; 9]) -> crate::Result<[T; 4]> {
         let m = mat3_from_row(a);
-        Ok(match self.tol {
-            Some(t) => axis_angle::mat3_to_quat(&m, "m", t)?,
-            None => Quat::from_mat3(&m),
+        Ok(if CHECK {
+            axis_angle::mat3_to_quat(&m, "m", self.tol)?
+        } else {
+            Quat::from_mat3(&m)
         }
         .to_array())
     }
+    // Rows of 9 are read through `stage.rs`: LLVM does not vectorise a loop reading them
+    // row by row.
+    const STAGED_INPUT: bool = true;
 }
 
 /// The row function of [`euler_to_quat`] for the sequences whose first two axes (of the
@@ -714,6 +728,58 @@ mod tests {
         let e = quat_rotate(&q32, &v[..208], &mut one).unwrap_err();
         assert_eq!(e.index, None);
         assert!(e.to_string().contains('v'));
+    }
+
+    #[test]
+    fn staged_matrix_rows_equal_the_scalar_function_bit_for_bit() {
+        // Rows of 9 are read through staged columns (`stage.rs`): at the block boundaries,
+        // the tails, NaN rows, f32, checked and unchecked, and an error naming its row.
+        fn check<T: Real>(n: usize) {
+            let mut m = vec![T::zero(); 9 * n];
+            for i in 0..n {
+                let t = i as f64;
+                let q = Quat::new(
+                    T::lit((t * 0.37).sin()),
+                    T::lit((t * 1.1).cos()),
+                    T::lit((t * 0.71).sin() * 2.0),
+                    T::lit((t * 0.13).cos() - 0.5),
+                );
+                let r = mat3_to_row(&q.try_normalize().unwrap().to_mat3());
+                m[9 * i..9 * i + 9].copy_from_slice(&r);
+            }
+            for bad in [0, 63, 64, n - 1] {
+                if bad < n && n > 1 {
+                    m[9 * bad + 4] = T::nan();
+                }
+            }
+            let mut out = vec![T::zero(); 4 * n];
+            matrix_to_quat(&m, None, &mut out).unwrap();
+            let same = |a: T, b: T| a == b || (a.is_nan() && b.is_nan());
+            for i in 0..n {
+                let s = Quat::from_mat3(&mat3_from_row(row::<T, 9>(&m, i))).to_array();
+                let got = &out[4 * i..4 * i + 4];
+                assert!(
+                    got.iter().zip(&s).all(|(a, b)| same(*a, *b)),
+                    "n = {n}, row {i}"
+                );
+            }
+            // checked: the same rows (NaN rows stay NaN rows), then a matrix that is no
+            // rotation is an error naming its row
+            let mut checked = vec![T::zero(); 4 * n];
+            matrix_to_quat(&m, Some(T::lit(1e-5)), &mut checked).unwrap();
+            assert!(
+                out.iter().zip(&checked).all(|(a, b)| same(*a, *b)),
+                "n = {n}"
+            );
+            let at = if n >= 127 { 65 } else { 1.min(n - 1) }; // not a NaN row
+            m[9 * at] = T::lit(1.5);
+            let e = matrix_to_quat(&m, Some(T::lit(1e-5)), &mut checked).unwrap_err();
+            assert_eq!(e.index, Some(at), "n = {n}");
+        }
+        for n in [1, 3, 7, 63, 64, 65, 127, 128, 129, 1000] {
+            check::<f64>(n);
+            check::<f32>(n);
+        }
     }
 
     #[test]

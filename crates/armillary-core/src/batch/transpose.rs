@@ -31,6 +31,13 @@ pub(crate) const fn pays<T, const O: usize>() -> bool {
     O >= 8 && O < 24 && O * core::mem::size_of::<T>() < 128
 }
 
+/// Whether rows of `O` numbers of `T` are staged and stored by [`store_rows`] when the
+/// kernel's input rows were staged too (`stage.rs`, `RowKernel::STAGED_INPUT`): rows of 4
+/// f32, which otherwise leave the vector loop through LLVM's interleaving shuffles.
+pub(crate) const fn pays_with_staged_input<T, const O: usize>() -> bool {
+    O == 4 && core::mem::size_of::<T>() == 4
+}
+
 /// Stores rows `0 .. rows` of `stage` (columns `0 .. O`) to `out` (`rows · O` numbers, row
 /// by row). Tested against the plain copy for every shape by
 /// `tests::every_shape_lands_where_the_plain_copy_puts_it`, and in Python by
@@ -47,7 +54,20 @@ pub(crate) fn store_rows<S: Isa, T: Real, const B: usize, const O: usize>(
     #[cfg(target_arch = "x86_64")]
     let tiled = if pays::<T, O>() { rows / 8 * 8 } else { 0 };
     #[cfg(target_arch = "x86_64")]
-    let done = if tiled == 0 {
+    let done = if S::AVX && O == 4 && TypeId::of::<T>() == TypeId::of::<f32>() {
+        let quads = rows / 8 * 8;
+        // SAFETY: T is f32 (the casts are identities); S::AVX: compiled inside `simd`'s AVX2
+        // or AVX-512 wrapper; reads rows 0 .. quads ≤ B of columns 0 .. 4 and writes
+        // `quads · 4 ≤ out.len()` numbers.
+        unsafe {
+            x86::rows4_f32::<B, O>(
+                &*(stage as *const [[T; B]; O]).cast::<[[f32; B]; O]>(),
+                quads,
+                out.as_mut_ptr().cast::<f32>(),
+            )
+        };
+        quads
+    } else if tiled == 0 {
         0
     } else if S::AVX512 && TypeId::of::<T>() == TypeId::of::<f64>() {
         // SAFETY: T is f64 (same type, so the casts are identities); S::AVX512 means this
@@ -183,6 +203,42 @@ mod x86 {
             _mm512_permutex2var_pd(u1, high, u5),
             _mm512_permutex2var_pd(u3, high, u7),
         ]
+    }
+
+    /// Rows `0 .. rows` (a multiple of 8) of 4 f32 each (`O` = 4): every eight rows as two
+    /// 4 × 4 transposes side by side in the 128-bit lanes, as `_MM_TRANSPOSE4_PS`, stored
+    /// two rows to a vector.
+    ///
+    /// # Safety
+    /// AVX must be available; `O` = 4; `out` must hold `rows · 4` numbers, `rows ≤ B`.
+    #[inline]
+    #[target_feature(enable = "avx")]
+    pub(super) unsafe fn rows4_f32<const B: usize, const O: usize>(
+        stage: &[[f32; B]; O],
+        rows: usize,
+        out: *mut f32,
+    ) {
+        for j in (0..rows).step_by(8) {
+            // SAFETY: j + 8 ≤ rows ≤ B; columns 0 .. 4 < O + 1; rows j .. j + 8 of `out`
+            // are the 32 numbers from 4 j.
+            let c: [__m256; 4] =
+                core::array::from_fn(|i| unsafe { _mm256_loadu_ps(stage[i].as_ptr().add(j)) });
+            let t0 = _mm256_unpacklo_ps(c[0], c[1]); // x0 y0 x1 y1 | x4 y4 x5 y5
+            let t1 = _mm256_unpackhi_ps(c[0], c[1]); // x2 y2 x3 y3 | x6 y6 x7 y7
+            let t2 = _mm256_unpacklo_ps(c[2], c[3]); // z0 w0 z1 w1 | z4 w4 z5 w5
+            let t3 = _mm256_unpackhi_ps(c[2], c[3]); // z2 w2 z3 w3 | z6 w6 z7 w7
+            let r0 = _mm256_shuffle_ps::<0x44>(t0, t2); // rows 0 | 4
+            let r1 = _mm256_shuffle_ps::<0xEE>(t0, t2); // rows 1 | 5
+            let r2 = _mm256_shuffle_ps::<0x44>(t1, t3); // rows 2 | 6
+            let r3 = _mm256_shuffle_ps::<0xEE>(t1, t3); // rows 3 | 7
+            let p = unsafe { out.add(4 * j) };
+            unsafe {
+                _mm256_storeu_ps(p, _mm256_permute2f128_ps::<0x20>(r0, r1));
+                _mm256_storeu_ps(p.add(8), _mm256_permute2f128_ps::<0x20>(r2, r3));
+                _mm256_storeu_ps(p.add(16), _mm256_permute2f128_ps::<0x31>(r0, r1));
+                _mm256_storeu_ps(p.add(24), _mm256_permute2f128_ps::<0x31>(r2, r3));
+            }
+        }
     }
 
     /// [`tiles_f64`] for f32, with 256-bit registers (8 lanes).

@@ -159,7 +159,8 @@ impl<T: Real> Mat3<T> {
     }
     /// True when every element is finite.
     pub fn is_finite(&self) -> bool {
-        self.m.iter().all(|e| e.is_finite())
+        // (`&` over all nine, no early exit: branch-free, so that it vectorises in a loop)
+        self.m.iter().fold(true, |a, e| a & e.is_finite())
     }
     /// Orthonormality error `max |MᵀM − I|` (0 for an exact rotation or reflection).
     #[inline]
@@ -173,7 +174,9 @@ impl<T: Real> Mat3<T> {
     /// True when `max |MᵀM − I| ≤ tol` and `det > 0`: a proper rotation.
     #[inline]
     pub fn is_rotation(&self, tol: T) -> bool {
-        self.is_finite() && self.orthonormality_error() <= tol && self.determinant() > T::zero()
+        // (`&`, not `&&`: every test is computed, without branches, so that the batch
+        // kernel's loop vectorises)
+        self.is_finite() & (self.orthonormality_error() <= tol) & (self.determinant() > T::zero())
     }
     /// `Ok` when this is a proper rotation within `tol` (see `is_rotation`); otherwise an
     /// error that says which test failed, naming `arg`.

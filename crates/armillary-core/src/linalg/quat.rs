@@ -249,47 +249,43 @@ impl<T: Real> Quat<T> {
     /// the trace and the three diagonal elements, so that the divisor is never small.
     /// The pivot component is positive. The input is assumed orthonormal (use
     /// `Mat3::check_rotation` first); the output is normalised.
-    #[inline]
+    ///
+    /// Written without branches (the batch kernel runs it in a vectorised loop): the four
+    /// candidates share their six off-diagonal sums and differences, so all are formed and
+    /// the pivot's is chosen by selects; the values are those of the branching form.
+    #[inline(always)]
     pub fn from_mat3(m: &Mat3<T>) -> Self {
-        // Each branch forms 4·q_p·q (q_p the pivot component) without a square root and
+        // Each case forms 4·q_p·q (q_p the pivot component) without a square root and
         // normalises once, as scipy does: one rounding fewer than dividing by 4 q_p.
         let (m00, m11, m22) = (m.get(0, 0), m.get(1, 1), m.get(2, 2));
         let tr = m00 + m11 + m22;
         let one = T::one();
+        let two = T::lit(2.0);
+        let s01 = m.get(0, 1) + m.get(1, 0);
+        let s02 = m.get(0, 2) + m.get(2, 0);
+        let s12 = m.get(1, 2) + m.get(2, 1);
+        let d0 = m.get(2, 1) - m.get(1, 2);
+        let d1 = m.get(0, 2) - m.get(2, 0);
+        let d2 = m.get(1, 0) - m.get(0, 1);
         // Pivot choice as scipy (`argmax([m00, m11, m22, tr])`, the first on ties), so that
-        // ties (e.g. 90° about an axis) pick the same sign of q as scipy.
-        let q = if m00 >= m11 && m00 >= m22 && m00 >= tr {
-            Self::new(
-                one - tr + m00 * T::lit(2.0),
-                m.get(0, 1) + m.get(1, 0),
-                m.get(0, 2) + m.get(2, 0),
-                m.get(2, 1) - m.get(1, 2),
-            )
-        } else if m11 >= m22 && m11 >= tr {
-            Self::new(
-                m.get(0, 1) + m.get(1, 0),
-                one - tr + m11 * T::lit(2.0),
-                m.get(1, 2) + m.get(2, 1),
-                m.get(0, 2) - m.get(2, 0),
-            )
-        } else if m22 >= tr {
-            Self::new(
-                m.get(0, 2) + m.get(2, 0),
-                m.get(1, 2) + m.get(2, 1),
-                one - tr + m22 * T::lit(2.0),
-                m.get(1, 0) - m.get(0, 1),
-            )
-        } else {
-            Self::new(
-                m.get(2, 1) - m.get(1, 2),
-                m.get(0, 2) - m.get(2, 0),
-                m.get(1, 0) - m.get(0, 1),
-                one + tr,
-            )
-        };
-        // The chosen component is at least 1, so no square underflows; plain (branch-free,
-        // it runs in the batch kernel's vectorised loop): entries beyond ~1e153 are no
-        // rotation and overflow.
+        // ties (e.g. 90° about an axis) pick the same sign of q as scipy; a NaN entry fails
+        // every comparison and takes the last case, as the branching form did.
+        let c0 = (m00 >= m11) & (m00 >= m22) & (m00 >= tr);
+        let c1 = !c0 & (m11 >= m22) & (m11 >= tr);
+        let c2 = !c0 & !c1 & (m22 >= tr);
+        // The pivot's diagonal term 1 − tr + 2 m_pp (case 3: 1 + tr), and the case's place
+        // for each component: [case 0, case 1, case 2, case 3].
+        let mpp = select(c0, m00, select(c1, m11, m22));
+        let diag = select(c0 | c1 | c2, one - tr + mpp * two, one + tr);
+        let pick = |a: [T; 4]| select(c0, a[0], select(c1, a[1], select(c2, a[2], a[3])));
+        let q = Self::new(
+            pick([diag, s01, s02, d0]),
+            pick([s01, diag, s12, d1]),
+            pick([s02, s12, diag, d2]),
+            pick([d0, d1, d2, diag]),
+        );
+        // The chosen component is at least 1, so no square underflows; plain (branch-free):
+        // entries beyond ~1e153 are no rotation and overflow.
         let n = q.norm_plain();
         Self::new(q.x / n, q.y / n, q.z / n, q.w / n)
     }
@@ -377,6 +373,17 @@ impl<T: Real> Neg for Quat<T> {
     }
 }
 
+/// `a` if `c`, else `b`: both are already computed, so the compiler emits a blend (a vector
+/// select in a vectorised loop) rather than a branch.
+#[inline(always)]
+fn select<T: Copy>(c: bool, a: T, b: T) -> T {
+    if c {
+        a
+    } else {
+        b
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -416,6 +423,92 @@ mod tests {
             let q = q.try_normalize().unwrap();
             let back = Quat::from_mat3(&q.to_mat3());
             assert!((back.dot(q).abs() - 1.0).abs() < 1e-15, "{q:?} -> {back:?}");
+        }
+    }
+
+    /// Shoemake's method with its branches, as `from_mat3` was written before it chose by
+    /// selects: the reference for the branch-free form.
+    fn from_mat3_branching(m: &Mat3<f64>) -> Quat<f64> {
+        let (m00, m11, m22) = (m.get(0, 0), m.get(1, 1), m.get(2, 2));
+        let tr = m00 + m11 + m22;
+        let q = if m00 >= m11 && m00 >= m22 && m00 >= tr {
+            Quat::new(
+                1.0 - tr + m00 * 2.0,
+                m.get(0, 1) + m.get(1, 0),
+                m.get(0, 2) + m.get(2, 0),
+                m.get(2, 1) - m.get(1, 2),
+            )
+        } else if m11 >= m22 && m11 >= tr {
+            Quat::new(
+                m.get(0, 1) + m.get(1, 0),
+                1.0 - tr + m11 * 2.0,
+                m.get(1, 2) + m.get(2, 1),
+                m.get(0, 2) - m.get(2, 0),
+            )
+        } else if m22 >= tr {
+            Quat::new(
+                m.get(0, 2) + m.get(2, 0),
+                m.get(1, 2) + m.get(2, 1),
+                1.0 - tr + m22 * 2.0,
+                m.get(1, 0) - m.get(0, 1),
+            )
+        } else {
+            Quat::new(
+                m.get(2, 1) - m.get(1, 2),
+                m.get(0, 2) - m.get(2, 0),
+                m.get(1, 0) - m.get(0, 1),
+                1.0 + tr,
+            )
+        };
+        let n = q.norm_plain();
+        Quat::new(q.x / n, q.y / n, q.z / n, q.w / n)
+    }
+
+    #[test]
+    fn branch_free_shoemake_gives_the_bits_of_the_branching_form() {
+        let h = 0.5_f64.sqrt();
+        let mut ms: Vec<Mat3<f64>> = [
+            Quat::new(0.0, 0.0, 0.0, 1.0),
+            Quat::new(1.0, 0.0, 0.0, 0.0),
+            Quat::new(0.0, 1.0, 0.0, 0.0),
+            Quat::new(0.0, 0.0, 1.0, 0.0),
+            Quat::new(h, 0.0, 0.0, h), // ties between a diagonal element and the trace
+            Quat::new(0.0, h, 0.0, h),
+            Quat::new(0.0, 0.0, h, h),
+            Quat::new(h, h, 0.0, 0.0),
+            Quat::new(0.5, 0.5, 0.5, 0.5),
+            Quat::new(-0.5, 0.5, -0.5, 0.5),
+        ]
+        .iter()
+        .map(|q| q.to_mat3())
+        .collect();
+        // pseudo-random rotations (a fixed sequence) and non-orthogonal matrices
+        let mut x = 0.123_f64;
+        for i in 0..2000 {
+            let mut next = || {
+                x = (x * 997.0 + 0.377).fract();
+                x * 2.0 - 1.0
+            };
+            let q = Quat::new(next(), next(), next(), next());
+            let m = q.try_normalize().unwrap_or(q).to_mat3();
+            ms.push(if i % 7 == 0 {
+                Mat3 {
+                    m: m.m.map(|e| e * 1.5),
+                }
+            } else {
+                m
+            });
+        }
+        let mut nan = Mat3::identity();
+        nan.m[4] = f64::NAN;
+        ms.push(nan);
+        for m in &ms {
+            let (a, b) = (Quat::from_mat3(m), from_mat3_branching(m));
+            let same = |u: f64, v: f64| u.to_bits() == v.to_bits() || (u.is_nan() && v.is_nan());
+            assert!(
+                same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z) && same(a.w, b.w),
+                "{m:?}: {a:?} against {b:?}"
+            );
         }
     }
 }
