@@ -158,6 +158,22 @@ def test_inverse_and_normalize_staged_rows_equal_rows_alone_for_every_row_count(
 
 
 @pytest.mark.parametrize("dtype", [np.float64, np.float32])
+def test_euler_to_quat_staged_rows_equal_rows_alone_for_every_row_count(dtype):
+    # float32 rows of 3 are read through staged columns, the quaternions stored through
+    # transposes; float64 rows are read row by row.
+    rng = np.random.default_rng(18)
+    a = rng.uniform(-7, 7, size=(1000, 3))
+    a[[0, 64, 999]] = [[3e6, 0.1, 0.2], [0.0, np.nan, 0.0], [-0.0, 0.0, 0.0]]
+    a = a.astype(dtype)
+    f = lambda x: B.euler_to_quat(x, "zxy", degrees=False)  # noqa: E731
+    alone = _rows_alone(f, a)
+    for n in STAGED_INPUT_COUNTS:
+        _same_bits(f(a[:n]), alone[:n])
+    _same_bits(f(np.repeat(a, 2, axis=0)[::2]), alone)  # non-contiguous
+    _same_bits(f(a.astype(a.dtype.newbyteorder(">"))), alone)  # byte-swapped
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
 def test_slerp_and_squad_fast_rows_equal_checked_rows(dtype):
     rng = np.random.default_rng(5)
     p = rng.normal(size=(200, 4))

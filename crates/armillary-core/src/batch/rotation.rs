@@ -443,6 +443,9 @@ impl<T: Real, const I: usize, const J: usize, const P: bool> RowKernel<[T; 3], T
     fn slow(&self, a: [T; 3]) -> crate::Result<[T; 4]> {
         euler::euler_to_quat(radians(a, self.degrees), self.seq).map(Quat::to_array)
     }
+    // f32 rows are read through `stage.rs` (and stored by `transpose.rs`); f64 rows of 3
+    // measured slower that way (at 10³ rows 13.6 → 14.1 ns, f32 6.8 → 6.5).
+    const STAGED_INPUT: bool = core::mem::size_of::<T>() == 4;
 }
 
 /// The row function of [`quat_to_euler`]: [`euler::EulerPlan::decompose_scaled`] for the
