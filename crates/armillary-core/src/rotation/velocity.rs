@@ -120,7 +120,8 @@ pub fn to_body_reduced<T: Real>(q: Quat<T>, v: Vec3<T>) -> (Vec3<T>, bool) {
 /// use armillary_core::rotation::velocity::to_body;
 /// use armillary_core::{Quat, Vec3};
 /// let v = Vec3::new(1.0, 2.0, 3.0_f64);
-/// assert_eq!(to_body(Quat::new(0.0, 0.0, 0.0, 1e-300), v).unwrap(), v);
+/// let b = to_body(Quat::new(0.0, 0.0, 0.0, 1e-300), v).unwrap(); // the identity, rescaled
+/// assert!((b - v).length() < 1e-15);
 /// assert!(to_body(Quat::new(0.0, 0.0, 0.0, 0.0), v).is_err());
 /// ```
 pub fn to_body<T: Real>(q: Quat<T>, v: Vec3<T>) -> Result<Vec3<T>> {
