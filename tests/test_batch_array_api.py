@@ -130,3 +130,21 @@ def test_results_for_jax_are_aligned_so_that_jax_takes_them_without_a_copy():
     assert np.array_equal(np.asarray(moved), unaligned)
     r = Rotation.from_quat(jnp.asarray(q)).as_matrix()
     assert np.from_dlpack(r).ctypes.data % 64 == 0
+
+
+def test_drop_ins_compute_jax_results_in_aligned_memory_and_then_stop():
+    """During a drop-in's call with JAX arrays the compiled kernels allocate aligned results
+    (no copy on the way out); the setting ends with the call, also when it raises."""
+    jnp = pytest.importorskip("jax.numpy")
+    from armillary import _core
+    from armillary.scipy_transform import RigidTransform, Rotation
+
+    q = np.random.default_rng(2).normal(size=(100, 4))
+    r = Rotation.from_quat(jnp.asarray(q))
+    for result in (r.as_matrix(), r.as_quat(), RigidTransform.from_rotation(r).as_matrix()):
+        assert np.from_dlpack(result).ctypes.data % 64 == 0
+    assert _core._aligned_results(False) is False  # reset after the calls
+    with pytest.raises(ValueError):
+        Rotation.from_quat(jnp.zeros((2, 4)))
+    assert _core._aligned_results(False) is False  # and after an error
+    assert np.array_equal(np.asarray(r.as_matrix()), Rotation.from_quat(q).as_matrix())

@@ -31,7 +31,15 @@ from typing import Any
 
 import numpy as np
 
-from armillary._batch_array_api import _namespace, from_numpy, is_foreign, to_numpy
+from armillary import _core
+from armillary._batch_array_api import (
+    _namespace,
+    aligned_empty,
+    from_numpy,
+    is_foreign,
+    to_numpy,
+    wants_aligned,
+)
 
 __all__ = [
     "LibraryAttribute",
@@ -39,6 +47,7 @@ __all__ = [
     "namespace_name",
     "outside",
     "restore_namespace",
+    "result_copy",
     "to_library",
 ]
 
@@ -103,6 +112,16 @@ def to_library(value: Any, xp: Any) -> Any:
     return value
 
 
+def result_copy(a: np.ndarray) -> np.ndarray:
+    """A copy of ``a`` for a method to return: in 64-byte aligned memory during a call for
+    JAX (which then takes it without a second copy), else NumPy's ``a.copy()``."""
+    if getattr(_local, "aligned", False):
+        out = aligned_empty(a.shape, a.dtype)
+        np.copyto(out, a)
+        return out
+    return a.copy()
+
+
 def _wrap(f: Callable[..., Any], sets_self: bool) -> Callable[..., Any]:
     names = list(inspect.signature(f).parameters)  # for the messages: "quat is on a …"
 
@@ -125,10 +144,18 @@ def _wrap(f: Callable[..., Any], sets_self: bool) -> Callable[..., Any]:
         )
         kwargs = {k: _to_numpy(v, k) for k, v in kwargs.items()}
         _local.depth = depth + 1
+        # for JAX, the compiled kernels' results are made aligned, which JAX takes as
+        # they are (from_numpy): no copy on the way out
+        aligned = not depth and wants_aligned(xp)
+        was = _core._aligned_results(True) if aligned else False
+        _local.aligned = aligned or getattr(_local, "aligned", False)
         try:
             result = f(*args, **kwargs)
         finally:
             _local.depth = depth
+            if aligned:
+                _core._aligned_results(was)
+                _local.aligned = False
         if sets_self and args:  # __init__: the object made
             args[0]._xp = xp
         return result if depth else to_library(result, xp)

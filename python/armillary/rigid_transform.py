@@ -250,7 +250,7 @@ class RigidTransform:
 
     def as_matrix(self) -> Array:
         """The 4x4 matrices, shape (4, 4) or (..., 4, 4) (a copy)."""
-        return self._m.copy()
+        return _array_api_boundary.result_copy(self._m)
 
     def as_components(self) -> tuple[Array, Rotation]:
         """``(translation, rotation)``: the translations (..., 3) and a :class:`Rotation`."""
@@ -278,7 +278,7 @@ class RigidTransform:
     @property
     def translation(self) -> Array:
         """The translations, shape (3,) or (..., 3) (a copy)."""
-        return self._m[..., :3, 3].copy()
+        return _array_api_boundary.result_copy(self._m[..., :3, 3])
 
     # ------------------------------------------------------------------ algebra
     def apply(self, vector: npt.ArrayLike, inverse: bool = False) -> Array:

@@ -718,7 +718,7 @@ class Rotation:
     # ------------------------------------------------------------------ converters
     def as_quat(self, canonical: bool = False, *, scalar_first: bool = False) -> Array:
         """Unit quaternions, shape (4,) or (..., 4); ``canonical`` gives w ≥ 0."""
-        q = batch.quat_canonical(self._q) if canonical else self._q.copy()
+        q = batch.quat_canonical(self._q) if canonical else _array_api_boundary.result_copy(self._q)
         if scalar_first:
             q = np.roll(q, 1, axis=-1)
         return q

@@ -35,6 +35,7 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyFloat, PyInt, PyTuple};
 use pyo3::IntoPyObjectExt;
+use std::cell::Cell;
 
 use crate::args::OrValueError;
 
@@ -61,6 +62,42 @@ const TWO: &[usize] = &[2];
 const TRSH: &[usize] = &[13];
 /// A number per element (`t`, a magnitude).
 const NUM: &[usize] = &[];
+
+thread_local! {
+    /// Whether [`run`] allocates results 64-byte aligned: set around the calls made for a
+    /// library that takes only such memory without a copy (JAX; `_array_api_boundary`).
+    static ALIGNED_RESULTS: Cell<bool> = const { Cell::new(false) };
+}
+
+/// Sets whether this thread's kernels allocate their results 64-byte aligned (through
+/// `armillary._batch_array_api.aligned_empty`); returns the previous setting.
+#[pyfunction]
+fn _aligned_results(on: bool) -> bool {
+    ALIGNED_RESULTS.with(|c| c.replace(on))
+}
+
+/// A new C-contiguous result of `shape`: NumPy's allocation, or an aligned one.
+fn new_result<'py, T: Element>(
+    py: Python<'py>,
+    shape: Vec<usize>,
+) -> PyResult<Bound<'py, PyArrayDyn<T>>> {
+    if ALIGNED_RESULTS.with(Cell::get) {
+        static ALIGNED_EMPTY: PyOnceLock<Py<PyAny>> = PyOnceLock::new();
+        let f = ALIGNED_EMPTY.get_or_try_init(py, || -> PyResult<Py<PyAny>> {
+            Ok(py
+                .import("armillary._batch_array_api")?
+                .getattr("aligned_empty")?
+                .unbind())
+        })?;
+        let a = f
+            .bind(py)
+            .call1((PyTuple::new(py, &shape)?, numpy::dtype::<T>(py)))?;
+        return Ok(a.cast_into::<PyArrayDyn<T>>()?);
+    }
+    // SAFETY: a new array of `shape`; the kernel writes every element before it is
+    // returned (on error it is dropped unread).
+    Ok(unsafe { PyArrayDyn::<T>::new(py, shape, false) })
+}
 
 /// One argument of a kernel: the object, its name, the trailing shape of one element.
 type Input<'a, 'py> = (&'a Bound<'py, PyAny>, &'static str, &'static [usize]);
@@ -123,9 +160,7 @@ where
     let batch = batch.to_vec();
     let shape: Vec<usize> = batch.iter().chain(out_trailing).copied().collect();
     let target = match out {
-        // SAFETY: a new array of `shape`; the kernel writes every element before it is
-        // returned (on error it is dropped unread).
-        None => unsafe { PyArrayDyn::<T>::new(py, shape, false) },
+        None => new_result::<T>(py, shape)?,
         Some(o) => match o.cast_exact::<PyArrayDyn<T>>() {
             Ok(o) if o.shape() == shape.as_slice() && o.is_c_contiguous() => o.clone(),
             _ => return Ok(None),
@@ -519,5 +554,6 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     register_elementwise(m)?;
     register_grouped(m)?;
     m.add_function(wrap_pyfunction!(batch_matrix_to_quat_orthogonalized, m)?)?;
+    m.add_function(wrap_pyfunction!(_aligned_results, m)?)?;
     Ok(())
 }
