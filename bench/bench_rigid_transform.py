@@ -71,6 +71,20 @@ def copy_floor(nbytes_per_elem: int, n: int) -> float:
     return min(one, two)
 
 
+def fresh_copy_floor(nbytes_per_elem: int, n: int) -> float:
+    """:func:`copy_floor` into a new array each time, as the operations here return new
+    arrays (a fresh result pays for its pages as it is first written)."""
+    src = np.ones(nbytes_per_elem * n // 16)
+    h = len(src) // 2
+    halves = [slice(0, h), slice(h, len(src))]
+
+    def two() -> Any:
+        dst = np.empty_like(src)
+        return list(_POOL.map(lambda s: np.copyto(dst[s], src[s]), halves))
+
+    return min(best(src.copy, n), best(two, n))
+
+
 def matrices(tf: Any) -> np.ndarray:
     return np.asarray(tf.as_matrix())
 
@@ -112,10 +126,10 @@ def run(n: int, rows: list[list[str]]) -> None:
             ra = ra * np.sign(np.sum(ra[:, :4] * rs[:, :4], axis=1))[:, None]
         assert np.allclose(ra, rs, atol=tol, rtol=0), (name, np.abs(ra - rs).max())
         ta, ts = best(arm, n), best(sci, n)
-        fl = copy_floor(moved, n)
+        fl, ff = copy_floor(moved, n), fresh_copy_floor(moved, n)
         rows.append(
             [f"{n:.0e}", "f64", name, f"{ta:8.1f}", f"{ts:8.1f}", f"{ts / ta:6.1f}x",
-             f"{fl:6.2f}", f"{ta / fl:6.1f}"]
+             f"{fl:6.2f}", f"{ff:6.2f}", f"{ta / ff:6.1f}"]
         )  # fmt: skip
     m32, e32, p32 = m.astype(np.float32), e.astype(np.float32), p.astype(np.float32)
     for name, f in [
@@ -126,7 +140,7 @@ def run(n: int, rows: list[list[str]]) -> None:
         ("batch.matrix_multiply", lambda: B.matrix_multiply(m32, m32)),
         ("batch.rigid_inverse", lambda: B.rigid_inverse(m32)),
     ]:
-        rows.append([f"{n:.0e}", "f32", name, f"{best(f, n):8.1f}", "", "", "", ""])
+        rows.append([f"{n:.0e}", "f32", name, f"{best(f, n):8.1f}", "", "", "", "", ""])
 
 
 def main() -> None:
@@ -136,7 +150,8 @@ def main() -> None:
     rows: list[list[str]] = []
     for n in (1000,) if args.quick else (1000, 1_000_000):
         run(n, rows)
-    head = ["N", "dtype", "op", "armillary ns", "scipy ns", "speed-up", "floor ns", "/ floor"]
+    head = ["N", "dtype", "op", "armillary ns", "scipy ns", "speed-up", "floor ns",
+            "fresh floor ns", "/ fresh floor"]  # fmt: skip
     widths = [max(len(r[i]) for r in [head, *rows]) for i in range(len(head))]
     for r in [head, *rows]:
         print(
