@@ -115,7 +115,7 @@ def to_library(value: Any, xp: Any) -> Any:
 def result_copy(a: np.ndarray) -> np.ndarray:
     """A copy of ``a`` for a method to return: in 64-byte aligned memory during a call for
     JAX (which then takes it without a second copy), else NumPy's ``a.copy()``."""
-    if getattr(_local, "aligned", False):
+    if _core._aligned_results():
         out = aligned_empty(a.shape, a.dtype)
         np.copyto(out, a)
         return out
@@ -148,14 +148,12 @@ def _wrap(f: Callable[..., Any], sets_self: bool) -> Callable[..., Any]:
         # they are (from_numpy): no copy on the way out
         aligned = not depth and wants_aligned(xp)
         was = _core._aligned_results(True) if aligned else False
-        _local.aligned = aligned or getattr(_local, "aligned", False)
         try:
             result = f(*args, **kwargs)
         finally:
             _local.depth = depth
             if aligned:
                 _core._aligned_results(was)
-                _local.aligned = False
         if sets_self and args:  # __init__: the object made
             args[0]._xp = xp
         return result if depth else to_library(result, xp)

@@ -243,10 +243,11 @@ def _numpy(
     options: tuple[Any, ...],
     out_trailing: tuple[int, ...],
     out: np.ndarray | None,
-    allocate: Callable[..., np.ndarray] = np.empty,
+    allocate: Callable[..., np.ndarray] | None = None,
 ) -> FloatArray:
     """The general path over NumPy: ``args`` yields ``(object, (name, trailing shape))``;
-    without ``out`` the result is made by ``allocate(shape, dtype)``."""
+    without ``out`` the result is made by ``allocate(shape, dtype)`` (by default as the
+    compiled kernels make theirs: aligned while ``_core._aligned_results()``, for JAX)."""
     arrays = []
     strong_f32 = True
     any_strong = False
@@ -291,7 +292,11 @@ def _numpy(
         and out.flags.writeable
         and out.dtype.isnative
     )
-    target = out if (direct and out is not None) else allocate(out_shape, dtype)
+    if direct and out is not None:
+        target = out
+    else:
+        aligned = _batch_array_api.aligned_empty if _core._aligned_results() else np.empty
+        target = (allocate or aligned)(out_shape, dtype)
     inputs = [c.copy() if np.may_share_memory(c, target) else c for c in inputs]
     # prepared arrays take the direct path (the kernel raises RuntimeError if they do not:
     # another thread's call writing one of them as its out=)

@@ -167,7 +167,7 @@ def decompose_matrices(rows: npt.ArrayLike) -> dict[str, npt.NDArray[np.float64]
     """
     m4 = np.asarray(rows, dtype=float).reshape(-1, 4, 4)
     projective = ~np.all(m4[:, 3] == [0.0, 0.0, 0.0, 1.0], axis=1)
-    if not projective.any() and np.isfinite(np.sum(m4)):
+    if not projective.any() and first_nonfinite_row(m4.reshape(len(m4), 16)) is None:
         try:
             parts = batch.decompose_affine(m4)  # all rows at once, in the core
         except ValueError:

@@ -69,11 +69,16 @@ thread_local! {
     static ALIGNED_RESULTS: Cell<bool> = const { Cell::new(false) };
 }
 
-/// Sets whether this thread's kernels allocate their results 64-byte aligned (through
-/// `armillary._batch_array_api.aligned_empty`); returns the previous setting.
+/// Whether this thread's kernels allocate their results 64-byte aligned (through
+/// `armillary._batch_array_api.aligned_empty`); with `on`, sets it and returns the
+/// previous setting.
 #[pyfunction]
-fn _aligned_results(on: bool) -> bool {
-    ALIGNED_RESULTS.with(|c| c.replace(on))
+#[pyo3(signature = (on=None))]
+fn _aligned_results(on: Option<bool>) -> bool {
+    ALIGNED_RESULTS.with(|c| match on {
+        Some(on) => c.replace(on),
+        None => c.get(),
+    })
 }
 
 /// A new C-contiguous result of `shape`: NumPy's allocation, or an aligned one.

@@ -154,17 +154,17 @@ def load(path: str | os.PathLike[str]) -> Loaded:
     # what the camera must hold: the meshes and objects at the rest pose and at 9 times of
     # every clip (a capture may walk across the room)
     pts = [np.zeros((1, 3))]
-    poses: list[tuple[Clip | None, float]] = [(None, 0.0)]
-    for clip in clips:
+    poses: list[tuple[int | None, float]] = [(None, 0.0)]  # (clip index, time)
+    for i, clip in enumerate(clips):
         end = max(float(ch.times[-1]) for ch in clip.channels)
-        poses += [(clip, float(t)) for t in np.linspace(0.0, end, 9)]
+        poses += [(i, float(t)) for t in np.linspace(0.0, end, 9)]
     moves = [False] * len(clips)  # whether a clip's poses at those times differ
     first_pose: dict[int, list[npt.NDArray[Any]]] = {}
-    for c, t in poses:
+    for k, t in poses:
         weights = {}
-        if c is not None:
-            c.apply(t)
-            weights = c.sample_weights(t)
+        if k is not None:
+            clips[k].apply(t)
+            weights = clips[k].sample_weights(t)
         world = scene.world_matrices()
         shown = [world[:, :3, 3], world[:, :3, :3]]
         for go, mesh in static:
@@ -175,8 +175,7 @@ def load(path: str | os.PathLike[str]) -> Loaded:
             pts.append(v)
             shown.append(v)
         pts.append(world[:, :3, 3])
-        if c is not None:
-            k = clips.index(c)
+        if k is not None:
             ref = first_pose.setdefault(k, shown)
             moves[k] = moves[k] or any(
                 not np.allclose(a, b, rtol=0, atol=1e-9) for a, b in zip(ref, shown)

@@ -6,10 +6,11 @@
 //! Each row is computed by the core function named in the doc comment. See [`crate::batch`]
 //! for the broadcasting and error rules.
 
+use super::rotation::checked_quat;
 use super::transform::{mat4_from_row, mat4_to_row};
 use super::{map1, map2, map_rows, Arg, BatchResult, RowKernel};
 use crate::rotation::{dual_quat, se3};
-use crate::{Error, Mat4, Quat, Real, Vec3};
+use crate::{Mat4, Quat, Real, Vec3};
 
 /// `exp(ω, v)` as 4x4 matrices, by [`se3::exp_coords_to_matrix`].
 ///
@@ -61,15 +62,11 @@ impl<T: Real> RowKernel<([T; 3], [T; 4]), T, 16> for ComponentsToMatrix {
     #[inline(always)]
     fn slow(&self, (t, q): ([T; 3], [T; 4])) -> crate::Result<[T; 16]> {
         let q = Quat::from_array(q);
-        let r = q.to_rotation_mat3().ok_or(if q.is_finite() {
-            Error::ZeroLength { arg: "q" }
-        } else {
-            Error::NonFinite { arg: "q" }
-        })?;
-        Ok(mat4_to_row(&Mat4::from_mat3_translation(
-            &r,
-            Vec3::from_array(t),
-        )))
+        let t = Vec3::from_array(t);
+        let m = q
+            .to_rotation_mat3()
+            .map(|r| mat4_to_row(&Mat4::from_mat3_translation(&r, t)));
+        checked_quat(q, m)
     }
 }
 

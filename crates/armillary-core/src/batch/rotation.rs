@@ -342,7 +342,10 @@ impl<T: Real> RowKernel<[T; 4], T, 9> for QuatToMatrix {
 /// The checked result of a function of the quaternion `q` that has none (`None`) for the
 /// zero or a non-finite quaternion: `NonFinite` (the NaN row) or `ZeroLength` for `q`.
 #[inline(always)]
-fn checked_quat<T: Real, const N: usize>(q: Quat<T>, r: Option<[T; N]>) -> crate::Result<[T; N]> {
+pub(super) fn checked_quat<T: Real, const N: usize>(
+    q: Quat<T>,
+    r: Option<[T; N]>,
+) -> crate::Result<[T; N]> {
     match r {
         Some(r) => Ok(r),
         None if !q.is_finite() => Err(Error::NonFinite { arg: "q" }),
