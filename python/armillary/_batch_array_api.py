@@ -22,10 +22,12 @@ NumPy arrays and Python numbers may be mixed with the arrays of one other librar
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
+
+from armillary import _core
 
 _CPU = 1  # DLPack's kDLCPU
 _DLPACK_DEVICES = {1: "CPU", 2: "CUDA", 3: "CUDA host", 4: "OpenCL", 7: "Vulkan", 8: "Metal",
@@ -113,12 +115,11 @@ def from_numpy(value: np.ndarray, xp: Any) -> Any:
 def call(
     kernel: str,
     args: Sequence[tuple[Any, str, tuple[int, ...]]],
+    options: tuple[Any, ...],
     out: Any,
-    compute: Callable[[list[Any], Callable[..., np.ndarray]], np.ndarray],
 ) -> Any:
-    """``compute(arrays, allocate)`` (``_core.<kernel>`` over NumPy ``arrays``, its result
-    made by ``allocate(shape, dtype)``) over ``args`` (one library's arrays among them), its
-    result an array of that library."""
+    """``_core.<kernel>`` over ``args`` (one library's arrays among them), its result an
+    array of that library (for JAX, computed into aligned memory: ``_aligned_results``)."""
     libraries = {_namespace(x).__name__: x for x, _, _ in args if is_foreign(x)}
     if len(libraries) > 1:
         raise TypeError(
@@ -133,5 +134,11 @@ def call(
         )
     arrays = [to_numpy(x, name) if is_foreign(x) else x for x, name, _ in args]
     xp = _namespace(next(iter(libraries.values())))
-    result = compute(arrays, aligned_empty if wants_aligned(xp) else np.empty)
+    aligned = wants_aligned(xp)
+    was = _core._aligned_results(True) if aligned else False
+    try:
+        result = getattr(_core, kernel)(*arrays, *options, None)
+    finally:
+        if aligned:
+            _core._aligned_results(was)
     return from_numpy(result, xp)

@@ -65,7 +65,7 @@ Rules common to every function
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any, NamedTuple, Union
 
 import numpy as np
@@ -228,12 +228,7 @@ def _foreign(
             )
     for x, _, _ in args:
         if _batch_array_api.is_foreign(x):
-
-            def compute(arrays: list[Any], allocate: Callable[..., np.ndarray]) -> Any:
-                pairs = zip(arrays, specs)
-                return _numpy(kernel, pairs, options, out_trailing, None, allocate)
-
-            return _batch_array_api.call(kernel, args, out, compute)
+            return _batch_array_api.call(kernel, args, options, out)
     return _numpy(kernel, zip(objects, specs), options, out_trailing, out)
 
 
@@ -243,11 +238,10 @@ def _numpy(
     options: tuple[Any, ...],
     out_trailing: tuple[int, ...],
     out: np.ndarray | None,
-    allocate: Callable[..., np.ndarray] | None = None,
 ) -> FloatArray:
     """The general path over NumPy: ``args`` yields ``(object, (name, trailing shape))``;
-    without ``out`` the result is made by ``allocate(shape, dtype)`` (by default as the
-    compiled kernels make theirs: aligned while ``_core._aligned_results()``, for JAX)."""
+    without ``out`` the result is allocated as the compiled kernels allocate theirs
+    (aligned while ``_core._aligned_results()``, for JAX)."""
     arrays = []
     strong_f32 = True
     any_strong = False
@@ -295,8 +289,8 @@ def _numpy(
     if direct and out is not None:
         target = out
     else:
-        aligned = _batch_array_api.aligned_empty if _core._aligned_results() else np.empty
-        target = (allocate or aligned)(out_shape, dtype)
+        empty = _batch_array_api.aligned_empty if _core._aligned_results() else np.empty
+        target = empty(out_shape, dtype)
     inputs = [c.copy() if np.may_share_memory(c, target) else c for c in inputs]
     # prepared arrays take the direct path (the kernel raises RuntimeError if they do not:
     # another thread's call writing one of them as its out=)
